@@ -1,0 +1,6 @@
+# marionette_core: all logic, no GL, no GLFW, no ImGui (checked by tests/core_isolation_check.cmake).
+file(GLOB_RECURSE MARIONETTE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(marionette_core STATIC ${MARIONETTE_CORE_SOURCES})
+target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(marionette_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(marionette_core PRIVATE ${MARIONETTE_WARNINGS})

@@ -1,0 +1,66 @@
+#include "core/animation/sample_track.h"
+
+#include <algorithm>
+
+#include "core/animation/catmull_rom.h"
+
+namespace marionette::animation {
+namespace {
+
+// Value inside segment k (t_k ≤ t ≤ t_{k+1}) by the left key's interpolation.
+Vec3 SegmentValue(const std::vector<Key>& keys, size_t k, double t) {
+  const Key& left = keys[k];
+  switch (left.interpolation) {
+    case Interpolation::kStep:
+      return left.xzx;
+    case Interpolation::kLinear: {
+      const double s = (t - left.time) / (keys[k + 1].time - left.time);
+      return left.xzx + s * (keys[k + 1].xzx - left.xzx);
+    }
+    case Interpolation::kCatmullRom:
+      break;
+  }
+  return CatmullRomSegment(keys, k, t);
+}
+
+// True when t lies in segment k of keys (closed on the left, open on the right).
+bool InSegment(const std::vector<Key>& keys, size_t k, double t) {
+  return k + 1 < keys.size() && keys[k].time <= t && t < keys[k + 1].time;
+}
+
+}  // namespace
+
+Vec3 SampleTrack(const Track& track, double t) {
+  size_t hint = 0;
+  return SampleTrack(track, t, &hint);
+}
+
+Vec3 SampleTrack(const Track& track, double t, size_t* segment_hint) {
+  const std::vector<Key>& keys = track.keys;
+  if (keys.empty()) return Vec3::Zero();
+  if (!(t > keys.front().time)) return keys.front().xzx;  // also catches NaN t
+  if (t >= keys.back().time) return keys.back().xzx;
+  size_t k = *segment_hint;
+  if (!InSegment(keys, k, t)) {
+    if (InSegment(keys, k + 1, t)) {
+      ++k;
+    } else {
+      const auto upper = std::upper_bound(keys.begin(), keys.end(), t,
+                                          [](double time, const Key& key) { return time < key.time; });
+      k = static_cast<size_t>(upper - keys.begin()) - 1;
+    }
+  }
+  *segment_hint = k;
+  return SegmentValue(keys, k, t);
+}
+
+void SampleClip(const Clip& clip, double t, int bone_count, std::vector<Vec3>* xzx) {
+  xzx->assign(static_cast<size_t>(bone_count), Vec3::Zero());
+  for (const Track& track : clip.tracks) {
+    if (track.bone >= 0 && track.bone < bone_count) {
+      (*xzx)[static_cast<size_t>(track.bone)] = SampleTrack(track, t);
+    }
+  }
+}
+
+}  // namespace marionette::animation

@@ -1,0 +1,23 @@
+// Sampling a track or a whole clip at a time (seconds) -> twist-bend-twist angles (degrees).
+//
+// Rules (DESIGN §2): no key = rest (0); one key = constant; outside [t_0, t_n] clamp to the end
+// key; inside, the segment's left key picks Catmull-Rom, linear or step. Angles are not wrapped.
+#pragma once
+
+#include <vector>
+
+#include "core/animation/track.h"
+
+namespace marionette::animation {
+
+// The value of `track` at time t.
+Vec3 SampleTrack(const Track& track, double t);
+
+// As SampleTrack, with *segment_hint a segment index from a previous call (or 0): sequential
+// playback then finds its segment in O(1). The hint is updated.
+Vec3 SampleTrack(const Track& track, double t, size_t* segment_hint);
+
+// Output: *xzx resized to bone_count; bones without a track get (0, 0, 0).
+void SampleClip(const Clip& clip, double t, int bone_count, std::vector<Vec3>* xzx);
+
+}  // namespace marionette::animation

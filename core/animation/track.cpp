@@ -1,0 +1,61 @@
+#include "core/animation/track.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace marionette::animation {
+
+std::string_view InterpolationName(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kCatmullRom:
+      return "catmull-rom";
+    case Interpolation::kLinear:
+      return "linear";
+    case Interpolation::kStep:
+      return "step";
+  }
+  return "catmull-rom";
+}
+
+bool ParseInterpolation(std::string_view name, Interpolation* interpolation) {
+  for (Interpolation candidate :
+       {Interpolation::kCatmullRom, Interpolation::kLinear, Interpolation::kStep}) {
+    if (InterpolationName(candidate) == name) {
+      *interpolation = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+double Clip::StartTime() const {
+  double start = std::numeric_limits<double>::infinity();
+  for (const Track& track : tracks) {
+    if (!track.keys.empty()) start = std::min(start, track.keys.front().time);
+  }
+  return std::isinf(start) ? 0.0 : start;
+}
+
+double Clip::EndTime() const {
+  double end = -std::numeric_limits<double>::infinity();
+  for (const Track& track : tracks) {
+    if (!track.keys.empty()) end = std::max(end, track.keys.back().time);
+  }
+  return std::isinf(end) ? 0.0 : end;
+}
+
+int Clip::KeyCount() const {
+  int count = 0;
+  for (const Track& track : tracks) count += static_cast<int>(track.keys.size());
+  return count;
+}
+
+const Track* Clip::FindTrack(int bone) const {
+  for (const Track& track : tracks) {
+    if (track.bone == bone) return &track;
+  }
+  return nullptr;
+}
+
+}  // namespace marionette::animation

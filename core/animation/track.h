@@ -1,0 +1,48 @@
+// Editable keyframe tracks: per bone, keys of twist-bend-twist angles (degrees) at times (seconds).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/base/math_types.h"
+
+namespace marionette::animation {
+
+// How the segment that starts at a key is interpolated (as in Blender: the left key decides).
+enum class Interpolation { kCatmullRom, kLinear, kStep };
+
+// "catmull-rom", "linear", "step".
+std::string_view InterpolationName(Interpolation interpolation);
+// Inverse of InterpolationName; false for an unknown name.
+bool ParseInterpolation(std::string_view name, Interpolation* interpolation);
+
+struct Key {
+  double time = 0.0;          // seconds
+  Vec3 xzx = Vec3::Zero();    // twist-bend-twist angles, degrees, never wrapped
+  Interpolation interpolation = Interpolation::kCatmullRom;
+
+  bool operator==(const Key&) const = default;
+};
+
+struct Track {
+  int bone = -1;          // index into the skeleton
+  std::vector<Key> keys;  // strictly increasing times
+
+  bool operator==(const Track&) const = default;
+};
+
+// A clip: a set of tracks, at most one per bone.
+struct Clip {
+  std::string name;
+  std::vector<Track> tracks;
+
+  // [first key time, last key time] over all tracks; (0, 0) for a clip without keys.
+  double StartTime() const;
+  double EndTime() const;
+  int KeyCount() const;
+  // The track of `bone`, or nullptr.
+  const Track* FindTrack(int bone) const;
+};
+
+}  // namespace marionette::animation

@@ -1,0 +1,22 @@
+#include "core/base/format_number.h"
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+
+namespace marionette {
+
+void AppendNumber(double value, std::string* out) {
+  assert(std::isfinite(value) && "writers only write finite numbers");
+  char buffer[32];
+  const int n = std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  out->append(buffer, static_cast<size_t>(n));
+}
+
+std::string FormatNumber(double value) {
+  std::string out;
+  AppendNumber(value, &out);
+  return out;
+}
+
+}  // namespace marionette

@@ -1,0 +1,19 @@
+// CPU linear blend skinning, the reference the GPU shader is tested against (DESIGN §2):
+// v_j = Σ_i w_ij T_i v̂_j. The bone matrices are blended first (M_j = Σ_i w_ij T_i), then each
+// vertex is transformed once; normals go through the blended 3x3 part and are renormalised.
+#pragma once
+
+#include "core/base/math_types.h"
+#include "core/rig/skin_weights.h"
+
+namespace marionette::skinning {
+
+// Inputs: rest_positions #V by 3 (rest space); rest_normals #V by 3 or 0 rows (then no normals
+// are written); weights over #V vertices; transforms #bones (rest -> posed space, from FK).
+// Outputs: *positions #V by 3 (posed space); *normals #V by 3 unit (posed space), only when
+// rest_normals has rows. A vertex without influences keeps its rest position and normal.
+void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normals,
+                         const rig::SkinWeights& weights, const AffineList& transforms,
+                         MatX3d* positions, MatX3d* normals);
+
+}  // namespace marionette::skinning

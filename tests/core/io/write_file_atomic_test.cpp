@@ -1,0 +1,63 @@
+#include "core/io/write_file_atomic.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/test_data.h"
+
+namespace marionette::io {
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(WriteFileAtomic, ReplacesTheFileAndLeavesNoTemporary) {
+  const std::string dir = testing::MakeTempDir("atomic");
+  const std::string path = dir + "/out.json";
+  ASSERT_TRUE(WriteFileAtomic(path, "first").ok());
+  ASSERT_TRUE(WriteFileAtomic(path, "second\n").ok());
+  EXPECT_EQ(Slurp(path), "second\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(WriteFileAtomic, FailureInAMissingFolderSaysWhy) {
+  const Status status = WriteFileAtomic("/nonexistent-folder/out.json", "x");
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find("out.json: cannot create a file in /nonexistent-folder"),
+            std::string::npos)
+      << status.error().message;
+}
+
+TEST(WriteFileAtomic, FailureInAReadOnlyFolderKeepsTheOldFile) {
+  if (geteuid() == 0) {
+    // root ignores folder permissions; a path under a regular file cannot be created by anyone.
+    const std::string dir = testing::MakeTempDir("atomic");
+    std::ofstream(dir + "/file") << "old";
+    EXPECT_FALSE(WriteFileAtomic(dir + "/file/out.json", "new").ok());
+    EXPECT_EQ(Slurp(dir + "/file"), "old");
+    return;
+  }
+  const std::string dir = testing::MakeTempDir("atomic");
+  const std::string path = dir + "/out.json";
+  ASSERT_TRUE(WriteFileAtomic(path, "old").ok());
+  ASSERT_EQ(chmod(dir.c_str(), 0555), 0);
+  const Status status = WriteFileAtomic(path, "new");
+  chmod(dir.c_str(), 0755);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find("Permission denied"), std::string::npos);
+  EXPECT_EQ(Slurp(path), "old");
+}
+
+}  // namespace
+}  // namespace marionette::io

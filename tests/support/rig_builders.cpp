@@ -1,0 +1,27 @@
+#include "tests/support/rig_builders.h"
+
+#include <cassert>
+
+namespace marionette::testing {
+
+rig::Bone MakeBone(int parent, const Vec3& tail, double length, const Mat3& rotation) {
+  rig::Bone bone;
+  bone.parent = parent;
+  bone.rest_T = Affine::Identity();
+  bone.rest_T.linear() = rotation;
+  bone.rest_T.translation() = tail;
+  bone.length = length;
+  bone.xzx_min = Vec3::Constant(-180);
+  bone.xzx_max = Vec3::Constant(180);
+  return bone;
+}
+
+rig::Skeleton MakeChain(int count, double length) {
+  std::vector<rig::Bone> bones;
+  for (int i = 0; i < count; ++i) bones.push_back(MakeBone(i - 1, Vec3(i * length, 0, 0), length));
+  Result<rig::Skeleton> skeleton = rig::Skeleton::Create(std::move(bones), "chain");
+  assert(skeleton.ok());
+  return std::move(skeleton).value();
+}
+
+}  // namespace marionette::testing

@@ -1,0 +1,16 @@
+// Small skeletons built in code for tests whose values are derived by hand.
+#pragma once
+
+#include <vector>
+
+#include "core/rig/skeleton.h"
+
+namespace marionette::testing {
+
+// A bone with rest_T = translation(tail) · rotation(rotation), unlimited (±180° on each channel).
+rig::Bone MakeBone(int parent, const Vec3& tail, double length, const Mat3& rotation = Mat3::Identity());
+
+// A straight chain of `count` bones along +x, each of length `length`, bone 0 at the origin.
+rig::Skeleton MakeChain(int count, double length);
+
+}  // namespace marionette::testing
