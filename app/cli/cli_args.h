@@ -1,0 +1,36 @@
+// Command-line parsing shared by the verbs: a cursor over argv with typed option values.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marionette::cli {
+
+// Exit codes of every verb (DESIGN §5).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   // failure while running (e.g. cannot write the output)
+inline constexpr int kExitBadInput = 2;  // bad usage or bad input
+
+// Thrown nowhere: parse functions return false and fill `error` with one line.
+class ArgCursor {
+ public:
+  explicit ArgCursor(std::vector<std::string> args) : args_(std::move(args)) {}
+
+  bool done() const { return next_ >= args_.size(); }
+  const std::string& Peek() const { return args_[next_]; }
+  std::string Take() { return args_[next_++]; }
+
+  // The value after option `name`; false (with *error) when it is missing.
+  bool TakeValue(const std::string& name, std::string* value, std::string* error);
+
+ private:
+  std::vector<std::string> args_;
+  size_t next_ = 0;
+};
+
+// Parses a whole decimal number (no trailing characters, finite); nullopt otherwise.
+std::optional<double> ParseDouble(const std::string& text);
+std::optional<int> ParseInt(const std::string& text);
+
+}  // namespace marionette::cli

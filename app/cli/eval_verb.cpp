@@ -1,0 +1,198 @@
+#include "app/cli/eval_verb.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/cli_args.h"
+#include "app/cli/load_input.h"
+#include "core/animation/sample_track.h"
+#include "core/base/error_location.h"
+#include "core/io/eval_json_writer.h"
+#include "core/io/pose_file_reader.h"
+#include "core/io/write_file_atomic.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/transformed_tips.h"
+#include "core/skinning/linear_blend_skinning.h"
+
+namespace marionette::cli {
+namespace {
+
+struct EvalOptions {
+  std::string input;
+  std::string output;
+  std::string pose_file;
+  std::vector<double> times;
+  int stride = 1;
+  bool with_vertices = true;
+};
+
+bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options,
+                 std::string* error) {
+  std::string value;
+  if (arg == "--no-vertices") {
+    options->with_vertices = false;
+    return true;
+  }
+  if (arg != "--time" && arg != "--pose" && arg != "--stride" && arg != "-o") {
+    *error = "unknown option " + arg;
+    return false;
+  }
+  if (!cursor->TakeValue(arg, &value, error)) return false;
+  if (arg == "-o") {
+    options->output = value;
+  } else if (arg == "--pose") {
+    options->pose_file = value;
+  } else if (arg == "--time") {
+    const std::optional<double> t = ParseDouble(value);
+    if (!t) *error = "--time " + value + ": not a finite number of seconds";
+    if (t) options->times.push_back(*t);
+    return t.has_value();
+  } else {
+    const std::optional<int> k = ParseInt(value);
+    if (!k || *k < 1) *error = "--stride " + value + ": not a whole number ≥ 1";
+    if (k && *k >= 1) options->stride = *k;
+    return k && *k >= 1;
+  }
+  return true;
+}
+
+bool ParseEvalArgs(const std::vector<std::string>& args, EvalOptions* options, std::string* error) {
+  ArgCursor cursor(args);
+  while (!cursor.done()) {
+    const std::string arg = cursor.Take();
+    if (!arg.empty() && arg[0] == '-' && arg != "-") {
+      if (!ParseOption(arg, &cursor, options, error)) return false;
+    } else if (options->input.empty()) {
+      options->input = arg;
+    } else {
+      *error = "unexpected argument " + arg;
+      return false;
+    }
+  }
+  if (options->input.empty()) *error = "missing INPUT";
+  if (options->output.empty() && error->empty()) *error = "missing -o OUT (use -o - for stdout)";
+  if (!options->pose_file.empty() && !options->times.empty() && error->empty()) {
+    *error = "use either --pose or --time, not both";
+  }
+  return error->empty();
+}
+
+MatX3d EveryKthRow(const MatX3d& rows, int k) {
+  MatX3d out((rows.rows() + k - 1) / k, 3);
+  for (Eigen::Index i = 0; i < out.rows(); ++i) out.row(i) = rows.row(i * k);
+  return out;
+}
+
+io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx, int stride,
+                        bool with_vertices) {
+  const rig::Rig& rig = input.rig;
+  io::EvalSample sample;
+  kinematics::ForwardKinematics(rig.skeleton, kinematics::PoseFromEulerAngles(xzx),
+                                &sample.bone_transforms);
+  sample.tips = kinematics::TransformedTips(rig.skeleton, sample.bone_transforms);
+  if (with_vertices && rig.has_mesh()) {
+    MatX3d positions = rig.mesh.vertices;  // no weights: the mesh stays at rest
+    if (rig.has_weights()) {
+      MatX3d unused_normals;
+      skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights,
+                                    sample.bone_transforms, &positions, &unused_normals);
+    }
+    sample.positions.push_back(EveryKthRow(positions, stride));
+  }
+  return sample;
+}
+
+io::EvalDocument DocumentHeader(const LoadedInput& input, const EvalOptions& options) {
+  io::EvalDocument document;
+  document.input = BaseName(input.path);
+  document.stride = options.stride;
+  document.with_vertices = options.with_vertices;
+  for (const rig::Bone& bone : input.rig.skeleton.bones()) {
+    document.bones.push_back({bone.name, bone.parent});
+  }
+  if (input.rig.has_mesh()) {
+    document.meshes.push_back({input.rig.name, input.rig.mesh.vertex_count(), -1, -1});
+  }
+  return document;
+}
+
+// The samples the options ask for: the --pose, the rest pose, or the animation at each --time.
+Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions& options) {
+  io::EvalDocument document = DocumentHeader(input, options);
+  const int bone_count = input.rig.skeleton.size();
+  if (options.times.empty()) {
+    std::vector<Vec3> xzx(static_cast<size_t>(bone_count), Vec3::Zero());
+    if (!options.pose_file.empty()) {
+      Result<std::vector<Vec3>> pose = io::ReadPoseFile(options.pose_file, bone_count);
+      if (!pose.ok()) return pose.error();
+      xzx = std::move(pose).value();
+    }
+    document.samples.push_back(Evaluate(input, xzx, options.stride, options.with_vertices));
+    document.samples.back().rest = options.pose_file.empty();
+  }
+  for (const double t : options.times) {
+    std::vector<Vec3> xzx;
+    animation::SampleClip(input.clip, t, bone_count, &xzx);
+    document.samples.push_back(Evaluate(input, xzx, options.stride, options.with_vertices));
+    document.samples.back().time = t;
+  }
+  return document;
+}
+
+int WriteOutput(const std::string& output, const std::string& text) {
+  if (output == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
+  }
+  const Status status = io::WriteFileAtomic(output, text);
+  if (!status.ok()) {
+    std::cerr << "marionette eval: " << status.error().message << "\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+const char* EvalHelp() {
+  return "usage: marionette eval INPUT [--time T]... [--pose FILE] [--stride K] [--no-vertices]\n"
+         "                       -o OUT|-\n"
+         "Evaluates a rig: bone transforms T_i (3x4 row-major), bone tips, and skinned vertex\n"
+         "positions, as JSON (format marionette-eval, version 1).\n"
+         "  INPUT          a seed rig (.json with bones)\n"
+         "  --time T       sample the rig's animation at T seconds (repeatable); none = rest pose\n"
+         "  --pose FILE    a JSON array of [θ1, θ2, θ3] per bone, degrees (instead of --time)\n"
+         "  --stride K     write every K-th vertex (default 1)\n"
+         "  --no-vertices  write no vertex positions\n"
+         "  -o OUT         output file, or - for standard output\n"
+         "Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input.\n";
+}
+
+int RunEval(const std::vector<std::string>& args) {
+  for (const std::string& arg : args) {
+    if (arg == "--help" || arg == "-h") {
+      std::cout << EvalHelp();
+      return kExitOk;
+    }
+  }
+  EvalOptions options;
+  std::string error;
+  if (!ParseEvalArgs(args, &options, &error)) {
+    std::cerr << "marionette eval: " << error << " (see marionette eval --help)\n";
+    return kExitBadInput;
+  }
+  Result<LoadedInput> input = LoadInput(options.input);
+  if (!input.ok()) {
+    std::cerr << "marionette eval: " << input.error().message << "\n";
+    return kExitBadInput;
+  }
+  for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
+  Result<io::EvalDocument> document = EvaluateAll(*input, options);
+  if (!document.ok()) {
+    std::cerr << "marionette eval: " << document.error().message << "\n";
+    return kExitBadInput;
+  }
+  return WriteOutput(options.output, io::WriteEvalJson(*document));
+}
+
+}  // namespace marionette::cli

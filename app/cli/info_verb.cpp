@@ -1,0 +1,115 @@
+#include "app/cli/info_verb.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/cli_args.h"
+#include "app/cli/load_input.h"
+#include "core/base/error_location.h"
+
+namespace marionette::cli {
+namespace {
+
+// "1 bone", "2 bones"; `plural` for irregular words ("vertices").
+std::string Plural(int n, const char* word, const char* plural = nullptr) {
+  if (n == 1) return "1 " + std::string(word);
+  return std::to_string(n) + " " + (plural ? std::string(plural) : std::string(word) + "s");
+}
+
+// Limits at or beyond ±1e6 degrees (seed rigs use ±1e10) are printed as "free".
+constexpr double kUnlimited = 1e6;
+
+// "θ1 locked, θ2 −60..120°, θ3 locked" for one bone's limits.
+std::string DescribeLimits(const rig::Bone& bone) {
+  std::ostringstream out;
+  for (int c = 0; c < 3; ++c) {
+    if (c) out << ", ";
+    out << "θ" << (c + 1) << " ";
+    if (bone.xzx_min[c] <= -kUnlimited && bone.xzx_max[c] >= kUnlimited) {
+      out << "free";
+    } else if (bone.xzx_min[c] == bone.xzx_max[c]) {
+      out << (bone.xzx_min[c] == 0 ? "locked" : "fixed at " + std::to_string(bone.xzx_min[c]));
+    } else {
+      out << bone.xzx_min[c] << ".." << bone.xzx_max[c] << "°";
+    }
+  }
+  return out.str();
+}
+
+void DescribeWeights(const rig::Rig& rig, std::ostream& out) {
+  if (!rig.has_weights()) {
+    out << "  weights: none (the mesh stays in its rest pose)\n";
+    return;
+  }
+  int unweighted = 0;
+  for (int v = 0; v < rig.weights.vertex_count(); ++v) unweighted += rig.weights.HeaviestBone(v) < 0;
+  out << "  weights: up to " << Plural(rig.weights.influences_per_vertex(), "influence")
+      << " per vertex, " << Plural(unweighted, "vertex", "vertices") << " without weight\n";
+}
+
+void DescribeBones(const LoadedInput& input, std::ostream& out) {
+  const rig::Skeleton& s = input.rig.skeleton;
+  out << "  bones:\n";
+  for (int i = 0; i < s.size(); ++i) {
+    const rig::Bone& b = s.bone(i);
+    out << "    " << i << " " << b.name << "  parent "
+        << (b.parent < 0 ? std::string("none") : s.bone(b.parent).name) << ", length " << b.length
+        << ", " << DescribeLimits(b) << "\n";
+  }
+}
+
+void Describe(const LoadedInput& input, std::ostream& out) {
+  const rig::Rig& rig = input.rig;
+  const rig::Skeleton& s = rig.skeleton;
+  int roots = 0;
+  for (const rig::Bone& b : s.bones()) roots += b.parent < 0;
+  out << BaseName(input.path) << ": " << input.kind << " \"" << rig.name << "\"\n";
+  out << "  skeleton: " << Plural(s.size(), "bone") << " (" << Plural(roots, "root")
+      << "), rest size " << s.RestSize() << "\n";
+  if (rig.has_mesh()) {
+    out << "  mesh: " << Plural(rig.mesh.vertex_count(), "vertex", "vertices") << ", "
+        << Plural(rig.mesh.triangle_count(), "triangle") << "\n";
+  } else {
+    out << "  mesh: none\n";
+  }
+  DescribeWeights(rig, out);
+  const animation::Clip& clip = input.clip;
+  out << "  animation: " << Plural(static_cast<int>(clip.tracks.size()), "track") << ", "
+      << Plural(clip.KeyCount(), "key");
+  if (clip.KeyCount() > 0) out << ", " << clip.StartTime() << " s to " << clip.EndTime() << " s";
+  out << "\n  IK handles:";
+  if (input.ik_handle_bones.empty()) out << " none";
+  for (int b : input.ik_handle_bones) out << " " << s.bone(b).name;
+  out << "\n";
+  DescribeBones(input, out);
+}
+
+}  // namespace
+
+const char* InfoHelp() {
+  return "usage: marionette info INPUT\n"
+         "Describes what INPUT holds: bones and their limits, the mesh, skin weights, animation\n"
+         "keys and IK handles.\n"
+         "Exit codes: 0 success, 2 bad usage or bad input.\n";
+}
+
+int RunInfo(const std::vector<std::string>& args) {
+  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << InfoHelp();
+    return kExitOk;
+  }
+  if (args.size() != 1 || (!args[0].empty() && args[0][0] == '-')) {
+    std::cerr << "marionette info: expected exactly one INPUT (see marionette info --help)\n";
+    return kExitBadInput;
+  }
+  Result<LoadedInput> input = LoadInput(args[0]);
+  if (!input.ok()) {
+    std::cerr << "marionette info: " << input.error().message << "\n";
+    return kExitBadInput;
+  }
+  for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
+  Describe(*input, std::cout);
+  return kExitOk;
+}
+
+}  // namespace marionette::cli

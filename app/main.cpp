@@ -1,0 +1,42 @@
+// marionette: the editor (no verb) or one command-line verb (DESIGN §5).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/cli/cli_args.h"
+#include "app/cli/eval_verb.h"
+#include "app/cli/info_verb.h"
+#include "app/ui/editor_window.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: marionette [FILE]              open the editor (no FILE: the default character)\n"
+    "       marionette eval INPUT [opts] -o OUT   evaluate bone transforms, tips, vertices\n"
+    "       marionette info INPUT                 describe what a file holds\n"
+    "Run `marionette VERB --help` for a verb's options.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace marionette;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return app::RunEditorWindow("");
+  const std::string verb = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (verb == "eval") return cli::RunEval(rest);
+  if (verb == "info") return cli::RunInfo(rest);
+  if (verb == "--help" || verb == "-h" || verb == "help") {
+    std::cout << kUsage;
+    return cli::kExitOk;
+  }
+  if (!verb.empty() && verb[0] == '-') {
+    std::cerr << "marionette: unknown option " << verb << "\n" << kUsage;
+    return cli::kExitBadInput;
+  }
+  if (args.size() > 1) {
+    std::cerr << "marionette: unknown verb \"" << verb << "\"\n" << kUsage;
+    return cli::kExitBadInput;
+  }
+  return app::RunEditorWindow(verb);
+}

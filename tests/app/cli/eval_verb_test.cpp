@@ -1,0 +1,160 @@
+// `marionette eval` run as a real process on the shared robot arm; values recomputed here.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/io/seed_rig_reader.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/transformed_tips.h"
+#include "tests/support/run_command.h"
+#include "tests/support/test_data.h"
+
+namespace marionette {
+namespace {
+
+using nlohmann::json;
+
+json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+// Robot-arm angles at t = 1 s, worked out from the file's keys by hand: bones 2, 3, 5 and 6 sit
+// on keys; bone 4 (keys 0 @0, −30 @2, −20 @3) has m0 = −15, m1 = −20/3 on [0, 2] with s = ½:
+// θ2 = ½·(−30) + ⅛·2·(−15) − ⅛·2·(−20/3) = −205/12.
+std::vector<Vec3> RobotArmAtOneSecond() {
+  return {Vec3::Zero(),      Vec3::Zero(),           Vec3(-90, 0, 0), Vec3(0, 60, 0),
+          Vec3(0, -205.0 / 12.0, 0), Vec3(0, -20, 0), Vec3(0, 0, 0)};
+}
+
+void ExpectTransformsEqual(const json& sample, const AffineList& expected) {
+  ASSERT_EQ(sample["bone_transforms"].size(), expected.size());
+  for (size_t b = 0; b < expected.size(); ++b) {
+    const json& row_major = sample["bone_transforms"][b];
+    ASSERT_EQ(row_major.size(), 12u);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_NEAR(row_major[static_cast<size_t>(r * 4 + c)].get<double>(),
+                    expected[b].matrix()(r, c), 1e-12)
+            << "bone " << b << " (" << r << ", " << c << ")";
+      }
+    }
+  }
+}
+
+TEST(EvalVerb, RobotArmAtOneSecondMatchesHandAngles) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const std::string rig_path = testing::SharedDataPath("seed-rigs/robot-arm.json");
+  const std::string out = testing::MakeTempDir("eval") + "/out.json";
+  const testing::CommandResult run =
+      testing::RunMarionette("eval '" + rig_path + "' --time 1 --time 0 -o '" + out + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = ReadJson(out);
+  EXPECT_EQ(doc["format"], "marionette-eval");
+  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["input"], "robot-arm.json");
+  ASSERT_EQ(doc["bones"].size(), 7u);
+  EXPECT_EQ(doc["bones"][3]["parent"], 2);
+  ASSERT_EQ(doc["samples"].size(), 2u);
+  EXPECT_EQ(doc["samples"][0]["time"], 1.0);
+
+  const io::SeedRig seed = io::ReadSeedRig(rig_path).value();
+  const rig::Skeleton& s = seed.rig.skeleton;
+  AffineList t;
+  kinematics::ForwardKinematics(s, kinematics::PoseFromEulerAngles(RobotArmAtOneSecond()), &t);
+  ExpectTransformsEqual(doc["samples"][0], t);
+  const std::vector<Vec3> tips = kinematics::TransformedTips(s, t);
+  for (size_t b = 0; b < tips.size(); ++b) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(doc["samples"][0]["tips"][b][static_cast<size_t>(k)].get<double>(), tips[b][k],
+                  1e-12);
+    }
+  }
+  // Rigid weights: each vertex follows the one bone it is bound to, v' = T_b v.
+  const json& positions = doc["samples"][0]["positions"][0];
+  ASSERT_EQ(positions.size(), 3u * 4646u);
+  for (int v = 0; v < seed.rig.mesh.vertex_count(); v += 97) {
+    const Vec3 expected = t[static_cast<size_t>(seed.rig.weights.bones(v)[0])] *
+                          Vec3(seed.rig.mesh.vertices.row(v));
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(positions[static_cast<size_t>(3 * v + k)].get<double>(), expected[k], 1e-12);
+    }
+  }
+  // t = 0 is the rest pose: identity transforms and the rest tips.
+  AffineList rest;
+  kinematics::ForwardKinematics(s, kinematics::RestPose(s.size()), &rest);
+  ExpectTransformsEqual(doc["samples"][1], rest);
+  EXPECT_NEAR(doc["samples"][1]["tips"][6][1].get<double>(), 0.7356997, 1e-12);  // Σ lengths
+}
+
+TEST(EvalVerb, PoseFileStrideAndNoVertices) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const std::string dir = testing::MakeTempDir("eval");
+  std::ofstream(dir + "/pose.json") << "[[0,0,0],[0,0,0],[-90,0,0],[0,60,0],[0,-17.083333333333332,0],"
+                                       "[0,-20,0],[0,0,0]]";
+  const std::string rig_path = testing::SharedDataPath("seed-rigs/robot-arm.json");
+  testing::CommandResult run = testing::RunMarionette("eval '" + rig_path + "' --pose '" + dir +
+                                                      "/pose.json' --stride 10 -o -");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json posed = json::parse(run.out);
+  EXPECT_EQ(posed["samples"][0]["positions"][0].size(), 3u * 465u);  // ceil(4646 / 10)
+  run = testing::RunMarionette("eval '" + rig_path + "' --time 1 --no-vertices -o -");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json timed = json::parse(run.out);
+  EXPECT_FALSE(timed["samples"][0].contains("positions"));
+  for (int b = 0; b < 7; ++b) {
+    for (int e = 0; e < 12; ++e) {
+      EXPECT_NEAR(posed["samples"][0]["bone_transforms"][b][e].get<double>(),
+                  timed["samples"][0]["bone_transforms"][b][e].get<double>(), 1e-12);
+    }
+  }
+}
+
+TEST(EvalVerb, ExitCodesAndMessages) {
+  testing::CommandResult run = testing::RunMarionette("eval");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("missing INPUT"), std::string::npos) << run.err;
+  run = testing::RunMarionette("eval /nonexistent/rig.json -o -");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("rig.json: file not found"), std::string::npos) << run.err;
+  run = testing::RunMarionette("eval x.json --time abc -o -");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--time abc"), std::string::npos) << run.err;
+  run = testing::RunMarionette("eval --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("usage: marionette eval"), std::string::npos);
+  if (testing::HasSharedData("seed-rigs/robot-arm.json")) {
+    run = testing::RunMarionette("eval '" + testing::SharedDataPath("seed-rigs/robot-arm.json") +
+                                 "' -o /nonexistent-dir/out.json");
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("out.json: cannot create a file in /nonexistent-dir"), std::string::npos)
+        << run.err;
+  }
+}
+
+TEST(InfoVerb, DescribesTheRobotArm) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const testing::CommandResult run =
+      testing::RunMarionette("info '" + testing::SharedDataPath("seed-rigs/robot-arm.json") + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("7 bones (1 root)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("4646 vertices, 9268 triangles"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("5 tracks, 32 keys, 0 s to 6 s"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("up to 1 influence per vertex"), std::string::npos) << run.out;
+  EXPECT_EQ(testing::RunMarionette("info").exit_code, 2);
+  EXPECT_EQ(testing::RunMarionette("info --help").exit_code, 0);
+}
+
+TEST(InfoVerb, BeastWithoutWeightsWarns) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/beast.json");
+  const testing::CommandResult run =
+      testing::RunMarionette("info '" + testing::SharedDataPath("seed-rigs/beast.json") + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("22 bones"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("weights: none"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("warning: "), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace marionette

@@ -1,0 +1,51 @@
+// The real marionette executable opening its editor window (no CLI verb), run as a process.
+// The window test needs a display (the test script starts Xvfb) and skips when there is none.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+struct ProcessResult {
+  int exit_code = -1;  // -1 when the process did not exit normally
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `command` through /bin/sh with a 60 second limit, capturing its output.
+ProcessResult RunShell(const std::string& command) {
+  ProcessResult result;
+  FILE* pipe = popen(("timeout 60 " + command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = pclose(pipe);
+  if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+std::string Executable() { return std::string("'") + MARIONETTE_EXECUTABLE + "'"; }
+
+bool HasDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  return display != nullptr && display[0] != '\0';
+}
+
+TEST(EditorWindowTest, OpensAndExitsCleanlyAfterFrames) {
+  if (!HasDisplay()) GTEST_SKIP() << "DISPLAY is not set (scripts/test.sh starts Xvfb)";
+  const ProcessResult result = RunShell("env MARIONETTE_EXIT_AFTER_FRAMES=5 " + Executable());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+}
+
+TEST(EditorWindowTest, WithoutDisplaySaysSoAndExits1) {
+  const ProcessResult result =
+      RunShell("env -u DISPLAY -u WAYLAND_DISPLAY MARIONETTE_EXIT_AFTER_FRAMES=5 " + Executable());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_EQ(result.output,
+            "marionette: cannot open a window (no display? run under Xvfb: xvfb-run marionette)\n");
+}
+
+}  // namespace
