@@ -18,8 +18,8 @@ std::string_view InterpolationName(Interpolation interpolation);
 bool ParseInterpolation(std::string_view name, Interpolation* interpolation);
 
 struct Key {
-  double time = 0.0;          // seconds
-  Vec3 xzx = Vec3::Zero();    // twist-bend-twist angles, degrees, never wrapped
+  double time = 0.0;        // seconds
+  Vec3 xzx = Vec3::Zero();  // twist-bend-twist angles, degrees, never wrapped
   Interpolation interpolation = Interpolation::kCatmullRom;
 
   bool operator==(const Key&) const = default;

@@ -112,9 +112,9 @@ std::string JsonString(const std::string& text) {
 }
 
 std::string WriteEvalJson(const EvalDocument& document) {
-  std::string out = "{\"format\": \"marionette-eval\", \"version\": 1, \"input\": " +
-                    JsonString(document.input) + ", \"stride\": " + std::to_string(document.stride) +
-                    ",\n";
+  std::string out =
+      "{\"format\": \"marionette-eval\", \"version\": 1, \"input\": " + JsonString(document.input) +
+      ", \"stride\": " + std::to_string(document.stride) + ",\n";
   AppendBones(document, &out);
   AppendMeshes(document, &out);
   out.append(" \"samples\": [\n");

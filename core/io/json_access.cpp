@@ -182,7 +182,7 @@ Result<JsonValue> JsonValue::Get(std::string_view key) const {
   if (!member) {
     return Child(node_, (path_.empty() ? "" : ".") + std::string(key)).ErrorAt("missing");
   }
-  return *std::move(member);
+  return std::move(member).value();
 }
 
 Result<std::vector<JsonValue>> JsonValue::Elements() const {

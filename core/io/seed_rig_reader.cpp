@@ -1,7 +1,6 @@
 #include "core/io/seed_rig_reader.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <utility>
@@ -25,7 +24,7 @@ Status ReadField(const JsonValue& object, std::string_view key,
   if (!field.ok()) return field.error();
   Result<T> value = ((*field).*read)();
   if (!value.ok()) return value.error();
-  *out = *std::move(value);
+  *out = std::move(value).value();
   return Status::Ok();
 }
 
@@ -65,7 +64,7 @@ Result<rig::Skeleton> ReadSkeleton(const JsonValue& root, std::string_view file)
   for (const JsonValue& element : *elements) {
     Result<rig::Bone> bone = ReadBone(element);
     if (!bone.ok()) return bone.error();
-    bones.push_back(*std::move(bone));
+    bones.push_back(std::move(bone).value());
   }
   return rig::Skeleton::Create(std::move(bones), file);
 }
@@ -94,7 +93,7 @@ Status ReadModel(const JsonValue& root, const fs::path& folder, rig::Rig* rig) {
   }
   Result<rig::Mesh> mesh = ReadPly((*path)->string());
   if (!mesh.ok()) return mesh.error();
-  rig->mesh = *std::move(mesh);
+  rig->mesh = std::move(mesh).value();
   return Status::Ok();
 }
 
@@ -123,7 +122,7 @@ Status ReadWeights(const JsonValue& root, const fs::path& folder, SeedRig* seed)
   Result<rig::SkinWeights> weights =
       rig::SkinWeights::FromDense(*dense, seed->rig.skeleton, dmat_file);
   if (!weights.ok()) return weights.error();
-  seed->rig.weights = *std::move(weights);
+  seed->rig.weights = std::move(weights).value();
   return Status::Ok();
 }
 
@@ -173,9 +172,9 @@ Result<animation::Track> ReadTrack(const JsonValue& value, const rig::Skeleton& 
 
 Result<animation::Clip> ReadClip(const JsonValue& root, const rig::Skeleton& skeleton) {
   animation::Clip clip;
-  const std::optional<JsonValue> animation = root.Find("fk_animation");
-  if (!animation) return clip;
-  Result<std::vector<JsonValue>> entries = animation->Elements();
+  const std::optional<JsonValue> fk_animation = root.Find("fk_animation");
+  if (!fk_animation) return clip;
+  Result<std::vector<JsonValue>> entries = fk_animation->Elements();
   if (!entries.ok()) return entries.error();
   for (const JsonValue& entry : *entries) {
     Result<animation::Track> track = ReadTrack(entry, skeleton);
@@ -183,7 +182,7 @@ Result<animation::Clip> ReadClip(const JsonValue& root, const rig::Skeleton& ske
     if (clip.FindTrack(track->bone)) {
       return entry.Get("bone_id")->ErrorAt("bone listed twice in fk_animation");
     }
-    clip.tracks.push_back(*std::move(track));
+    clip.tracks.push_back(std::move(track).value());
   }
   return clip;
 }
@@ -209,16 +208,16 @@ Status ReadRigParts(const JsonValue& root, std::string_view file, const fs::path
                     SeedRig* seed) {
   Result<rig::Skeleton> skeleton = ReadSkeleton(root, file);
   if (!skeleton.ok()) return skeleton.error();
-  seed->rig.skeleton = *std::move(skeleton);
+  seed->rig.skeleton = std::move(skeleton).value();
   Status status = ReadModel(root, folder, &seed->rig);
   if (status.ok()) status = ReadWeights(root, folder, seed);
   if (!status.ok()) return status;
   Result<animation::Clip> clip = ReadClip(root, seed->rig.skeleton);
   if (!clip.ok()) return clip.error();
-  seed->clip = *std::move(clip);
+  seed->clip = std::move(clip).value();
   Result<std::vector<int>> handles = ReadIkHandles(root, seed->rig.skeleton);
   if (!handles.ok()) return handles.error();
-  seed->ik_handle_bones = *std::move(handles);
+  seed->ik_handle_bones = std::move(handles).value();
   return Status::Ok();
 }
 

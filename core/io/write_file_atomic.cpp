@@ -40,7 +40,8 @@ Status WriteFileAtomic(const std::string& path, std::string_view contents) {
   std::string temp = folder + "/." + BaseName(path) + ".tmp-XXXXXX";
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) {
-    return MakeError(BaseName(path), "", "cannot create a file in " + folder + ": " + std::strerror(errno));
+    return MakeError(BaseName(path), "",
+                     "cannot create a file in " + folder + ": " + std::strerror(errno));
   }
   if (!WriteAll(fd, contents)) {
     const std::string why = std::strerror(errno);

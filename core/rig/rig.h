@@ -10,10 +10,10 @@
 namespace marionette::rig {
 
 struct Rig {
-  std::string name;      // e.g. the file name without extension
+  std::string name;  // e.g. the file name without extension
   Skeleton skeleton;
-  Mesh mesh;             // may be empty (0 vertices)
-  SkinWeights weights;   // empty, or one entry per mesh vertex
+  Mesh mesh;            // may be empty (0 vertices)
+  SkinWeights weights;  // empty, or one entry per mesh vertex
 
   bool has_mesh() const { return mesh.vertex_count() > 0; }
   bool has_weights() const { return !weights.empty(); }

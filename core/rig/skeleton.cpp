@@ -54,7 +54,8 @@ bool TopologicalOrder(const std::vector<Bone>& bones, std::vector<int>* order, i
       }
     }
     if (order->size() == before) {
-      *cycle_bone = static_cast<int>(std::find(placed.begin(), placed.end(), false) - placed.begin());
+      *cycle_bone =
+          static_cast<int>(std::find(placed.begin(), placed.end(), false) - placed.begin());
       return false;
     }
   }
@@ -77,11 +78,11 @@ Result<Skeleton> Skeleton::Create(std::vector<Bone> bones, std::string_view file
   std::vector<int> order;
   int cycle_bone = -1;
   if (!TopologicalOrder(bones, &order, &cycle_bone)) {
-    return MakeError(file, BonePlace(static_cast<size_t>(cycle_bone)),
-                     "cycle in the parent chain");
+    return MakeError(file, BonePlace(static_cast<size_t>(cycle_bone)), "cycle in the parent chain");
   }
   std::vector<int> new_index(bones.size());
-  for (size_t k = 0; k < order.size(); ++k) new_index[static_cast<size_t>(order[k])] = static_cast<int>(k);
+  for (size_t k = 0; k < order.size(); ++k)
+    new_index[static_cast<size_t>(order[k])] = static_cast<int>(k);
   Skeleton skeleton;
   for (int source : order) {
     Bone bone = std::move(bones[static_cast<size_t>(source)]);

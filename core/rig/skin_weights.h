@@ -46,7 +46,7 @@ class SkinWeights {
     return {weights_.data() + static_cast<size_t>(v) * static_cast<size_t>(slots_),
             static_cast<size_t>(slots_)};
   }
-  const std::vector<int32_t>& all_bones() const { return bones_; }    // #V by k row-major
+  const std::vector<int32_t>& all_bones() const { return bones_; }     // #V by k row-major
   const std::vector<double>& all_weights() const { return weights_; }  // #V by k row-major
 
   // The bone with the largest weight of vertex v, -1 for a vertex with no influence.

@@ -5,8 +5,8 @@
 namespace marionette::skinning {
 
 void RigidSkinning(const MatX3d& rest_positions, const MatX3d& rest_normals,
-                   const rig::SkinWeights& weights, const AffineList& transforms,
-                   MatX3d* positions, MatX3d* normals) {
+                   const rig::SkinWeights& weights, const AffineList& transforms, MatX3d* positions,
+                   MatX3d* normals) {
   const Eigen::Index n = rest_positions.rows();
   assert(weights.vertex_count() == n && "one weight row per vertex");
   const bool with_normals = rest_normals.rows() > 0;

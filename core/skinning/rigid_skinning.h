@@ -10,7 +10,7 @@ namespace marionette::skinning {
 // transforms #bones (rest -> posed). Outputs *positions (and *normals when given) #V by 3,
 // posed space. Vertices without influences keep their rest position.
 void RigidSkinning(const MatX3d& rest_positions, const MatX3d& rest_normals,
-                   const rig::SkinWeights& weights, const AffineList& transforms,
-                   MatX3d* positions, MatX3d* normals);
+                   const rig::SkinWeights& weights, const AffineList& transforms, MatX3d* positions,
+                   MatX3d* normals);
 
 }  // namespace marionette::skinning

@@ -8,7 +8,8 @@
 namespace marionette::testing {
 
 // A bone with rest_T = translation(tail) · rotation(rotation), unlimited (±180° on each channel).
-rig::Bone MakeBone(int parent, const Vec3& tail, double length, const Mat3& rotation = Mat3::Identity());
+rig::Bone MakeBone(int parent, const Vec3& tail, double length,
+                   const Mat3& rotation = Mat3::Identity());
 
 // A straight chain of `count` bones along +x, each of length `length`, bone 0 at the origin.
 rig::Skeleton MakeChain(int count, double length);

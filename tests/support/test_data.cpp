@@ -1,9 +1,10 @@
 #include "tests/support/test_data.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 
 namespace marionette::testing {
 
@@ -20,9 +21,9 @@ bool HasSharedData(const std::string& relative) {
 
 std::string MakeTempDir(const std::string& prefix) {
   static std::atomic<int> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("marionette-" + prefix + "-" + std::to_string(getpid()) + "-" +
-                    std::to_string(counter++));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("marionette-" + prefix + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -17,10 +17,10 @@ std::string MakeTempDir(const std::string& prefix);
 }  // namespace marionette::testing
 
 // Skips the current test with a clear message when a shared data file is absent.
-#define MARIONETTE_REQUIRE_SHARED_DATA(relative)                                              \
-  do {                                                                                        \
-    if (!::marionette::testing::HasSharedData(relative)) {                                    \
-      GTEST_SKIP() << "shared data " << (relative) << " not found under ../shared/data; "     \
-                   << "this test needs the project's shared rigs";                            \
-    }                                                                                         \
+#define MARIONETTE_REQUIRE_SHARED_DATA(relative)                                          \
+  do {                                                                                    \
+    if (!::marionette::testing::HasSharedData(relative)) {                                \
+      GTEST_SKIP() << "shared data " << (relative) << " not found under ../shared/data; " \
+                   << "this test needs the project's shared rigs";                        \
+    }                                                                                     \
   } while (0)

@@ -24,8 +24,8 @@ json ReadJson(const std::string& path) {
 // on keys; bone 4 (keys 0 @0, −30 @2, −20 @3) has m0 = −15, m1 = −20/3 on [0, 2] with s = ½:
 // θ2 = ½·(−30) + ⅛·2·(−15) − ⅛·2·(−20/3) = −205/12.
 std::vector<Vec3> RobotArmAtOneSecond() {
-  return {Vec3::Zero(),      Vec3::Zero(),           Vec3(-90, 0, 0), Vec3(0, 60, 0),
-          Vec3(0, -205.0 / 12.0, 0), Vec3(0, -20, 0), Vec3(0, 0, 0)};
+  return {Vec3::Zero(),    Vec3::Zero(), Vec3(-90, 0, 0), Vec3(0, 60, 0), Vec3(0, -205.0 / 12.0, 0),
+          Vec3(0, -20, 0), Vec3(0, 0, 0)};
 }
 
 void ExpectTransformsEqual(const json& sample, const AffineList& expected) {
@@ -75,8 +75,8 @@ TEST(EvalVerb, RobotArmAtOneSecondMatchesHandAngles) {
   const json& positions = doc["samples"][0]["positions"][0];
   ASSERT_EQ(positions.size(), 3u * 4646u);
   for (int v = 0; v < seed.rig.mesh.vertex_count(); v += 97) {
-    const Vec3 expected = t[static_cast<size_t>(seed.rig.weights.bones(v)[0])] *
-                          Vec3(seed.rig.mesh.vertices.row(v));
+    const Vec3 expected =
+        t[static_cast<size_t>(seed.rig.weights.bones(v)[0])] * Vec3(seed.rig.mesh.vertices.row(v));
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(positions[static_cast<size_t>(3 * v + k)].get<double>(), expected[k], 1e-12);
     }
@@ -91,8 +91,9 @@ TEST(EvalVerb, RobotArmAtOneSecondMatchesHandAngles) {
 TEST(EvalVerb, PoseFileStrideAndNoVertices) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
   const std::string dir = testing::MakeTempDir("eval");
-  std::ofstream(dir + "/pose.json") << "[[0,0,0],[0,0,0],[-90,0,0],[0,60,0],[0,-17.083333333333332,0],"
-                                       "[0,-20,0],[0,0,0]]";
+  std::ofstream(dir + "/pose.json")
+      << "[[0,0,0],[0,0,0],[-90,0,0],[0,60,0],[0,-17.083333333333332,0],"
+         "[0,-20,0],[0,0,0]]";
   const std::string rig_path = testing::SharedDataPath("seed-rigs/robot-arm.json");
   testing::CommandResult run = testing::RunMarionette("eval '" + rig_path + "' --pose '" + dir +
                                                       "/pose.json' --stride 10 -o -");

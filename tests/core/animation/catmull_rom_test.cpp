@@ -17,9 +17,9 @@ Track NonUniformTrack() {
 
 TEST(CatmullRom, TangentsAreCentralInsideAndOneSidedAtTheEnds) {
   const Track track = NonUniformTrack();
-  EXPECT_DOUBLE_EQ(CatmullRomTangent(track.keys, 0).x(), 10.0);         // (10 − 0) / 1
-  EXPECT_DOUBLE_EQ(CatmullRomTangent(track.keys, 1).x(), 40.0 / 3.0);   // (40 − 0) / 3
-  EXPECT_DOUBLE_EQ(CatmullRomTangent(track.keys, 2).x(), 15.0);         // (40 − 10) / 2
+  EXPECT_DOUBLE_EQ(CatmullRomTangent(track.keys, 0).x(), 10.0);        // (10 − 0) / 1
+  EXPECT_DOUBLE_EQ(CatmullRomTangent(track.keys, 1).x(), 40.0 / 3.0);  // (40 − 0) / 3
+  EXPECT_DOUBLE_EQ(CatmullRomTangent(track.keys, 2).x(), 15.0);        // (40 − 10) / 2
 }
 
 TEST(CatmullRom, HandComputedValuesOnANonUniformInterval) {
@@ -40,8 +40,11 @@ TEST(CatmullRom, PassesThroughEveryKey) {
 
 TEST(CatmullRom, FirstDerivativeIsContinuousAtInteriorKeys) {
   Track track;
-  track.keys = {{0.0, Vec3(0, 0, 0)}, {0.4, Vec3(30, -10, 5)}, {1.5, Vec3(-20, 40, 5)},
-                {1.7, Vec3(10, 0, -60)}, {4.0, Vec3(0, 0, 0)}};
+  track.keys = {{0.0, Vec3(0, 0, 0)},
+                {0.4, Vec3(30, -10, 5)},
+                {1.5, Vec3(-20, 40, 5)},
+                {1.7, Vec3(10, 0, -60)},
+                {4.0, Vec3(0, 0, 0)}};
   const double h = 1e-6;
   for (size_t k = 1; k + 1 < track.keys.size(); ++k) {
     const double t = track.keys[k].time;

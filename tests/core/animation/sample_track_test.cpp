@@ -29,7 +29,8 @@ TEST(SampleTrack, NoKeyIsRestAndOneKeyIsConstant) {
 }
 
 TEST(SampleTrack, ClampsOutsideTheKeys) {
-  for (Interpolation i : {Interpolation::kCatmullRom, Interpolation::kLinear, Interpolation::kStep}) {
+  for (Interpolation i :
+       {Interpolation::kCatmullRom, Interpolation::kLinear, Interpolation::kStep}) {
     const Track track = ThreeKeys(i);
     EXPECT_EQ(SampleTrack(track, 0.0), Vec3(0, 0, 0));
     EXPECT_EQ(SampleTrack(track, -1e9), Vec3(0, 0, 0));
@@ -47,8 +48,8 @@ TEST(SampleTrack, LinearAndStepSegments) {
 TEST(SampleTrack, TheLeftKeyChoosesTheSegmentInterpolation) {
   Track track = ThreeKeys(Interpolation::kCatmullRom);
   track.keys[1].interpolation = Interpolation::kStep;
-  EXPECT_EQ(SampleTrack(track, 3.0), Vec3(10, -20, 90));            // step segment [2, 4]
-  EXPECT_NE(SampleTrack(track, 1.5), Vec3(5, -10, 45));             // Catmull-Rom segment [1, 2]
+  EXPECT_EQ(SampleTrack(track, 3.0), Vec3(10, -20, 90));  // step segment [2, 4]
+  EXPECT_NE(SampleTrack(track, 1.5), Vec3(5, -10, 45));   // Catmull-Rom segment [1, 2]
 }
 
 TEST(SampleTrack, HintedSamplingEqualsPlainSampling) {

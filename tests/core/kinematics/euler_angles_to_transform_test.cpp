@@ -43,8 +43,8 @@ TEST(EulerAngles, OnlyTheBendMovesTheBoneAxisAndTheSecondTwistTurnsIt) {
 TEST(EulerAngles, ProductOrderIsRx3Rz2Rx1) {
   const Mat3 expected = RotationX(-70) * RotationZ(25) * RotationX(110);
   EXPECT_TRUE(EulerAnglesToRotation(Vec3(110, 25, -70)).isApprox(expected, 1e-15));
-  EXPECT_FALSE(EulerAnglesToRotation(Vec3(110, 25, -70)).isApprox(
-      RotationX(110) * RotationZ(25) * RotationX(-70), 1e-6));
+  EXPECT_FALSE(EulerAnglesToRotation(Vec3(110, 25, -70))
+                   .isApprox(RotationX(110) * RotationZ(25) * RotationX(-70), 1e-6));
 }
 
 TEST(EulerAngles, RandomRotationsAreOrthonormal) {

@@ -61,7 +61,8 @@ TEST(ForwardKinematics, RobotArmRestTipsMatchKnownValues) {
   Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Skeleton& s = seed->rig.skeleton;
-  const std::vector<Vec3> tips = Tips(s, std::vector<Vec3>(static_cast<size_t>(s.size()), Vec3::Zero()));
+  const std::vector<Vec3> tips =
+      Tips(s, std::vector<Vec3>(static_cast<size_t>(s.size()), Vec3::Zero()));
   const std::vector<double> readme_y = {0, .04142, .116667, .2782, .5023, .6609, .7357};
   ASSERT_EQ(tips.size(), readme_y.size());
   double length_sum = 0;
@@ -77,7 +78,8 @@ TEST(ForwardKinematics, IkeaLampRestTipOfBone4) {
   Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json"));
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Skeleton& s = seed->rig.skeleton;
-  const std::vector<Vec3> tips = Tips(s, std::vector<Vec3>(static_cast<size_t>(s.size()), Vec3::Zero()));
+  const std::vector<Vec3> tips =
+      Tips(s, std::vector<Vec3>(static_cast<size_t>(s.size()), Vec3::Zero()));
   EXPECT_NEAR((tips[4] - Vec3(0.09, 0.79, 0.21949)).norm(), 0.0, 1e-9);
 }
 

@@ -60,12 +60,14 @@ struct BadSkeleton {
 std::vector<BadSkeleton> BadSkeletons() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<BadSkeleton> cases;
-  cases.push_back({"parent out of range", {MakeBone(-1, Vec3::Zero(), 1), MakeBone(5, Vec3::Zero(), 1)},
+  cases.push_back({"parent out of range",
+                   {MakeBone(-1, Vec3::Zero(), 1), MakeBone(5, Vec3::Zero(), 1)},
                    "bones[1]: parent 5 out of range"});
   cases.push_back({"parent below -1", {MakeBone(-2, Vec3::Zero(), 1)}, "bones[0]: parent -2"});
-  cases.push_back({"cycle", {MakeBone(-1, Vec3::Zero(), 1), MakeBone(2, Vec3::Zero(), 1),
-                             MakeBone(1, Vec3::Zero(), 1)},
-                   "cycle in the parent chain"});
+  cases.push_back(
+      {"cycle",
+       {MakeBone(-1, Vec3::Zero(), 1), MakeBone(2, Vec3::Zero(), 1), MakeBone(1, Vec3::Zero(), 1)},
+       "cycle in the parent chain"});
   cases.push_back({"self parent", {MakeBone(0, Vec3::Zero(), 1)}, "bones[0]: cycle"});
   Bone nan_bone = MakeBone(-1, Vec3::Zero(), 1);
   nan_bone.rest_T.matrix()(1, 3) = nan;

@@ -61,7 +61,8 @@ TEST(SkinWeights, RejectsMissingColumnNegativeAndNaN) {
   Result<SkinWeights> missing =
       SkinWeights::FromDense(two_columns, ThreeBonesWithColumns(), "w.dmat");
   ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().message.find("w.dmat: bones[0]: weight_id 2 but the weight matrix has only 2 columns"),
+  EXPECT_NE(missing.error().message.find(
+                "w.dmat: bones[0]: weight_id 2 but the weight matrix has only 2 columns"),
             std::string::npos)
       << missing.error().message;
 

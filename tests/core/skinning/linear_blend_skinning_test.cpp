@@ -46,8 +46,8 @@ TEST(LinearBlendSkinning, VertexWithoutInfluenceStaysAtRest) {
   const rig::SkinWeights weights = rig::SkinWeights::FromSparse(1, 1, {1}, {0.0});
   MatX3d rest(1, 3), out, unused;
   rest << 0.3, 0.2, 0.1;
-  LinearBlendSkinning(rest, MatX3d(), weights, Transforms(chain, {Vec3(10, 20, 30), Vec3(0, 90, 0)}),
-                      &out, &unused);
+  LinearBlendSkinning(rest, MatX3d(), weights,
+                      Transforms(chain, {Vec3(10, 20, 30), Vec3(0, 90, 0)}), &out, &unused);
   EXPECT_EQ(out.row(0), rest.row(0));
 }
 
@@ -98,8 +98,9 @@ TEST(LinearBlendSkinning, EqualsWeightedSumOfTransformedVerticesAndNormalsStayUn
     Vec3 expected = Vec3::Zero();
     for (int k = 0; k < 3; ++k) {
       const size_t slot = static_cast<size_t>(k);
-      expected += skin.weights.weights(v)[slot] *
-                  (t[static_cast<size_t>(skin.weights.bones(v)[slot])] * Vec3(skin.positions.row(v)));
+      expected +=
+          skin.weights.weights(v)[slot] *
+          (t[static_cast<size_t>(skin.weights.bones(v)[slot])] * Vec3(skin.positions.row(v)));
     }
     EXPECT_NEAR((Vec3(out.row(v)) - expected).norm(), 0, 1e-13) << "vertex " << v;
     EXPECT_NEAR(out_normals.row(v).norm(), 1.0, 1e-13);
@@ -115,12 +116,13 @@ TEST(LinearBlendSkinning, RigidWeightsMoveVerticesRigidly) {
   LinearBlendSkinning(skin.positions, skin.normals, skin.weights, t, &out, &out_normals);
   for (int a = 0; a < 100; ++a) {
     const int bone = skin.weights.bones(a)[0];
-    EXPECT_NEAR((Vec3(out.row(a)) - t[static_cast<size_t>(bone)] * Vec3(skin.positions.row(a))).norm(),
-                0, 1e-13);
+    EXPECT_NEAR(
+        (Vec3(out.row(a)) - t[static_cast<size_t>(bone)] * Vec3(skin.positions.row(a))).norm(), 0,
+        1e-13);
     for (int b = a + 1; b < 100; ++b) {
       if (skin.weights.bones(b)[0] != bone) continue;
-      EXPECT_NEAR((out.row(a) - out.row(b)).norm(), (skin.positions.row(a) - skin.positions.row(b)).norm(),
-                  1e-12);
+      EXPECT_NEAR((out.row(a) - out.row(b)).norm(),
+                  (skin.positions.row(a) - skin.positions.row(b)).norm(), 1e-12);
     }
   }
 }
@@ -134,10 +136,11 @@ TEST(LinearBlendSkinning, SeedRigsAtRestGiveRestMesh) {
     ASSERT_TRUE(seed.ok()) << seed.error().message;
     const rig::Rig& rig = seed->rig;
     MatX3d out, out_normals;
-    LinearBlendSkinning(rig.mesh.vertices, rig.mesh.normals, rig.weights,
-                        Transforms(rig.skeleton, std::vector<Vec3>(static_cast<size_t>(rig.skeleton.size()),
-                                                                   Vec3::Zero())),
-                        &out, &out_normals);
+    LinearBlendSkinning(
+        rig.mesh.vertices, rig.mesh.normals, rig.weights,
+        Transforms(rig.skeleton,
+                   std::vector<Vec3>(static_cast<size_t>(rig.skeleton.size()), Vec3::Zero())),
+        &out, &out_normals);
     EXPECT_LE((out - rig.mesh.vertices).cwiseAbs().maxCoeff(), 1e-12 * rig.skeleton.RestSize());
     ++checked;
   }

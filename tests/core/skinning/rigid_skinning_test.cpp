@@ -15,9 +15,8 @@ TEST(RigidSkinning, EachVertexFollowsItsHeaviestBone) {
   const rig::SkinWeights weights =
       rig::SkinWeights::FromSparse(2, 2, {0, 1, 0, 1}, {0.4, 0.6, 0.7, 0.3});
   AffineList t;
-  kinematics::ForwardKinematics(chain, kinematics::PoseFromEulerAngles(std::vector<Vec3>{
-                                           Vec3::Zero(), Vec3(0, 90, 0)}),
-                                &t);
+  kinematics::ForwardKinematics(
+      chain, kinematics::PoseFromEulerAngles(std::vector<Vec3>{Vec3::Zero(), Vec3(0, 90, 0)}), &t);
   MatX3d rest(2, 3), normals(2, 3), out, out_normals;
   rest << 1.5, 0, 0, 1.5, 0, 0;
   normals << 1, 0, 0, 1, 0, 0;
