@@ -1,0 +1,68 @@
+#include "core/kinematics/tip_jacobian.h"
+
+#include <cassert>
+#include <numbers>
+
+#include "core/kinematics/euler_angles_to_transform.h"
+
+namespace marionette::kinematics {
+namespace {
+
+constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+
+// True when bone `ancestor` is `bone` or one of its ancestors.
+bool IsAncestorOrSelf(const rig::Skeleton& skeleton, int ancestor, int bone) {
+  for (int b = bone; b >= 0; b = skeleton.bone(b).parent) {
+    if (b == ancestor) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Affine ChannelFrame(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
+                    const AffineList& transforms, int bone) {
+  Affine rotation = Affine::Identity();
+  rotation.linear() = EulerAnglesToRotation(xzx_degrees[static_cast<size_t>(bone)]).transpose();
+  return transforms[static_cast<size_t>(bone)] * skeleton.bone(bone).rest_T * rotation;
+}
+
+Mat3 ChannelAxes(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
+                 const AffineList& transforms, int bone, Vec3* joint) {
+  const Vec3& xzx = xzx_degrees[static_cast<size_t>(bone)];
+  const Affine frame_transform = ChannelFrame(skeleton, xzx_degrees, transforms, bone);
+  const Mat3 frame = frame_transform.linear();
+  *joint = frame_transform.translation();
+  const Mat3 twist3 = RotationX(xzx.z());
+  Mat3 axes;
+  axes.col(2) = frame.col(0);
+  axes.col(1) = frame * (twist3 * Vec3::UnitZ());
+  axes.col(0) = frame * (twist3 * (RotationZ(xzx.y()) * Vec3::UnitX()));
+  return axes;
+}
+
+void TipJacobian(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
+                 const AffineList& transforms, std::span<const int> tip_bones,
+                 Eigen::MatrixXd* jacobian) {
+  const int n = skeleton.size();
+  assert(static_cast<int>(xzx_degrees.size()) == n && static_cast<int>(transforms.size()) == n);
+  jacobian->setZero(3 * static_cast<Eigen::Index>(tip_bones.size()), 3 * n);
+  std::vector<Vec3> tips(tip_bones.size());
+  for (size_t k = 0; k < tip_bones.size(); ++k) {
+    const rig::Bone& b = skeleton.bone(tip_bones[k]);
+    tips[k] = transforms[static_cast<size_t>(tip_bones[k])] * (b.rest_T * Vec3(b.length, 0, 0));
+  }
+  for (int i = 0; i < n; ++i) {
+    Vec3 joint;
+    const Mat3 axes = ChannelAxes(skeleton, xzx_degrees, transforms, i, &joint);
+    for (size_t k = 0; k < tip_bones.size(); ++k) {
+      if (!IsAncestorOrSelf(skeleton, i, tip_bones[k])) continue;
+      for (int c = 0; c < 3; ++c) {
+        jacobian->block<3, 1>(3 * static_cast<Eigen::Index>(k), 3 * i + c) =
+            kRadiansPerDegree * axes.col(c).cross(tips[k] - joint);
+      }
+    }
+  }
+}
+
+}  // namespace marionette::kinematics
