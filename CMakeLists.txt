@@ -17,6 +17,11 @@ option(MARIONETTE_BUILD_TESTS "Build the tests" ON)
 option(MARIONETTE_BUILD_BENCH "Build the benchmarks" ON)
 
 set(MARIONETTE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict for `"literal" + std::string&&` once inlined (GCC bug
+  # 105329, fixed in 13).
+  list(APPEND MARIONETTE_WARNINGS -Wno-restrict)
+endif()
 if(MARIONETTE_WERROR)
   list(APPEND MARIONETTE_WARNINGS -Werror)
 endif()

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/eval_verb.h"
+#include "app/cli/ik_verb.h"
 #include "app/cli/info_verb.h"
 #include "app/ui/editor_window.h"
 
@@ -13,6 +14,7 @@ namespace {
 const char* kUsage =
     "usage: marionette [FILE]              open the editor (no FILE: the default character)\n"
     "       marionette eval INPUT [opts] -o OUT   evaluate bone transforms, tips, vertices\n"
+    "       marionette ik INPUT --target BONE=x,y,z ... -o OUT   solve inverse kinematics\n"
     "       marionette info INPUT                 describe what a file holds\n"
     "Run `marionette VERB --help` for a verb's options.\n";
 
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (verb == "eval") return cli::RunEval(rest);
   if (verb == "info") return cli::RunInfo(rest);
+  if (verb == "ik") return cli::RunIk(rest);
   if (verb == "--help" || verb == "-h" || verb == "help") {
     std::cout << kUsage;
     return cli::kExitOk;

@@ -1,0 +1,263 @@
+#include "app/cli/ik_verb.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/cli_args.h"
+#include "app/cli/load_input.h"
+#include "core/base/error_location.h"
+#include "core/base/format_number.h"
+#include "core/ik/fast_solver.h"
+#include "core/ik/seed_solver.h"
+#include "core/io/eval_json_writer.h"
+#include "core/io/pose_file_reader.h"
+#include "core/io/write_file_atomic.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/transformed_tips.h"
+
+namespace marionette::cli {
+namespace {
+
+struct TargetArg {
+  std::string bone;  // index or name, resolved after loading
+  Vec3 position = Vec3::Zero();
+};
+
+struct IkOptions {
+  std::string input, output, from_pose, solver = "fast";
+  std::vector<TargetArg> targets;
+  std::vector<std::string> pins, locks;
+  int max_iterations = -1;  // -1: the solver's default
+  double tolerance = -1;    // -1: 1e-6 × rig size
+};
+
+// "BONE=x,y,z"; NaN and inf are accepted here and judged by the solver's validation.
+bool ParseTarget(const std::string& text, TargetArg* target, std::string* error) {
+  const size_t eq = text.rfind('=');
+  std::vector<double> xyz;
+  if (eq != std::string::npos && eq > 0) {
+    std::stringstream list(text.substr(eq + 1));
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0') break;
+      xyz.push_back(v);
+    }
+  }
+  if (eq == std::string::npos || eq == 0 || xyz.size() != 3) {
+    *error = "--target " + text + ": expected BONE=x,y,z";
+    return false;
+  }
+  target->bone = text.substr(0, eq);
+  target->position = Vec3(xyz[0], xyz[1], xyz[2]);
+  return true;
+}
+
+bool ParseNumberOption(const std::string& arg, const std::string& value, IkOptions* options,
+                       std::string* error) {
+  if (arg == "--max-iters") {
+    const std::optional<int> n = ParseInt(value);
+    if (n && *n >= 0) options->max_iterations = *n;
+    if (!n || *n < 0) *error = "--max-iters " + value + ": not a whole number ≥ 0";
+    return n && *n >= 0;
+  }
+  const std::optional<double> t = ParseDouble(value);
+  if (t && *t >= 0) options->tolerance = *t;
+  if (!t || *t < 0) *error = "--tolerance " + value + ": not a number ≥ 0";
+  return t && *t >= 0;
+}
+
+bool ParseOption(const std::string& arg, ArgCursor* cursor, IkOptions* options,
+                 std::string* error) {
+  static const std::vector<std::string> kValued = {
+      "--target", "--pin", "--lock", "--solver", "--from-pose", "--max-iters", "--tolerance", "-o"};
+  if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
+    *error = "unknown option " + arg;
+    return false;
+  }
+  std::string value;
+  if (!cursor->TakeValue(arg, &value, error)) return false;
+  if (arg == "--target") {
+    options->targets.emplace_back();
+    return ParseTarget(value, &options->targets.back(), error);
+  }
+  if (arg == "--max-iters" || arg == "--tolerance") {
+    return ParseNumberOption(arg, value, options, error);
+  }
+  if (arg == "--pin") options->pins.push_back(value);
+  if (arg == "--lock") options->locks.push_back(value);
+  if (arg == "--from-pose") options->from_pose = value;
+  if (arg == "-o") options->output = value;
+  if (arg == "--solver") {
+    options->solver = value;
+    if (value != "seed" && value != "fast")
+      *error = "--solver " + value + ": expected seed or fast";
+  }
+  return error->empty();
+}
+
+bool ParseIkArgs(const std::vector<std::string>& args, IkOptions* options, std::string* error) {
+  ArgCursor cursor(args);
+  while (!cursor.done()) {
+    const std::string arg = cursor.Take();
+    if (!arg.empty() && arg[0] == '-' && arg != "-") {
+      if (!ParseOption(arg, &cursor, options, error)) return false;
+    } else if (options->input.empty()) {
+      options->input = arg;
+    } else {
+      *error = "unexpected argument " + arg;
+      return false;
+    }
+  }
+  if (options->input.empty()) *error = "missing INPUT";
+  if (error->empty() && options->targets.empty()) *error = "missing --target BONE=x,y,z";
+  if (error->empty() && options->output.empty()) *error = "missing -o OUT (use -o - for stdout)";
+  return error->empty();
+}
+
+// A bone given as an index or a name; -1 when neither matches.
+int ResolveBone(const rig::Skeleton& skeleton, const std::string& text) {
+  const std::optional<int> index = ParseInt(text);
+  if (index) return *index >= 0 && *index < skeleton.size() ? *index : -1;
+  return skeleton.FindBone(text);
+}
+
+Result<ik::IkProblem> BuildProblem(const rig::Skeleton& skeleton, const IkOptions& options) {
+  ik::IkProblem problem;
+  auto resolve = [&](const std::string& text, const char* what) -> Result<int> {
+    const int bone = ResolveBone(skeleton, text);
+    if (bone < 0) return Error{std::string(what) + " " + text + ": no such bone"};
+    return bone;
+  };
+  for (const TargetArg& target : options.targets) {
+    Result<int> bone = resolve(target.bone, "--target");
+    if (!bone.ok()) return bone.error();
+    problem.handles.push_back({*bone, target.position, 1.0});
+  }
+  for (const std::string& pin : options.pins) {
+    Result<int> bone = resolve(pin, "--pin");
+    if (!bone.ok()) return bone.error();
+    problem.pins.push_back(*bone);
+  }
+  for (const std::string& lock : options.locks) {
+    Result<int> bone = resolve(lock, "--lock");
+    if (!bone.ok()) return bone.error();
+    problem.locked_bones.push_back(*bone);
+  }
+  const Status valid = ik::ValidateIkProblem(skeleton, problem);
+  if (!valid.ok()) return valid.error();
+  return problem;
+}
+
+ik::IkResult Solve(const rig::Skeleton& skeleton, const ik::IkProblem& problem,
+                   const std::vector<Vec3>& start, const IkOptions& options) {
+  const double tolerance = options.tolerance >= 0 ? options.tolerance : 1e-6 * skeleton.RestSize();
+  if (options.solver == "seed") {
+    ik::SeedSolverOptions seed;
+    seed.tolerance = tolerance;
+    seed.max_iterations = options.max_iterations >= 0 ? options.max_iterations : 1000;
+    return ik::SolveSeed(skeleton, problem, start, seed);
+  }
+  ik::FastSolverOptions fast;
+  fast.tolerance = tolerance;
+  if (options.max_iterations >= 0) fast.max_iterations = options.max_iterations;
+  return ik::SolveFast(skeleton, problem, start, fast);
+}
+
+void AppendTriples(const std::vector<Vec3>& values, std::string* out) {
+  out->push_back('[');
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) out->append(",\n  ");
+    out->push_back('[');
+    for (int k = 0; k < 3; ++k) {
+      if (k) out->append(", ");
+      AppendNumber(values[i][k], out);
+    }
+    out->push_back(']');
+  }
+  out->push_back(']');
+}
+
+std::string IkJson(const LoadedInput& input, const IkOptions& options, const ik::IkResult& r) {
+  AffineList transforms;
+  kinematics::ForwardKinematics(input.rig.skeleton, kinematics::PoseFromEulerAngles(r.xzx),
+                                &transforms);
+  std::string out = "{\"format\": \"marionette-ik\", \"version\": 1, \"input\": " +
+                    io::JsonString(BaseName(input.path)) + ", \"solver\": \"" + options.solver +
+                    "\",\n \"energy\": " + FormatNumber(r.energy) +
+                    ", \"iterations\": " + std::to_string(r.iterations) +
+                    ", \"seconds\": " + FormatNumber(r.seconds) + ", \"stop_reason\": \"" +
+                    std::string(ik::StopReasonName(r.stop_reason)) + "\",\n \"pose\": ";
+  AppendTriples(r.xzx, &out);
+  out.append(",\n \"tips\": ");
+  AppendTriples(kinematics::TransformedTips(input.rig.skeleton, transforms), &out);
+  out.append("}\n");
+  return out;
+}
+
+int Fail(int code, const std::string& message) {
+  std::cerr << "marionette ik: " << message << "\n";
+  return code;
+}
+
+}  // namespace
+
+const char* IkHelp() {
+  return "usage: marionette ik INPUT --target BONE=x,y,z [--target ...] [--pin BONE]...\n"
+         "                     [--lock BONE]... [--solver seed|fast] [--from-pose FILE]\n"
+         "                     [--max-iters N] [--tolerance T] -o OUT|-\n"
+         "Solves inverse kinematics: moves the bones so each target bone's tip reaches its\n"
+         "target (posed space, rig units), within the rig's joint limits, and writes the pose\n"
+         "as JSON (format marionette-ik, version 1; its \"pose\" is what eval --pose reads).\n"
+         "  --target BONE=x,y,z  pull BONE's tip (index or name) to x,y,z (repeatable)\n"
+         "  --pin BONE           hold BONE's tip where it is in the start pose (repeatable)\n"
+         "  --lock BONE          keep BONE's angles (repeatable)\n"
+         "  --solver seed|fast   the lecture's gradient descent, or the fast solver (default)\n"
+         "  --from-pose FILE     start pose (a pose file; default: the rest pose)\n"
+         "  --max-iters N        iteration cap (default: seed 1000, fast 50 per restart)\n"
+         "  --tolerance T        stop when every tip is within T (default 1e-6 x rig size)\n"
+         "  -o OUT               output file, or - for standard output\n"
+         "Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input.\n";
+}
+
+int RunIk(const std::vector<std::string>& args) {
+  for (const std::string& arg : args) {
+    if (arg == "--help" || arg == "-h") {
+      std::cout << IkHelp();
+      return kExitOk;
+    }
+  }
+  IkOptions options;
+  std::string error;
+  if (!ParseIkArgs(args, &options, &error)) {
+    return Fail(kExitBadInput, error + " (see marionette ik --help)");
+  }
+  Result<LoadedInput> input = LoadInput(options.input);
+  if (!input.ok()) return Fail(kExitBadInput, input.error().message);
+  for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
+  const rig::Skeleton& skeleton = input->rig.skeleton;
+  Result<ik::IkProblem> problem = BuildProblem(skeleton, options);
+  if (!problem.ok()) {
+    return Fail(kExitBadInput, BaseName(options.input) + ": " + problem.error().message);
+  }
+  std::vector<Vec3> start(static_cast<size_t>(skeleton.size()), Vec3::Zero());
+  if (!options.from_pose.empty()) {
+    Result<std::vector<Vec3>> pose = io::ReadPoseFile(options.from_pose, skeleton.size());
+    if (!pose.ok()) return Fail(kExitBadInput, pose.error().message);
+    start = std::move(pose).value();
+  }
+  const ik::IkResult result = Solve(skeleton, *problem, start, options);
+  const std::string text = IkJson(*input, options, result);
+  if (options.output == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
+  }
+  const Status written = io::WriteFileAtomic(options.output, text);
+  return written.ok() ? kExitOk : Fail(kExitFailure, written.error().message);
+}
+
+}  // namespace marionette::cli
