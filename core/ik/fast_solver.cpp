@@ -1,5 +1,6 @@
 #include "core/ik/fast_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -15,6 +16,8 @@ constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 constexpr double kSingularBendDegrees = 1e-6;  // |θ2| below this counts as a straight joint
 constexpr int kMaxRetries = 12;                // damping increases per iteration before stalling
 constexpr double kStationary = 1e-12;          // relative decrease of E that counts as none
+constexpr size_t kCrawlWindow = 3;             // steps over which progress is judged
+constexpr double kCrawl = 1e-2;  // relative decrease over that window that is too slow
 
 struct Channels {
   std::vector<bool> free;  // 3·#bones: not locked and affecting some residual tip
@@ -76,16 +79,21 @@ bool BestTwistSplit(const Channels& ch, int i, const Vec3& xzx, double g_y, doub
   return found;
 }
 
+// True when bone i is straight (|θ2| ≈ 0) with all three channels free.
+bool IsStraightFreeJoint(const Channels& ch, const Eigen::VectorXd& theta, int i) {
+  const size_t c = static_cast<size_t>(3 * i);
+  return ch.free[c] && ch.free[c + 1] && ch.free[c + 2] &&
+         std::abs(theta[3 * i + 1]) <= kSingularBendDegrees;
+}
+
 // Re-splits the twist of every straight joint (|θ2| ≈ 0, θ1 and θ3 free) toward the residual.
+// `transforms` are the bone transforms at *theta.
 void ResplitStraightJoints(const rig::Skeleton& s, const IkSetup& setup, const Channels& ch,
-                           const std::vector<Vec3>& tips, Eigen::VectorXd* theta) {
-  std::vector<Vec3> xzx = UnflattenAngles(*theta);
-  AffineList transforms;
-  kinematics::ForwardKinematics(s, kinematics::PoseFromEulerAngles(xzx), &transforms);
+                           const std::vector<Vec3>& tips, const AffineList& transforms,
+                           Eigen::VectorXd* theta) {
+  const std::vector<Vec3> xzx = UnflattenAngles(*theta);
   for (int i = 0; i < s.size(); ++i) {
-    const size_t c = static_cast<size_t>(3 * i);
-    if (!ch.free[c] || !ch.free[c + 2] || !ch.free[c + 1]) continue;
-    if (std::abs(xzx[static_cast<size_t>(i)].y()) > kSingularBendDegrees) continue;
+    if (!IsStraightFreeJoint(ch, *theta, i)) continue;
     const Affine frame = kinematics::ChannelFrame(s, xzx, transforms, i);
     double g_y = 0, g_z = 0;  // dE/dθ2 (up to 2·π/180) for bend planes Rx(0) and Rx(−90°)
     for (size_t k = 0; k < tips.size(); ++k) {
@@ -120,19 +128,44 @@ std::vector<Eigen::Index> MovableChannels(const Channels& ch, const Eigen::Vecto
   return movable;
 }
 
-// δ (degrees, full length) = −Jᵀ (J Jᵀ + λ² I)⁻¹ r over the movable columns, step-limited.
-Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j_radians, const Eigen::VectorXd& r,
-                           const std::vector<Eigen::Index>& movable, double lambda2,
-                           double max_step, Eigen::Index size) {
-  Eigen::MatrixXd ja(j_radians.rows(), static_cast<Eigen::Index>(movable.size()));
-  for (size_t k = 0; k < movable.size(); ++k)
-    ja.col(static_cast<Eigen::Index>(k)) = j_radians.col(movable[k]);
-  Eigen::MatrixXd a = ja * ja.transpose();
-  a.diagonal().array() += lambda2;
-  const Eigen::VectorXd step = -(ja.transpose() * a.ldlt().solve(r)) * kDegreesPerRadian;
-  Eigen::VectorXd delta = Eigen::VectorXd::Zero(size);
-  for (size_t k = 0; k < movable.size(); ++k)
-    delta[movable[k]] = step[static_cast<Eigen::Index>(k)];
+// J Jᵀ over the given columns of J: a (3·#tips)² matrix.
+Eigen::MatrixXd Gram(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& columns) {
+  Eigen::MatrixXd selected(j.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (size_t k = 0; k < columns.size(); ++k) {
+    selected.col(static_cast<Eigen::Index>(k)) = j.col(columns[k]);
+  }
+  return selected * selected.transpose();
+}
+
+// The bound-respecting damped step (degrees, full length) for the `movable` channels, with
+// gram = J Jᵀ over them: δ = −Jᵀ (J Jᵀ + λ² I)⁻¹ r. Channels the step would carry past a limit
+// are moved exactly to it and taken out; the others are solved again for what is left of the
+// residual (r + J δ_fixed), up to a few passes. The largest change is capped at max_step.
+Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
+                           std::vector<Eigen::Index> movable, Eigen::MatrixXd gram, double lambda2,
+                           const Eigen::VectorXd& theta, const Channels& ch, double max_step) {
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(theta.size());
+  Eigen::VectorXd residual = r;
+  for (int pass = 0; pass < 4 && !movable.empty(); ++pass) {
+    Eigen::MatrixXd a = gram;
+    a.diagonal().array() += lambda2;
+    const Eigen::VectorXd y = a.llt().solve(residual);  // SPD: λ² > 0
+    std::vector<Eigen::Index> still;
+    for (Eigen::Index c : movable) {
+      const double moved = theta[c] - j.col(c).dot(y) * kDegreesPerRadian;
+      const double bounded = std::clamp(moved, ch.lower[c], ch.upper[c]);
+      delta[c] = bounded - theta[c];
+      if (bounded == moved) {
+        still.push_back(c);
+      } else {  // fixed at its limit from now on
+        residual += j.col(c) * (delta[c] / kDegreesPerRadian);
+        gram.noalias() -= j.col(c) * j.col(c).transpose();
+      }
+    }
+    if (still.size() == movable.size() || pass == 3) break;
+    for (Eigen::Index c : still) delta[c] = 0;
+    movable = std::move(still);
+  }
   const double largest = delta.cwiseAbs().maxCoeff();
   if (largest > max_step) delta *= max_step / largest;
   return delta;
@@ -172,10 +205,12 @@ struct Context {
   const FastSolverOptions& options;
   const Budget& budget;
   double tolerance;
+  double size;  // the skeleton's rest size
 };
 
 struct Descent {
   Eigen::VectorXd theta;
+  AffineList transforms;  // bone transforms at theta
   std::vector<Vec3> tips;
   double energy = 0;
   int iterations = 0;
@@ -185,18 +220,19 @@ struct Descent {
 // One damped step from d->theta; false when no step decreases E. *stationary: the decrease was
 // negligible. *blocked: some channel is held at a limit.
 bool TryStep(const Context& c, double* lambda2, Descent* d, bool* stationary, bool* blocked) {
-  ResplitStraightJoints(c.skeleton, c.setup, c.channels, d->tips, &d->theta);
-  Eigen::MatrixXd j = c.objective.Jacobian(d->theta);
+  ResplitStraightJoints(c.skeleton, c.setup, c.channels, d->tips, d->transforms, &d->theta);
+  Eigen::MatrixXd j = c.objective.JacobianFrom(d->theta, d->transforms);
   Eigen::VectorXd r;
   WeightedSystem(c.setup, d->tips, &j, &r);
   const Eigen::VectorXd gradient = j.transpose() * r;
   const std::vector<Eigen::Index> movable =
       MovableChannels(c.channels, d->theta, gradient, blocked);
-  const double size2 = c.skeleton.RestSize() * c.skeleton.RestSize();
+  const double size2 = c.size * c.size;
+  const Eigen::MatrixXd gram = Gram(j, movable);
   for (int retry = 0; retry < kMaxRetries && !movable.empty(); ++retry) {
     const Eigen::VectorXd candidate =
-        (d->theta +
-         DampedStep(j, r, movable, *lambda2, c.options.max_step_degrees, d->theta.size()))
+        (d->theta + DampedStep(j, r, movable, gram, *lambda2, d->theta, c.channels,
+                               c.options.max_step_degrees))
             .cwiseMax(c.setup.lower)
             .cwiseMin(c.setup.upper);
     std::vector<Vec3> tips = c.objective.ResidualTips(candidate);
@@ -204,6 +240,7 @@ bool TryStep(const Context& c, double* lambda2, Descent* d, bool* stationary, bo
     if (energy < d->energy) {  // false for NaN too
       *stationary = d->energy - energy <= kStationary * d->energy;
       d->theta = candidate;
+      d->transforms = c.objective.last_transforms();
       d->tips = std::move(tips);
       d->energy = energy;
       *lambda2 = std::max(*lambda2 / 9.0, 1e-12 * size2);
@@ -214,13 +251,24 @@ bool TryStep(const Context& c, double* lambda2, Descent* d, bool* stationary, bo
   return false;
 }
 
+// True when E fell by less than kCrawl (relative) over the last kCrawlWindow accepted steps: a
+// local minimum that the damping only creeps along (restarts do better). *recent: E history.
+bool Crawling(double energy, std::vector<double>* recent) {
+  recent->push_back(energy);
+  if (recent->size() <= kCrawlWindow) return false;
+  const double before = (*recent)[recent->size() - 1 - kCrawlWindow];
+  return energy > (1.0 - kCrawl) * before;
+}
+
 // Damped least squares from theta until converged, stationary or out of budget.
 Descent Descend(const Context& c, Eigen::VectorXd theta, int max_iterations) {
   Descent d;
   d.theta = theta.cwiseMax(c.setup.lower).cwiseMin(c.setup.upper);
   d.tips = c.objective.ResidualTips(d.theta);
+  d.transforms = c.objective.last_transforms();
   d.energy = c.objective.EnergyOfTips(d.tips);
-  double lambda2 = 1e-6 * c.skeleton.RestSize() * c.skeleton.RestSize();
+  double lambda2 = 1e-6 * c.size * c.size;
+  std::vector<double> recent;
   while (d.iterations < max_iterations && !c.budget.Exceeded()) {
     if (WorstDistance(d.tips, c.setup) <= c.tolerance) {
       d.reason = StopReason::kConverged;
@@ -228,7 +276,8 @@ Descent Descend(const Context& c, Eigen::VectorXd theta, int max_iterations) {
     }
     ++d.iterations;
     bool stationary = false, blocked = false;
-    if (!TryStep(c, &lambda2, &d, &stationary, &blocked) || stationary) {
+    if (!TryStep(c, &lambda2, &d, &stationary, &blocked) || stationary ||
+        Crawling(d.energy, &recent)) {
       d.reason = blocked ? StopReason::kLimit : StopReason::kStalled;
       return d;
     }
@@ -237,14 +286,22 @@ Descent Descend(const Context& c, Eigen::VectorXd theta, int max_iterations) {
   return d;
 }
 
-// The k-th restart pose: free channels spread over their limits (capped to ±180°) by a
+// The k-th restart pose. k = 0: the given (stuck) pose with every free channel that sits on a limit
+// moved 15% into its range (straight knees and elbows at their stop get a slight bend, the usual
+// way out of such a minimum). k ≥ 1: free channels spread over their limits (capped to ±180°) by a
 // golden-ratio sequence, so restarts are deterministic and cover the range.
-Eigen::VectorXd RestartPose(const Channels& ch, const Eigen::VectorXd& theta, int k) {
-  Eigen::VectorXd pose = theta;
+Eigen::VectorXd RestartPose(const Channels& ch, const Eigen::VectorXd& start, int k) {
+  Eigen::VectorXd pose = start;
   for (Eigen::Index j = 0; j < pose.size(); ++j) {
     if (!ch.free[static_cast<size_t>(j)]) continue;
-    const double u = std::fmod(0.5 + (k * pose.size() + j + 1) * 0.6180339887498949, 1.0);
     const double lo = std::max(ch.lower[j], -180.0), hi = std::min(ch.upper[j], 180.0);
+    if (k == 0) {
+      const double inset = std::min(0.15 * (hi - lo), 30.0);
+      if (pose[j] <= ch.lower[j]) pose[j] = ch.lower[j] + inset;
+      if (pose[j] >= ch.upper[j]) pose[j] = ch.upper[j] - inset;
+      continue;
+    }
+    const double u = std::fmod(0.5 + (k * pose.size() + j + 1) * 0.6180339887498949, 1.0);
     pose[j] = lo + u * (hi - lo);
   }
   return pose;
@@ -259,13 +316,18 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
   const IkObjective objective(skeleton, setup);
   const Channels channels = FreeChannels(skeleton, setup);
   const double tolerance = options.tolerance >= 0 ? options.tolerance : 1e-6 * skeleton.RestSize();
-  const Context context{skeleton, setup, objective, channels, options, budget, tolerance};
-  Descent best = Descend(context, FlattenAngles(start), options.max_iterations);
+  const Context context{skeleton, setup,  objective, channels,
+                        options,  budget, tolerance, skeleton.RestSize()};
+  const Eigen::VectorXd start_theta =
+      FlattenAngles(start).cwiseMax(setup.lower).cwiseMin(setup.upper);
+  Descent best = Descend(context, start_theta, options.max_iterations);
   int iterations = best.iterations;
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&
                   (best.reason == StopReason::kStalled || best.reason == StopReason::kLimit);
        ++k) {
-    Descent again = Descend(context, RestartPose(channels, best.theta, k), options.max_iterations);
+    // Restart 0 frees the stuck pose from its limits; the others start afresh.
+    const Eigen::VectorXd& from = k == 0 ? best.theta : start_theta;
+    Descent again = Descend(context, RestartPose(channels, from, k), options.max_iterations);
     iterations += again.iterations;
     if (again.energy < best.energy) best = std::move(again);
   }

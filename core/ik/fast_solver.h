@@ -28,7 +28,7 @@ struct FastSolverOptions {
   // When the descent stalls short of the targets (a local minimum, usually against a limit),
   // it is restarted from up to this many deterministic in-limit poses and the best result is
   // kept. Interactive drags pass 0 so successive frames stay continuous.
-  int max_restarts = 8;
+  int max_restarts = 16;
 };
 
 // Solves from `start` (#bones xzx degrees, the warm start). `iterations` in the result counts

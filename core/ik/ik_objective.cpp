@@ -40,6 +40,13 @@ Eigen::MatrixXd IkObjective::Jacobian(const Eigen::VectorXd& theta) const {
   return jacobian;
 }
 
+Eigen::MatrixXd IkObjective::JacobianFrom(const Eigen::VectorXd& theta,
+                                          const AffineList& transforms) const {
+  Eigen::MatrixXd jacobian;
+  kinematics::TipJacobian(skeleton_, UnflattenAngles(theta), transforms, setup_.bones, &jacobian);
+  return jacobian;
+}
+
 Eigen::MatrixXd IkObjective::FiniteDifferenceJacobian(const Eigen::VectorXd& theta,
                                                       double h) const {
   const std::vector<Vec3> base = ResidualTips(theta);

@@ -28,6 +28,11 @@ class IkObjective {
   // ∇E = Jᵀ · 2 W (x − q) for a given J (analytic or finite-difference).
   Eigen::VectorXd Gradient(const Eigen::VectorXd& theta, const Eigen::MatrixXd& jacobian) const;
 
+  // The bone transforms of the θ given to the most recent ResidualTips / Energy / Jacobian.
+  const AffineList& last_transforms() const { return transforms_; }
+  // J at θ from bone transforms already computed for it (no forward kinematics).
+  Eigen::MatrixXd JacobianFrom(const Eigen::VectorXd& theta, const AffineList& transforms) const;
+
   const IkSetup& setup() const { return setup_; }
   const rig::Skeleton& skeleton() const { return skeleton_; }
 

@@ -1,6 +1,7 @@
 #include "core/kinematics/tip_jacobian.h"
 
 #include <cassert>
+#include <cmath>
 #include <numbers>
 
 #include "core/kinematics/euler_angles_to_transform.h"
@@ -29,15 +30,18 @@ Affine ChannelFrame(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_deg
 
 Mat3 ChannelAxes(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
                  const AffineList& transforms, int bone, Vec3* joint) {
+  // In the bone's posed frame G = T · rest_T = F · R (no trigonometry needed for G):
+  //   θ1 axis = G e_x;  θ2 axis = F Rx(θ3) e_z = G Rx(−θ1) e_z = G (0, sin θ1, cos θ1);
+  //   θ3 axis = F e_x = G Rx(−θ1) Rz(−θ2) e_x = G (cos θ2, −sin θ2 cos θ1, sin θ2 sin θ1).
   const Vec3& xzx = xzx_degrees[static_cast<size_t>(bone)];
-  const Affine frame_transform = ChannelFrame(skeleton, xzx_degrees, transforms, bone);
-  const Mat3 frame = frame_transform.linear();
-  *joint = frame_transform.translation();
-  const Mat3 twist3 = RotationX(xzx.z());
+  const Affine g = transforms[static_cast<size_t>(bone)] * skeleton.bone(bone).rest_T;
+  const double t1 = xzx.x() * kRadiansPerDegree, t2 = xzx.y() * kRadiansPerDegree;
+  const double c1 = std::cos(t1), s1 = std::sin(t1), c2 = std::cos(t2), s2 = std::sin(t2);
+  *joint = g.translation();
   Mat3 axes;
-  axes.col(2) = frame.col(0);
-  axes.col(1) = frame * (twist3 * Vec3::UnitZ());
-  axes.col(0) = frame * (twist3 * (RotationZ(xzx.y()) * Vec3::UnitX()));
+  axes.col(0) = g.linear().col(0);
+  axes.col(1) = g.linear() * Vec3(0, s1, c1);
+  axes.col(2) = g.linear() * Vec3(c2, -s2 * c1, s2 * s1);
   return axes;
 }
 

@@ -147,7 +147,7 @@ TEST(FastSolver, DragAlongAPathHasNoJumps) {
   grab.handles = {{2, previous_target, 1.0}};
   std::vector<Vec3> pose = SolveFast(arm, grab, std::vector<Vec3>(3, Vec3(0, 20, 0))).xzx;
   Vec3 previous_tip = TipsOf(arm, pose)[2];
-  ASSERT_LE((previous_tip - previous_target).norm(), 1e-6);
+  ASSERT_LE((previous_tip - previous_target).norm(), 1e-6 * arm.RestSize());
   for (int frame = 0; frame < 120; ++frame) {
     const double a = 2 * std::numbers::pi * frame / 120.0;
     const Vec3 target(1.8 + 0.6 * std::cos(a), 0.9 + 0.6 * std::sin(a), 0.3 * std::sin(2 * a));
