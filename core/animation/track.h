@@ -43,6 +43,8 @@ struct Clip {
   int KeyCount() const;
   // The track of `bone`, or nullptr.
   const Track* FindTrack(int bone) const;
+
+  bool operator==(const Clip&) const = default;
 };
 
 }  // namespace marionette::animation

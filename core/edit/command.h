@@ -1,0 +1,40 @@
+// Commands: the only way a document changes (DESIGN §3). A command holds just the parts of the
+// state it changed, before and after, so applying and reverting are exact and memory stays
+// proportional to what changed.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/edit/document_state.h"
+
+namespace marionette::edit {
+
+class Command {
+ public:
+  // The difference between two states, or nullptr when they are equal (nothing to undo).
+  static std::unique_ptr<Command> FromStates(std::string label, const DocumentState& before,
+                                             const DocumentState& after);
+
+  void Apply(DocumentState* state) const;   // do / redo: the changed parts take their after value
+  void Revert(DocumentState* state) const;  // undo: the changed parts take their before value
+  const std::string& label() const { return label_; }
+  size_t ByteSize() const;  // approximate heap bytes held, for the history's memory cap
+
+ private:
+  struct TrackChange {
+    int bone = -1;
+    std::optional<animation::Track> before, after;  // nullopt: the bone had / has no track
+  };
+  std::string label_;
+  std::vector<TrackChange> tracks_;
+  std::optional<std::pair<animation::TimeRange, animation::TimeRange>> range_;
+  std::optional<std::pair<std::vector<rig::IkHandleSetup>, std::vector<rig::IkHandleSetup>>>
+      handles_;
+  std::optional<std::pair<std::vector<Vec3>, std::vector<Vec3>>> pose_;
+  std::optional<std::pair<std::string, std::string>> clip_name_;
+};
+
+}  // namespace marionette::edit

@@ -1,0 +1,25 @@
+#include "core/edit/document.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include "core/animation/sample_track.h"
+
+namespace marionette::edit {
+
+Document::Document(rig::Rig rig, DocumentState state, std::string path)
+    : rig_(std::move(rig)), state_(std::move(state)), path_(std::move(path)) {
+  std::sort(state_.clip.tracks.begin(), state_.clip.tracks.end(),
+            [](const animation::Track& a, const animation::Track& b) { return a.bone < b.bone; });
+  assert(state_.pose_override.empty() ||
+         static_cast<int>(state_.pose_override.size()) == rig_.skeleton.size());
+}
+
+std::vector<Vec3> Document::PoseAt(double t) const {
+  if (!state_.pose_override.empty()) return state_.pose_override;
+  std::vector<Vec3> xzx;
+  animation::SampleClip(state_.clip, t, bone_count(), &xzx);
+  return xzx;
+}
+
+}  // namespace marionette::edit

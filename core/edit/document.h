@@ -1,0 +1,39 @@
+// Document: the rig, the keyframe tracks, the IK handle set-up and the file it came from
+// (DESIGN §3). Its API is const; only commands (through UndoStack and Interaction) change it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/edit/document_state.h"
+#include "core/rig/rig.h"
+
+namespace marionette::edit {
+
+class Document {
+ public:
+  // Tracks of `state` are sorted by bone; a pose override must have #bones entries or none.
+  Document(rig::Rig rig, DocumentState state, std::string path);
+
+  const rig::Rig& rig() const { return rig_; }
+  const DocumentState& state() const { return state_; }
+  const std::string& path() const { return path_; }
+  int bone_count() const { return rig_.skeleton.size(); }
+
+  // The pose shown at time t (seconds): the pose override when there is one, else the clip
+  // sampled at t. #bones xzx angles, degrees.
+  std::vector<Vec3> PoseAt(double t) const;
+
+ private:
+  friend class UndoStack;
+  friend class Interaction;
+  friend class Editor;  // sets the path after Save As
+
+  DocumentState& mutable_state() { return state_; }
+
+  rig::Rig rig_;
+  DocumentState state_;
+  std::string path_;
+};
+
+}  // namespace marionette::edit

@@ -1,0 +1,24 @@
+// The editable part of a document: everything commands change and undo restores.
+#pragma once
+
+#include <vector>
+
+#include "core/animation/time_range.h"
+#include "core/animation/track.h"
+#include "core/base/math_types.h"
+#include "core/rig/ik_handle_setup.h"
+
+namespace marionette::edit {
+
+struct DocumentState {
+  animation::Clip clip;                     // keyframe tracks, one per keyed bone
+  animation::TimeRange range;               // fps and playback range
+  std::vector<rig::IkHandleSetup> handles;  // IK handles, at most one per bone
+  // The unkeyed pose being edited (#bones xzx degrees), or empty when the pose is the clip's.
+  // Like Blender, it is shown until the playhead moves (Editor discards it then).
+  std::vector<Vec3> pose_override;
+
+  bool operator==(const DocumentState&) const = default;
+};
+
+}  // namespace marionette::edit

@@ -1,0 +1,45 @@
+// Keyframe editing operations on a DocumentState. Each keeps tracks sorted by bone and keys in
+// strictly increasing time; callers turn the change into a Command (Command::FromStates) or run
+// it inside an Interaction.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/animation/track.h"
+#include "core/edit/document_state.h"
+
+namespace marionette::edit {
+
+// A key named by its bone and time (seconds). Times within kSameKeyTime are the same key.
+struct KeyRef {
+  int bone = -1;
+  double time = 0.0;
+  bool operator==(const KeyRef&) const = default;
+};
+inline constexpr double kSameKeyTime = 1e-9;
+
+// Keys at `time` for each of `bones`, with the values of `pose` (#bones xzx degrees). An
+// existing key at that time is overwritten but keeps its interpolation; a new key gets
+// `interpolation`.
+void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
+                const std::vector<Vec3>& pose,
+                animation::Interpolation interpolation = animation::Interpolation::kCatmullRom);
+
+// Removes the keys; tracks left without keys are removed. Unknown refs are ignored.
+void DeleteKeys(DocumentState* state, std::span<const KeyRef> keys);
+
+// Moves the keys by `dt` seconds; with snap_fps > 0 each moved time is rounded to the nearest
+// frame. Times stay ≥ 0. A moved key landing on an unmoved key replaces it. Returns the new refs
+// of the moved keys, in the order given.
+std::vector<KeyRef> MoveKeys(DocumentState* state, std::span<const KeyRef> keys, double dt,
+                             double snap_fps);
+
+// Sets the interpolation of the segments that start at these keys.
+void SetInterpolation(DocumentState* state, std::span<const KeyRef> keys,
+                      animation::Interpolation interpolation);
+
+// All keys of the clip, bone by bone in time order.
+std::vector<KeyRef> AllKeys(const animation::Clip& clip);
+
+}  // namespace marionette::edit
