@@ -1,0 +1,221 @@
+#include "core/edit/editor.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include "core/ik/fast_solver.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/transformed_tips.h"
+
+namespace marionette::edit {
+namespace {
+
+Vec3 ClampToLimits(const rig::Bone& bone, const Vec3& xzx) {
+  return xzx.cwiseMax(bone.xzx_min).cwiseMin(bone.xzx_max);
+}
+
+}  // namespace
+
+Editor::Editor(std::unique_ptr<Document> document) : document_(std::move(document)) {}
+
+std::vector<Vec3> Editor::CurrentPose() const { return document_->PoseAt(timeline_.playhead()); }
+
+void Editor::SetPlayhead(double t) {
+  timeline_.SetPlayhead(t, document_->state().range);
+  if (!document_->state().pose_override.empty() && !dragging()) {
+    document_->mutable_state().pose_override.clear();
+  }
+}
+
+bool Editor::AdvancePlayback(double elapsed) {
+  const bool moved = timeline_.Advance(elapsed, document_->state().range);
+  if (moved) SetPlayhead(timeline_.playhead());
+  return moved;
+}
+
+bool Editor::Undo() { return !dragging() && history_.Undo(document_.get()); }
+bool Editor::Redo() { return !dragging() && history_.Redo(document_.get()); }
+
+bool Editor::Apply(const std::string& label, const std::function<void(DocumentState*)>& edit) {
+  if (dragging()) return false;
+  DocumentState after = document_->state();
+  edit(&after);
+  return history_.Execute(document_.get(), Command::FromStates(label, document_->state(), after));
+}
+
+void Editor::BeginDrag(DragKind kind, int bone, const std::string& label) {
+  assert(!dragging() && "one drag at a time");
+  drag_.emplace();
+  drag_->kind = kind;
+  drag_->bone = bone;
+  drag_->pose = CurrentPose();
+  drag_->interaction = std::make_unique<Interaction>(document_.get(), label);
+}
+
+void Editor::BeginRotate(int bone) {
+  BeginDrag(DragKind::kRotate, bone, "Rotate " + document_->rig().skeleton.bone(bone).name);
+}
+
+void Editor::UpdateRotate(const Vec3& xzx) {
+  assert(dragging() && drag_->kind == DragKind::kRotate);
+  std::vector<Vec3> pose = drag_->pose;
+  const int bone = drag_->bone;
+  pose[static_cast<size_t>(bone)] = ClampToLimits(document_->rig().skeleton.bone(bone), xzx);
+  drag_->interaction->Update([&](DocumentState* s) { s->pose_override = pose; });
+}
+
+void Editor::BeginIkDrag(int bone) {
+  BeginDrag(DragKind::kIk, bone, "Drag " + document_->rig().skeleton.bone(bone).name);
+  // Pinned handles hold the tips they had when the drag began, for the whole drag.
+  const rig::Skeleton& skeleton = document_->rig().skeleton;
+  AffineList transforms;
+  kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(drag_->pose),
+                                &transforms);
+  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
+  for (const rig::IkHandleSetup& h : document_->state().handles) {
+    if (h.pinned && h.bone != bone) {
+      drag_->pins.push_back({h.bone, tips[static_cast<size_t>(h.bone)], 1.0});
+    }
+  }
+}
+
+ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds) {
+  assert(dragging() && drag_->kind == DragKind::kIk);
+  ik::IkProblem problem;
+  problem.handles = drag_->pins;
+  problem.handles.push_back({drag_->bone, target, 1.0});
+  ik::FastSolverOptions options;
+  options.max_microseconds = budget_microseconds;
+  options.max_restarts = 0;  // successive frames stay continuous
+  // Warm start from the current preview (the previous frame's answer).
+  const ik::IkResult result =
+      ik::SolveFast(document_->rig().skeleton, problem, CurrentPose(), options);
+  drag_->interaction->Update([&](DocumentState* s) { s->pose_override = result.xzx; });
+  return result;
+}
+
+void Editor::BeginMoveKeys() {
+  BeginDrag(DragKind::kMoveKeys, -1, "Move keys");
+  drag_->keys = selection_.keys;
+}
+
+void Editor::UpdateMoveKeys(double dt, bool snap) {
+  assert(dragging() && drag_->kind == DragKind::kMoveKeys);
+  const double fps = snap ? document_->state().range.fps : 0.0;
+  std::vector<KeyRef> moved;
+  drag_->interaction->Update([&](DocumentState* s) { moved = MoveKeys(s, drag_->keys, dt, fps); });
+  selection_.keys = moved;
+}
+
+void Editor::AutoKey(DocumentState* state, const std::vector<int>& bones) const {
+  if (!auto_key || state->pose_override.empty()) return;
+  const std::vector<Vec3> pose = state->pose_override;
+  edit::InsertKeys(state, bones, timeline_.playhead(), pose);
+  state->pose_override.clear();
+}
+
+bool Editor::CommitDrag() {
+  assert(dragging());
+  if (auto_key && drag_->kind != DragKind::kMoveKeys) {
+    std::vector<int> changed;
+    const std::vector<Vec3>& now = document_->state().pose_override;
+    for (size_t b = 0; b < now.size(); ++b) {
+      if (now[b] != drag_->pose[b]) changed.push_back(static_cast<int>(b));
+    }
+    DocumentState state = document_->state();
+    AutoKey(&state, changed);
+    drag_->interaction->Update([&](DocumentState* s) { *s = state; });
+  }
+  const bool recorded = drag_->interaction->Commit(&history_);
+  drag_.reset();
+  return recorded;
+}
+
+void Editor::CancelDrag() {
+  assert(dragging());
+  drag_->interaction->Cancel();
+  if (drag_->kind == DragKind::kMoveKeys) selection_.keys = drag_->keys;
+  drag_.reset();
+}
+
+std::vector<int> Editor::AllBones() const {
+  std::vector<int> all(static_cast<size_t>(document_->bone_count()));
+  for (size_t b = 0; b < all.size(); ++b) all[b] = static_cast<int>(b);
+  return all;
+}
+
+std::vector<int> Editor::SelectedOrAllBones() const {
+  return selection_.bones.empty() ? AllBones() : selection_.bones;
+}
+
+bool Editor::InsertKeys(bool all) {
+  const std::vector<int> bones = all ? AllBones() : SelectedOrAllBones();
+  const std::vector<Vec3> pose = CurrentPose();
+  const double t = timeline_.playhead();
+  return Apply("Insert keys", [&](DocumentState* s) {
+    edit::InsertKeys(s, bones, t, pose);
+    s->pose_override.clear();
+  });
+}
+
+bool Editor::DeleteSelectedKeys() {
+  const std::vector<KeyRef> keys = selection_.keys;
+  const bool changed = Apply("Delete keys", [&](DocumentState* s) { DeleteKeys(s, keys); });
+  if (changed) selection_.keys.clear();
+  return changed;
+}
+
+bool Editor::SetSelectedInterpolation(animation::Interpolation interpolation) {
+  const std::vector<KeyRef> keys = selection_.keys;
+  return Apply("Set interpolation",
+               [&](DocumentState* s) { SetInterpolation(s, keys, interpolation); });
+}
+
+bool Editor::ResetBone(int bone) {
+  std::vector<Vec3> pose = CurrentPose();
+  pose[static_cast<size_t>(bone)] =
+      ClampToLimits(document_->rig().skeleton.bone(bone), Vec3::Zero());
+  return Apply("Reset " + document_->rig().skeleton.bone(bone).name,
+               [&](DocumentState* s) { s->pose_override = pose; });
+}
+
+bool Editor::ToggleHandle(int bone) {
+  return Apply("Toggle IK handle", [&](DocumentState* s) {
+    auto& h = s->handles;
+    const auto it = std::find_if(h.begin(), h.end(), [&](const auto& x) { return x.bone == bone; });
+    if (it != h.end()) {
+      h.erase(it);
+    } else {
+      h.push_back({bone, false});
+    }
+  });
+}
+
+bool Editor::TogglePin(int bone) {
+  return Apply("Toggle pin", [&](DocumentState* s) {
+    for (rig::IkHandleSetup& h : s->handles) {
+      if (h.bone == bone) h.pinned = !h.pinned;
+    }
+  });
+}
+
+void Editor::CopyPose() {
+  clipboard_ = edit::CopyPose(document_->rig().skeleton, CurrentPose(), SelectedOrAllBones());
+}
+
+bool Editor::PastePose(bool mirrored) {
+  std::vector<Vec3> pose = CurrentPose();
+  const rig::Skeleton& s = document_->rig().skeleton;
+  const int matched =
+      mirrored ? PastePoseMirrored(s, clipboard_, &pose) : edit::PastePose(s, clipboard_, &pose);
+  if (matched == 0) return false;
+  return Apply(mirrored ? "Paste pose mirrored" : "Paste pose",
+               [&](DocumentState* st) { st->pose_override = pose; });
+}
+
+void Editor::MarkSaved(const std::string& path) {
+  document_->path_ = path;
+  history_.MarkSaved();
+}
+
+}  // namespace marionette::edit

@@ -1,0 +1,110 @@
+// Editor: one open document with its history and view state (selection, playhead, clipboard),
+// and the operations the GUI calls. Everything that changes the document goes through commands:
+// single operations are one step each, drags (Begin… / Update… / Commit or Cancel) are one step
+// per drag. The GUI holds no document state of its own.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/edit/document.h"
+#include "core/edit/interaction.h"
+#include "core/edit/keyframe_edits.h"
+#include "core/edit/pose_mirror.h"
+#include "core/edit/timeline.h"
+#include "core/edit/undo_stack.h"
+#include "core/ik/ik_problem.h"
+#include "core/ik/ik_result.h"
+
+namespace marionette::edit {
+
+struct Selection {
+  std::vector<int> bones;    // selected bones, the active one last
+  std::vector<KeyRef> keys;  // selected keys on the dope sheet
+  int active_bone() const { return bones.empty() ? -1 : bones.back(); }
+};
+
+class Editor {
+ public:
+  explicit Editor(std::unique_ptr<Document> document);
+
+  const Document& document() const { return *document_; }
+  const UndoStack& history() const { return history_; }
+  const Timeline& timeline() const { return timeline_; }
+  Timeline& timeline() { return timeline_; }
+  Selection& selection() { return selection_; }
+  const Selection& selection() const { return selection_; }
+
+  bool auto_key = false;  // when on, a committed pose drag keys the changed bones at the playhead
+
+  // The pose shown now (#bones xzx degrees): the unkeyed edit, else the clip at the playhead.
+  std::vector<Vec3> CurrentPose() const;
+
+  // Moves the playhead; an unkeyed pose edit is discarded, as in Blender.
+  void SetPlayhead(double t);
+  // Advances playback by elapsed wall time (seconds); returns whether the playhead moved.
+  bool AdvancePlayback(double elapsed);
+
+  // Undo and redo are refused (false) while a drag is open.
+  bool Undo();
+  bool Redo();
+  bool dragging() const { return drag_.has_value(); }
+
+  // --- drags: one undo step each -------------------------------------------------------
+  // Rotating one bone: xzx degrees, clamped to its limits.
+  void BeginRotate(int bone);
+  void UpdateRotate(const Vec3& xzx);
+  // Dragging the IK handle of `bone` to a target (posed space); the fast solver runs from the
+  // drag's current pose, warm-started, with the other pinned handles held. Returns the solve.
+  void BeginIkDrag(int bone);
+  ik::IkResult UpdateIkDrag(const Vec3& target, double budget_microseconds = 2000);
+  // Moving the selected keys by dt seconds (snapped to frames when snap is on).
+  void BeginMoveKeys();
+  void UpdateMoveKeys(double dt, bool snap);
+  // Closes the open drag: Commit records one step (none when nothing changed), Cancel restores.
+  bool CommitDrag();
+  void CancelDrag();
+
+  // --- single operations: one undo step each ---------------------------------------------
+  // Keys at the playhead for the selected bones (all bones when none is selected or `all`).
+  bool InsertKeys(bool all = false);
+  bool DeleteSelectedKeys();
+  bool SetSelectedInterpolation(animation::Interpolation interpolation);
+  // The active bone's rotation back to rest (in the shown pose).
+  bool ResetBone(int bone);
+  bool ToggleHandle(int bone);
+  bool TogglePin(int bone);
+  void CopyPose();  // the selected bones (all when none), by name
+  bool PastePose(bool mirrored);
+
+  // After a successful save to `path`: the document's file and the clean state.
+  void MarkSaved(const std::string& path);
+  bool dirty() const { return history_.IsDirty(); }
+
+ private:
+  enum class DragKind { kRotate, kIk, kMoveKeys };
+  struct Drag {
+    DragKind kind;
+    int bone = -1;
+    std::unique_ptr<Interaction> interaction;
+    std::vector<KeyRef> keys;        // kMoveKeys: the keys as they were
+    std::vector<Vec3> pose;          // the pose when the drag began
+    std::vector<ik::IkHandle> pins;  // kIk: pinned tips held where they began
+  };
+  bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
+  void BeginDrag(DragKind kind, int bone, const std::string& label);
+  std::vector<int> AllBones() const;
+  std::vector<int> SelectedOrAllBones() const;
+  void AutoKey(DocumentState* state, const std::vector<int>& bones) const;
+
+  std::unique_ptr<Document> document_;
+  UndoStack history_;
+  Timeline timeline_;
+  Selection selection_;
+  PoseClipboard clipboard_;
+  std::optional<Drag> drag_;
+};
+
+}  // namespace marionette::edit
