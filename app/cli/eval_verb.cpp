@@ -21,6 +21,7 @@ struct EvalOptions {
   std::string input;
   std::string output;
   std::string pose_file;
+  std::string anim_file;  // a keyframe file whose keys replace the input's animation
   std::vector<double> times;
   int stride = 1;
   bool with_vertices = true;
@@ -33,7 +34,7 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options
     options->with_vertices = false;
     return true;
   }
-  if (arg != "--time" && arg != "--pose" && arg != "--stride" && arg != "-o") {
+  if (arg != "--time" && arg != "--pose" && arg != "--anim" && arg != "--stride" && arg != "-o") {
     *error = "unknown option " + arg;
     return false;
   }
@@ -42,6 +43,8 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options
     options->output = value;
   } else if (arg == "--pose") {
     options->pose_file = value;
+  } else if (arg == "--anim") {
+    options->anim_file = value;
   } else if (arg == "--time") {
     const std::optional<double> t = ParseDouble(value);
     if (!t) *error = "--time " + value + ": not a finite number of seconds";
@@ -69,10 +72,13 @@ bool ParseEvalArgs(const std::vector<std::string>& args, EvalOptions* options, s
       return false;
     }
   }
-  if (options->input.empty()) *error = "missing INPUT";
+  if (options->input.empty() && options->anim_file.empty()) *error = "missing INPUT";
   if (options->output.empty() && error->empty()) *error = "missing -o OUT (use -o - for stdout)";
   if (!options->pose_file.empty() && !options->times.empty() && error->empty()) {
     *error = "use either --pose or --time, not both";
+  }
+  if (!options->pose_file.empty() && !options->anim_file.empty() && error->empty()) {
+    *error = "use either --pose or --anim, not both";
   }
   return error->empty();
 }
@@ -152,16 +158,33 @@ int WriteOutput(const std::string& output, const std::string& text) {
   return kExitOk;
 }
 
+// INPUT with its own animation; with --anim, the keyframe file's keys instead (and without INPUT,
+// the rig that file names).
+Result<LoadedInput> LoadEvalInput(const EvalOptions& options) {
+  if (options.input.empty()) return LoadKeyframeInput(options.anim_file);
+  Result<LoadedInput> input = LoadInput(options.input);
+  if (!input.ok() || options.anim_file.empty()) return input;
+  const Status keys = ApplyKeyframeFile(options.anim_file, &*input);
+  if (!keys.ok()) return keys.error();
+  return input;
+}
+
 }  // namespace
 
 const char* EvalHelp() {
-  return "usage: marionette eval INPUT [--time T]... [--pose FILE] [--stride K] [--no-vertices]\n"
-         "                       -o OUT|-\n"
+  return "usage: marionette eval INPUT [--time T]... [--anim FILE] [--pose FILE] [--stride K]\n"
+         "                       [--no-vertices] -o OUT|-\n"
+         "       marionette eval --anim FILE [--time T]... [--stride K] [--no-vertices] -o OUT|-\n"
          "Evaluates a rig: bone transforms T_i (3x4 row-major), bone tips, and skinned vertex\n"
          "positions, as JSON (format marionette-eval, version 1).\n"
-         "  INPUT          a seed rig (.json with bones)\n"
-         "  --time T       sample the rig's animation at T seconds (repeatable); none = rest pose\n"
-         "  --pose FILE    a JSON array of [θ1, θ2, θ3] per bone, degrees (instead of --time)\n"
+         "  INPUT          a seed rig (.json with bones), or a keyframe file (.keys.json, or "
+         ".json\n"
+         "                 with \"format\": \"marionette-keys\"): the rig it names with its keys\n"
+         "  --time T       sample the animation at T seconds (repeatable); none = rest pose\n"
+         "  --anim FILE    a keyframe file whose keys are the animation instead of INPUT's own\n"
+         "                 (matched by bone name); without INPUT, the rig is the one FILE names\n"
+         "  --pose FILE    a JSON array of [θ1, θ2, θ3] per bone, degrees (instead of --time and\n"
+         "                 --anim)\n"
          "  --stride K     write every K-th vertex (default 1)\n"
          "  --no-vertices  write no vertex positions\n"
          "  -o OUT         output file, or - for standard output\n"
@@ -181,7 +204,7 @@ int RunEval(const std::vector<std::string>& args) {
     std::cerr << "marionette eval: " << error << " (see marionette eval --help)\n";
     return kExitBadInput;
   }
-  Result<LoadedInput> input = LoadInput(options.input);
+  Result<LoadedInput> input = LoadEvalInput(options);
   if (!input.ok()) {
     std::cerr << "marionette eval: " << input.error().message << "\n";
     return kExitBadInput;

@@ -1,19 +1,25 @@
 #include "app/cli/load_input.h"
 
 #include <filesystem>
+#include <utility>
 
 #include "core/base/error_location.h"
+#include "core/io/eval_json_writer.h"
+#include "core/io/keyframe_file.h"
 #include "core/io/seed_rig_reader.h"
 
 namespace marionette::cli {
+namespace {
 
-Result<LoadedInput> LoadInput(const std::string& path) {
+// A rig file (not a keyframe file): a seed rig `.json`.
+Result<LoadedInput> LoadRig(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return MakeError(BaseName(path), "", "file not found");
   const std::string extension = std::filesystem::path(path).extension().string();
   if (extension != ".json") {
     return MakeError(BaseName(path), "",
-                     "unsupported file type \"" + extension + "\" (expected a seed rig .json)");
+                     "unsupported file type \"" + extension +
+                         "\" (expected a seed rig .json or a keyframe file .keys.json)");
   }
   Result<io::SeedRig> seed = io::ReadSeedRig(path);
   if (!seed.ok()) return seed.error();
@@ -25,6 +31,45 @@ Result<LoadedInput> LoadInput(const std::string& path) {
   input.ik_handle_bones = std::move(seed->ik_handle_bones);
   input.warnings = std::move(seed->warnings);
   return input;
+}
+
+}  // namespace
+
+Result<LoadedInput> LoadInput(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return MakeError(BaseName(path), "", "file not found");
+  if (io::IsKeyframeFile(path)) return LoadKeyframeInput(path);
+  return LoadRig(path);
+}
+
+Result<LoadedInput> LoadKeyframeInput(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return MakeError(BaseName(path), "", "file not found");
+  const Result<std::string> rig_path = io::ReadKeyframeRigPath(path);
+  if (!rig_path.ok()) return rig_path.error();
+  if (io::IsKeyframeFile(*rig_path)) {
+    return MakeError(BaseName(path), "rig.path",
+                     io::JsonString(BaseName(*rig_path)) + " is a keyframe file, not a rig");
+  }
+  Result<LoadedInput> input = LoadRig(*rig_path);
+  if (!input.ok()) return input.error();
+  const Status keys = ApplyKeyframeFile(path, &*input);
+  if (!keys.ok()) return keys.error();
+  input->path = path;
+  input->kind = "keyframe file";
+  return input;
+}
+
+Status ApplyKeyframeFile(const std::string& path, LoadedInput* input) {
+  Result<io::KeyframeLoad> load = io::ReadKeyframeFile(path, input->rig.skeleton);
+  if (!load.ok()) return load.error();
+  input->clip = std::move(load->document.clip);
+  input->ik_handle_bones.clear();
+  for (const rig::IkHandleSetup& handle : load->document.handles) {
+    input->ik_handle_bones.push_back(handle.bone);
+  }
+  for (std::string& warning : load->warnings) input->warnings.push_back(std::move(warning));
+  return Status::Ok();
 }
 
 }  // namespace marionette::cli

@@ -12,14 +12,27 @@ namespace marionette::cli {
 
 struct LoadedInput {
   std::string path;
-  std::string kind;  // "seed rig"
+  std::string kind;  // "seed rig" or "keyframe file"
   rig::Rig rig;
   animation::Clip clip;               // the file's animation (may have no tracks)
   std::vector<int> ik_handle_bones;   // default IK handles
   std::vector<std::string> warnings;  // printed to stderr by the verbs
 };
 
-// Reads `path` by its extension: a seed rig `.json`. Other kinds give an error naming the file.
+// Reads `path` by its kind: a keyframe file (a name ending in ".keys.json", or a ".json" whose
+// "format" is "marionette-keys") as LoadKeyframeInput does; another ".json" as a seed rig. Other
+// kinds give an error naming the file.
 Result<LoadedInput> LoadInput(const std::string& path);
+
+// Reads the keyframe file at `path` and the rig it names (rig.path, relative to the file): the
+// rig with the file's keys as its clip and the file's IK handles. path = `path`, kind = "keyframe
+// file"; the rig's warnings and those of matching bones by name are in `warnings`. The rig must
+// not be another keyframe file.
+Result<LoadedInput> LoadKeyframeInput(const std::string& path);
+
+// Reads the keyframe file at `path` against input->rig's skeleton (bones matched by name; a
+// fingerprint that differs gives warnings): its keys replace input->clip, its IK handles
+// input->ik_handle_bones, its warnings are appended. On error *input is unchanged.
+Status ApplyKeyframeFile(const std::string& path, LoadedInput* input);
 
 }  // namespace marionette::cli

@@ -237,6 +237,12 @@ Result<int> JsonValue::Int() const {
   return static_cast<int>(value);
 }
 
+Result<bool> JsonValue::Bool() const {
+  const Json& json = AsJson(node_);
+  if (!json.is_boolean()) return ErrorAt("not a boolean (got " + std::string(TypeName()) + ")");
+  return json.get<bool>();
+}
+
 Result<std::string> JsonValue::String() const {
   const Json& json = AsJson(node_);
   if (!json.is_string()) return ErrorAt("not a string (got " + std::string(TypeName()) + ")");

@@ -75,6 +75,7 @@ class JsonValue {
   // A number with an integral value that fits an int (1 and 1.0 both read as 1).
   Result<int> Int() const;
   Result<std::string> String() const;
+  Result<bool> Bool() const;
   // An array of 3 numbers.
   Result<Vec3> Vector3() const;
   // An array of `rows` arrays of `cols` numbers each (row-major rows): rows by cols.

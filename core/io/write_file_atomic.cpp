@@ -4,8 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -19,11 +22,29 @@ std::string Folder(const std::string& path) {
   return parent.empty() ? "." : parent.string();
 }
 
+// The byte count of MARIONETTE_FAIL_WRITE_AFTER_BYTES (see the header), or SIZE_MAX when unset
+// or not a whole number.
+size_t FailAfterBytes() {
+  const char* text = std::getenv("MARIONETTE_FAIL_WRITE_AFTER_BYTES");
+  if (text == nullptr || *text < '0' || *text > '9') return SIZE_MAX;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long bytes = std::strtoull(text, &end, 10);
+  if (errno != 0 || *end != '\0') return SIZE_MAX;
+  return static_cast<size_t>(bytes);
+}
+
 // Writes all of `contents` to fd and syncs it; false with errno set on failure.
 bool WriteAll(int fd, std::string_view contents) {
+  const size_t fail_after = FailAfterBytes();
   size_t written = 0;
   while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (written >= fail_after) {
+      errno = ENOSPC;  // the test hook: a full disk midway
+      return false;
+    }
+    const size_t chunk = std::min(contents.size(), fail_after) - written;
+    const ssize_t n = ::write(fd, contents.data() + written, chunk);
     if (n < 0) {
       if (errno == EINTR) continue;
       return false;

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -57,6 +58,21 @@ TEST(WriteFileAtomic, FailureInAReadOnlyFolderKeepsTheOldFile) {
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("Permission denied"), std::string::npos);
   EXPECT_EQ(Slurp(path), "old");
+}
+
+TEST(WriteFileAtomic, FailureMidwayKeepsTheOldFileAndLeavesNoTemporary) {
+  const std::string dir = testing::MakeTempDir("atomic");
+  const std::string path = dir + "/out.json";
+  ASSERT_TRUE(WriteFileAtomic(path, "old contents").ok());
+  ASSERT_EQ(setenv("MARIONETTE_FAIL_WRITE_AFTER_BYTES", "4", 1), 0);
+  const Status status = WriteFileAtomic(path, "new contents, longer than four bytes");
+  unsetenv("MARIONETTE_FAIL_WRITE_AFTER_BYTES");
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().message, "out.json: write failed: No space left on device");
+  EXPECT_EQ(Slurp(path), "old contents");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
 }
 
 }  // namespace

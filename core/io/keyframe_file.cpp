@@ -1,0 +1,200 @@
+// The keyframe file: fingerprint, writer, atomic save, rig path. The reader's validation is in
+// keyframe_reader.cpp.
+#include "core/io/keyframe_file.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/error_location.h"
+#include "core/base/format_number.h"
+#include "core/io/eval_json_writer.h"
+#include "core/io/json_access.h"
+#include "core/io/keyframe_header.h"
+#include "core/io/read_file_bytes.h"
+#include "core/io/write_file_atomic.h"
+
+namespace marionette::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 64-bit FNV-1a (Fowler, Noll, Vo): offset basis and prime.
+constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ull;
+constexpr uint64_t kFnvPrime = 0x100000001b3ull;
+
+void HashBytes(std::string_view bytes, uint64_t* hash) {
+  for (const char c : bytes) {
+    *hash ^= static_cast<unsigned char>(c);
+    *hash *= kFnvPrime;
+  }
+}
+
+// The bytes one bone contributes to the fingerprint (see the header), '\0' separated.
+std::string FingerprintBytes(const rig::Bone& bone) {
+  std::string bytes = bone.name;
+  bytes += '\0';
+  bytes += std::to_string(bone.parent);
+  bytes += '\0';
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      if (r + c > 0) bytes += ',';
+      AppendNumber(bone.rest_T.matrix()(r, c), &bytes);
+    }
+  }
+  bytes += '\0';
+  return bytes;
+}
+
+void AppendKey(const animation::Key& key, std::string* out) {
+  *out += "{\"t\": ";
+  AppendNumber(key.time, out);
+  *out += ", \"xzx\": [";
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) *out += ", ";
+    AppendNumber(key.xzx[k], out);
+  }
+  *out += "], \"interpolation\": \"";
+  *out += animation::InterpolationName(key.interpolation);
+  *out += "\"}";
+}
+
+// `track`'s keys in time order (they are already, by the Track invariant).
+std::vector<animation::Key> SortedKeys(const animation::Track& track) {
+  std::vector<animation::Key> keys = track.keys;
+  std::stable_sort(keys.begin(), keys.end(), [](const animation::Key& a, const animation::Key& b) {
+    return a.time < b.time;
+  });
+  for (size_t k = 1; k < keys.size(); ++k) {
+    assert(keys[k - 1].time < keys[k].time && "a track has two keys at the same time");
+  }
+  return keys;
+}
+
+void AppendTrack(const animation::Track& track, const rig::Skeleton& skeleton, std::string* out) {
+  *out += "  {\"bone\": " + JsonString(skeleton.bone(track.bone).name) + ", \"keys\": [";
+  const std::vector<animation::Key> keys = SortedKeys(track);
+  for (size_t k = 0; k < keys.size(); ++k) {
+    *out += k == 0 ? "\n    " : ",\n    ";
+    AppendKey(keys[k], out);
+  }
+  *out += "]}";
+}
+
+// The tracks with keys, in skeleton order.
+std::vector<const animation::Track*> TracksToWrite(const animation::Clip& clip,
+                                                   const rig::Skeleton& skeleton) {
+  std::vector<const animation::Track*> tracks;
+  for (const animation::Track& track : clip.tracks) {
+    assert(track.bone >= 0 && track.bone < skeleton.size() && "track bone outside the skeleton");
+    if (!track.keys.empty()) tracks.push_back(&track);
+  }
+  std::stable_sort(
+      tracks.begin(), tracks.end(),
+      [](const animation::Track* a, const animation::Track* b) { return a->bone < b->bone; });
+  for (size_t i = 1; i < tracks.size(); ++i) {
+    assert(tracks[i - 1]->bone != tracks[i]->bone && "two tracks for one bone");
+  }
+  (void)skeleton;
+  return tracks;
+}
+
+void AppendTracks(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                  std::string* out) {
+  *out += " \"tracks\": [";
+  const std::vector<const animation::Track*> tracks = TracksToWrite(document.clip, skeleton);
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    *out += i == 0 ? "\n" : ",\n";
+    AppendTrack(*tracks[i], skeleton, out);
+  }
+  *out += "],\n";
+}
+
+void AppendHandles(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                   std::string* out) {
+  *out += " \"ik_handles\": [";
+  for (size_t i = 0; i < document.handles.size(); ++i) {
+    const rig::IkHandleSetup& handle = document.handles[i];
+    assert(handle.bone >= 0 && handle.bone < skeleton.size() && "handle outside the skeleton");
+    *out += i == 0 ? "\n  " : ",\n  ";
+    *out += "{\"bone\": " + JsonString(skeleton.bone(handle.bone).name) +
+            ", \"pinned\": " + (handle.pinned ? "true" : "false") + "}";
+  }
+  *out += "]}\n";
+}
+
+void AppendHeader(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                  std::string* out) {
+  *out +=
+      "{\"format\": \"marionette-keys\", \"version\": " + std::to_string(kKeyframeVersion) + ",\n";
+  *out += " \"rig\": {\"path\": " + JsonString(document.rig_path) +
+          ", \"fingerprint\": " + JsonString(SkeletonFingerprint(skeleton)) + "},\n";
+  *out += " \"fps\": ";
+  AppendNumber(document.range.fps, out);
+  *out += ", \"range\": {\"start_frame\": " + std::to_string(document.range.start_frame) +
+          ", \"end_frame\": " + std::to_string(document.range.end_frame) + "},\n";
+}
+
+}  // namespace
+
+std::string SkeletonFingerprint(const rig::Skeleton& skeleton) {
+  uint64_t hash = kFnvOffset;
+  for (const rig::Bone& bone : skeleton.bones()) HashBytes(FingerprintBytes(bone), &hash);
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+std::string WriteKeyframeText(const KeyframeDocument& document, const rig::Skeleton& skeleton) {
+  std::string out;
+  AppendHeader(document, skeleton, &out);
+  AppendTracks(document, skeleton, &out);
+  AppendHandles(document, skeleton, &out);
+  return out;
+}
+
+bool IsKeyframeFile(const std::string& path) {
+  if (path.ends_with(".keys.json")) return true;
+  if (fs::path(path).extension() != ".json") return false;
+  const Result<JsonDocument> json = JsonDocument::Read(path);
+  if (!json.ok()) return false;
+  const std::optional<JsonValue> format = json->root().Find("format");
+  if (!format || !format->IsString()) return false;
+  return *format->String() == kKeyframeFormat;
+}
+
+Result<std::string> ReadKeyframeRigPath(const std::string& path) {
+  const Result<JsonDocument> json = JsonDocument::Read(path);
+  if (!json.ok()) return json.error();
+  const JsonValue root = json->root();
+  const Status header = CheckKeyframeHeader(root);
+  if (!header.ok()) return header.error();
+  const Result<KeyframeRigReference> reference = ReadKeyframeRigReference(root);
+  if (!reference.ok()) return reference.error();
+  const fs::path resolved = (fs::path(path).parent_path() / reference->path).lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec)) {
+    return root.Get("rig")->Get("path")->ErrorAt("rig file " + JsonString(reference->path) +
+                                                 " not found (looked for " + resolved.string() +
+                                                 ")");
+  }
+  return resolved.string();
+}
+
+Result<KeyframeLoad> ReadKeyframeFile(const std::string& path, const rig::Skeleton& skeleton) {
+  const Result<std::string> text = ReadFileBytes(path);
+  if (!text.ok()) return text.error();
+  return ReadKeyframeText(*text, BaseName(path), skeleton);
+}
+
+Status SaveKeyframeFile(const std::string& path, const KeyframeDocument& document,
+                        const rig::Skeleton& skeleton) {
+  return WriteFileAtomic(path, WriteKeyframeText(document, skeleton));
+}
+
+}  // namespace marionette::io

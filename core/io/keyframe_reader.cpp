@@ -1,0 +1,314 @@
+// ReadKeyframeText (declared in keyframe_file.h): validation and matching by bone name.
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/base/error_location.h"
+#include "core/base/format_number.h"
+#include "core/io/eval_json_writer.h"
+#include "core/io/json_access.h"
+#include "core/io/keyframe_file.h"
+#include "core/io/keyframe_header.h"
+
+namespace marionette::io {
+namespace {
+
+// How many rig bones the "bones without a track" warning names before "and N more".
+constexpr size_t kMaxListedBones = 8;
+
+// Member `key` of `object` read with `read` (a JsonValue accessor), or the error naming it.
+template <typename T>
+Result<T> ReadMember(const JsonValue& object, std::string_view key,
+                     Result<T> (JsonValue::*read)() const) {
+  Result<JsonValue> member = object.Get(key);
+  if (!member.ok()) return member.error();
+  return ((*member).*read)();
+}
+
+std::string Quoted(const std::string& name) { return JsonString(name); }
+
+std::string KeysLeftOut(size_t count) {
+  return count == 1 ? "its 1 key is left out"
+                    : "its " + std::to_string(count) + " keys are left out";
+}
+
+// The clip name for file name `file`: without ".keys.json", or else without its extension.
+std::string ClipName(std::string_view file) {
+  constexpr std::string_view kSuffix = ".keys.json";
+  if (file.size() > kSuffix.size() && file.ends_with(kSuffix)) {
+    return std::string(file.substr(0, file.size() - kSuffix.size()));
+  }
+  const size_t dot = file.find_last_of('.');
+  return std::string(dot == std::string_view::npos || dot == 0 ? file : file.substr(0, dot));
+}
+
+// Resolves bone names against the rig and collects the warnings of a differing fingerprint.
+class BoneMatcher {
+ public:
+  BoneMatcher(const rig::Skeleton& skeleton, bool fingerprint_matches,
+              std::vector<std::string>* warnings)
+      : skeleton_(skeleton), fingerprint_matches_(fingerprint_matches), warnings_(warnings) {}
+
+  // The string at `value` (a "bone" member), checked to appear once in its list; `seen` maps
+  // names to the path where they were first listed.
+  static Result<std::string> ReadName(const JsonValue& value,
+                                      std::map<std::string, std::string>* seen) {
+    Result<std::string> name = value.String();
+    if (!name.ok()) return name.error();
+    const auto [it, inserted] = seen->emplace(*name, value.path());
+    if (!inserted) {
+      return value.ErrorAt(Quoted(*name) + " is listed twice (also at " + it->second + ")");
+    }
+    return name;
+  }
+
+  // The skeleton index of `name` (read at `value`); -1 when the rig has no such bone and the
+  // fingerprint differs (Drop() then says what is left out); an error when it matches.
+  Result<int> Find(const JsonValue& value, const std::string& name) const {
+    const int index = skeleton_.FindBone(name);
+    if (index < 0 && fingerprint_matches_) {
+      return value.ErrorAt(Quoted(name) +
+                           " is not in the rig, yet the rig's fingerprint matches the file's");
+    }
+    return index;
+  }
+
+  // Warns that the rig has no bone `name` (read at `value`): `what_is_left_out` says what that
+  // costs ("its 12 keys are left out").
+  void Drop(const JsonValue& value, const std::string& name, const std::string& what_is_left_out) {
+    warnings_->push_back(
+        value.ErrorAt(Quoted(name) + " is not in the rig; " + what_is_left_out).message);
+    ++dropped_;
+  }
+
+  int dropped() const { return dropped_; }
+
+ private:
+  const rig::Skeleton& skeleton_;
+  bool fingerprint_matches_;
+  std::vector<std::string>* warnings_;
+  int dropped_ = 0;
+};
+
+Result<animation::TimeRange> ReadTimeRange(const JsonValue& root) {
+  animation::TimeRange range;
+  Result<double> fps = ReadMember(root, "fps", &JsonValue::Number);
+  if (!fps.ok()) return fps.error();
+  if (!(*fps > 0)) return root.Get("fps")->ErrorAt("must be > 0 (got " + FormatNumber(*fps) + ")");
+  range.fps = *fps;
+  Result<JsonValue> frames = root.Get("range");
+  if (!frames.ok()) return frames.error();
+  Result<int> start = ReadMember(*frames, "start_frame", &JsonValue::Int);
+  if (!start.ok()) return start.error();
+  Result<int> end = ReadMember(*frames, "end_frame", &JsonValue::Int);
+  if (!end.ok()) return end.error();
+  if (*start > *end) {
+    return frames->ErrorAt("start_frame " + std::to_string(*start) + " is after end_frame " +
+                           std::to_string(*end));
+  }
+  range.start_frame = *start;
+  range.end_frame = *end;
+  return range;
+}
+
+Result<animation::Key> ReadKey(const JsonValue& value) {
+  animation::Key key;
+  Result<double> t = ReadMember(value, "t", &JsonValue::Number);
+  if (!t.ok()) return t.error();
+  if (*t < 0) {
+    return value.Get("t")->ErrorAt("negative time " + FormatNumber(*t) +
+                                   " (key times are seconds ≥ 0)");
+  }
+  key.time = *t;
+  Result<Vec3> xzx = ReadMember(value, "xzx", &JsonValue::Vector3);
+  if (!xzx.ok()) return xzx.error();
+  key.xzx = *xzx;
+  Result<std::string> name = ReadMember(value, "interpolation", &JsonValue::String);
+  if (!name.ok()) return name.error();
+  if (!animation::ParseInterpolation(*name, &key.interpolation)) {
+    return value.Get("interpolation")
+        ->ErrorAt("unknown interpolation " + Quoted(*name) +
+                  " (expected \"catmull-rom\", \"linear\" or \"step\")");
+  }
+  return key;
+}
+
+// Key k (at `value`) must come strictly after key k − 1.
+Status CheckKeyOrder(const JsonValue& value, size_t k, double previous, double time) {
+  if (time > previous) return Status::Ok();
+  const std::string before = "keys[" + std::to_string(k - 1) + "]";
+  if (time == previous) {
+    return value.Get("t")->ErrorAt("duplicate key time " + FormatNumber(time) + " (" + before +
+                                   " has the same time)");
+  }
+  return value.Get("t")->ErrorAt("key times must be strictly increasing (" + FormatNumber(time) +
+                                 " after " + FormatNumber(previous) + " at " + before + ")");
+}
+
+Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track) {
+  Result<JsonValue> keys_value = track.Get("keys");
+  if (!keys_value.ok()) return keys_value.error();
+  Result<std::vector<JsonValue>> elements = keys_value->Elements();
+  if (!elements.ok()) return elements.error();
+  std::vector<animation::Key> keys;
+  for (size_t k = 0; k < elements->size(); ++k) {
+    const JsonValue& element = (*elements)[k];
+    Result<animation::Key> key = ReadKey(element);
+    if (!key.ok()) return key.error();
+    if (k > 0) {
+      const Status order = CheckKeyOrder(element, k, keys.back().time, key->time);
+      if (!order.ok()) return order.error();
+    }
+    keys.push_back(*key);
+  }
+  return keys;
+}
+
+// One element of "tracks": appended to *clip when its bone is in the rig and it has keys.
+Status ReadTrack(const JsonValue& value, BoneMatcher* matcher,
+                 std::map<std::string, std::string>* seen, animation::Clip* clip) {
+  Result<JsonValue> bone_value = value.Get("bone");
+  if (!bone_value.ok()) return bone_value.error();
+  Result<std::string> name = BoneMatcher::ReadName(*bone_value, seen);
+  if (!name.ok()) return name.error();
+  Result<int> bone = matcher->Find(*bone_value, *name);
+  if (!bone.ok()) return bone.error();
+  Result<std::vector<animation::Key>> keys = ReadKeys(value);
+  if (!keys.ok()) return keys.error();
+  if (*bone < 0) {
+    matcher->Drop(*bone_value, *name, KeysLeftOut(keys->size()));
+  } else if (!keys->empty()) {
+    clip->tracks.push_back(animation::Track{*bone, std::move(keys).value()});
+  }
+  return Status::Ok();
+}
+
+// The tracks in skeleton order.
+Result<animation::Clip> ReadTracks(const JsonValue& root, BoneMatcher* matcher) {
+  Result<JsonValue> tracks = root.Get("tracks");
+  if (!tracks.ok()) return tracks.error();
+  Result<std::vector<JsonValue>> elements = tracks->Elements();
+  if (!elements.ok()) return elements.error();
+  animation::Clip clip;
+  std::map<std::string, std::string> seen;
+  for (const JsonValue& element : *elements) {
+    const Status status = ReadTrack(element, matcher, &seen, &clip);
+    if (!status.ok()) return status.error();
+  }
+  std::stable_sort(
+      clip.tracks.begin(), clip.tracks.end(),
+      [](const animation::Track& a, const animation::Track& b) { return a.bone < b.bone; });
+  return clip;
+}
+
+// One element of "ik_handles".
+Status ReadHandle(const JsonValue& value, BoneMatcher* matcher,
+                  std::map<std::string, std::string>* seen,
+                  std::vector<rig::IkHandleSetup>* handles) {
+  Result<JsonValue> bone_value = value.Get("bone");
+  if (!bone_value.ok()) return bone_value.error();
+  Result<std::string> name = BoneMatcher::ReadName(*bone_value, seen);
+  if (!name.ok()) return name.error();
+  Result<int> bone = matcher->Find(*bone_value, *name);
+  if (!bone.ok()) return bone.error();
+  Result<JsonValue> pinned = value.Get("pinned");
+  if (!pinned.ok()) return pinned.error();
+  Result<bool> flag = pinned->Bool();
+  if (!flag.ok()) return flag.error();
+  if (*bone < 0) {
+    matcher->Drop(*bone_value, *name, "the handle is left out");
+  } else {
+    handles->push_back(rig::IkHandleSetup{*bone, *flag});
+  }
+  return Status::Ok();
+}
+
+Result<std::vector<rig::IkHandleSetup>> ReadHandles(const JsonValue& root, BoneMatcher* matcher) {
+  Result<JsonValue> handles_value = root.Get("ik_handles");
+  if (!handles_value.ok()) return handles_value.error();
+  Result<std::vector<JsonValue>> elements = handles_value->Elements();
+  if (!elements.ok()) return elements.error();
+  std::vector<rig::IkHandleSetup> handles;
+  std::map<std::string, std::string> seen;
+  for (size_t i = 0; i < elements->size(); ++i) {
+    const Status status = ReadHandle((*elements)[i], matcher, &seen, &handles);
+    if (!status.ok()) return status.error();
+  }
+  return handles;
+}
+
+std::string FingerprintWarning(const JsonValue& root, const std::string& file_fingerprint,
+                               const std::string& rig_fingerprint) {
+  return root.Get("rig")
+      ->Get("fingerprint")
+      ->ErrorAt("the keys were made for a different rig (fingerprint " + file_fingerprint +
+                ", this rig's is " + rig_fingerprint + "); tracks and handles are matched by " +
+                "bone name")
+      .message;
+}
+
+// "<file>: rig bones without a track: "a", "b" (and 3 more)", when tracks were left out (a bone
+// may have been renamed); nothing otherwise.
+void AddUnmatchedBonesWarning(std::string_view file, const rig::Skeleton& skeleton,
+                              const animation::Clip& clip, std::vector<std::string>* warnings) {
+  std::vector<std::string> names;
+  for (int i = 0; i < skeleton.size(); ++i) {
+    if (!clip.FindTrack(i)) names.push_back(Quoted(skeleton.bone(i).name));
+  }
+  if (names.empty()) return;
+  std::string list;
+  for (size_t i = 0; i < std::min(names.size(), kMaxListedBones); ++i) {
+    list += (i == 0 ? "" : ", ") + names[i];
+  }
+  if (names.size() > kMaxListedBones) {
+    list += " (and " + std::to_string(names.size() - kMaxListedBones) + " more)";
+  }
+  warnings->push_back(MakeError(file, "", "rig bones without a track: " + list).message);
+}
+
+// Everything after the header: the parts of the document, matched to `skeleton`.
+Status ReadBody(const JsonValue& root, std::string_view file, const rig::Skeleton& skeleton,
+                KeyframeLoad* load) {
+  Result<KeyframeRigReference> reference = ReadKeyframeRigReference(root);
+  if (!reference.ok()) return reference.error();
+  Result<animation::TimeRange> range = ReadTimeRange(root);
+  if (!range.ok()) return range.error();
+  const std::string rig_fingerprint = SkeletonFingerprint(skeleton);
+  load->fingerprint_matches = reference->fingerprint == rig_fingerprint;
+  if (!load->fingerprint_matches) {
+    load->warnings.push_back(FingerprintWarning(root, reference->fingerprint, rig_fingerprint));
+  }
+  BoneMatcher matcher(skeleton, load->fingerprint_matches, &load->warnings);
+  Result<animation::Clip> clip = ReadTracks(root, &matcher);
+  if (!clip.ok()) return clip.error();
+  const int dropped_tracks = matcher.dropped();
+  Result<std::vector<rig::IkHandleSetup>> handles = ReadHandles(root, &matcher);
+  if (!handles.ok()) return handles.error();
+  if (dropped_tracks > 0) AddUnmatchedBonesWarning(file, skeleton, *clip, &load->warnings);
+  load->document.rig_path = std::move(reference->path);
+  load->document.range = *range;
+  load->document.clip = std::move(clip).value();
+  load->document.clip.name = ClipName(file);
+  load->document.handles = std::move(handles).value();
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<KeyframeLoad> ReadKeyframeText(std::string_view text, std::string_view file,
+                                      const rig::Skeleton& skeleton) {
+  const Result<JsonDocument> json = JsonDocument::Parse(text, file);
+  if (!json.ok()) return json.error();
+  const JsonValue root = json->root();
+  const Status header = CheckKeyframeHeader(root);
+  if (!header.ok()) return header.error();
+  KeyframeLoad load;
+  const Status body = ReadBody(root, file, skeleton, &load);
+  if (!body.ok()) return body.error();
+  return load;
+}
+
+}  // namespace marionette::io

@@ -1,0 +1,335 @@
+#include "core/io/keyframe_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/io/seed_rig_reader.h"
+#include "tests/core/io/reader_test_files.h"
+#include "tests/support/rig_builders.h"
+#include "tests/support/test_data.h"
+
+namespace marionette::io {
+namespace {
+
+namespace fs = std::filesystem;
+using animation::Interpolation;
+using animation::Key;
+using animation::Track;
+using testing::MakeBone;
+using testing::WriteTestFile;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int EntryCount(const std::string& dir) {
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  return entries;
+}
+
+// hip -> thigh -> knee "L" (a name that needs escaping), and a second root "tail"; rest
+// transforms with awkward numbers (a 30° turn, 0.1 offsets).
+rig::Skeleton MakeLeg() {
+  const Mat3 turn = Eigen::AngleAxisd(std::numbers::pi / 6, Vec3::UnitZ()).toRotationMatrix();
+  std::vector<rig::Bone> bones = {
+      MakeBone(-1, Vec3(0, 0.1, 0), 0.5), MakeBone(0, Vec3(0.5, 0.1, 0), 0.4, turn),
+      MakeBone(1, Vec3(0.8, 0.3, 0), 0.3, turn * turn), MakeBone(-1, Vec3(0, -0.2, 0.1), 0.2)};
+  const char* names[] = {"hip", "thigh", "knee \"L\"", "tail"};
+  for (size_t i = 0; i < bones.size(); ++i) bones[i].name = names[i];
+  return rig::Skeleton::Create(std::move(bones), "leg").value();
+}
+
+KeyframeDocument MakeLegDocument() {
+  KeyframeDocument document;
+  document.rig_path = "../rigs/leg.json";
+  document.range = {30.0, -5, 90};
+  // Out of skeleton order and with an empty track: the writer sorts and drops.
+  document.clip.tracks = {
+      Track{2,
+            {Key{0.0, Vec3(0, 0, 0), Interpolation::kCatmullRom},
+             Key{0.1, Vec3(1.0 / 3.0, -360, 1e-17), Interpolation::kLinear},
+             Key{2.5, Vec3(10, 20, 30), Interpolation::kStep}}},
+      Track{1, {}},
+      Track{0, {Key{1.0 / 3.0, Vec3(0.1, 0.2, 0.3), Interpolation::kCatmullRom}}},
+  };
+  document.handles = {{2, true}, {0, false}};
+  return document;
+}
+
+TEST(KeyframeFile, WritesTheDocumentedLayout) {
+  const rig::Skeleton chain = testing::MakeChain(2, 1.0);
+  KeyframeDocument document;
+  document.rig_path = "chain.json";
+  document.clip.tracks = {Track{1,
+                                {Key{0, Vec3(0, 0, 0), Interpolation::kCatmullRom},
+                                 Key{0.5, Vec3(10, -20, 0.1), Interpolation::kStep}}},
+                          Track{0, {}}};
+  document.handles = {{1, true}};
+  EXPECT_EQ(WriteKeyframeText(document, chain),
+            "{\"format\": \"marionette-keys\", \"version\": 1,\n"
+            " \"rig\": {\"path\": \"chain.json\", \"fingerprint\": \"f9c2b2482bcaaf0f\"},\n"
+            " \"fps\": 24, \"range\": {\"start_frame\": 0, \"end_frame\": 48},\n"
+            " \"tracks\": [\n"
+            "  {\"bone\": \"bone_1\", \"keys\": [\n"
+            "    {\"t\": 0, \"xzx\": [0, 0, 0], \"interpolation\": \"catmull-rom\"},\n"
+            "    {\"t\": 0.5, \"xzx\": [10, -20, 0.10000000000000001], \"interpolation\": "
+            "\"step\"}]}],\n"
+            " \"ik_handles\": [\n"
+            "  {\"bone\": \"bone_1\", \"pinned\": true}]}\n");
+}
+
+TEST(KeyframeFile, WritesAnEmptyDocument) {
+  const rig::Skeleton chain = testing::MakeChain(2, 1.0);
+  KeyframeDocument document;
+  document.rig_path = "chain.json";
+  const std::string text = WriteKeyframeText(document, chain);
+  EXPECT_NE(text.find(" \"tracks\": [],\n \"ik_handles\": []}\n"), std::string::npos) << text;
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "empty.keys.json", chain);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_TRUE(load->document.clip.tracks.empty());
+  EXPECT_TRUE(load->document.handles.empty());
+  EXPECT_EQ(WriteKeyframeText(load->document, chain), text);
+}
+
+// Hash input for MakeChain(2, 1): "bone_0\0-1\0" + identity rows + "\0", "bone_1\0" "0\0" +
+// rows with x translation 1 + "\0"; the value was computed independently of this code.
+TEST(KeyframeFile, FingerprintIsFnv1aOfNamesParentsAndRestTransforms) {
+  const rig::Skeleton chain = testing::MakeChain(2, 1.0);
+  EXPECT_EQ(SkeletonFingerprint(chain), "f9c2b2482bcaaf0f");
+  EXPECT_EQ(SkeletonFingerprint(rig::Skeleton()), "cbf29ce484222325");  // the offset basis
+
+  const rig::Skeleton leg = MakeLeg();
+  EXPECT_EQ(SkeletonFingerprint(leg), SkeletonFingerprint(MakeLeg()));
+  EXPECT_EQ(SkeletonFingerprint(leg).size(), 16u);
+  std::vector<rig::Bone> bones(leg.bones().begin(), leg.bones().end());
+  const auto changed = [&](auto change) {
+    std::vector<rig::Bone> copy = bones;
+    change(copy);
+    return SkeletonFingerprint(rig::Skeleton::Create(copy, "leg").value());
+  };
+  const std::string original = SkeletonFingerprint(leg);
+  EXPECT_NE(changed([](std::vector<rig::Bone>& b) { b[1].name = "thigh2"; }), original);
+  EXPECT_NE(changed([](std::vector<rig::Bone>& b) { b[3].parent = 0; }), original);
+  EXPECT_NE(changed([](std::vector<rig::Bone>& b) {
+              b[2].rest_T.translation().x() = std::nextafter(0.8, 1.0);
+            }),
+            original);
+  // Lengths and limits are not part of the fingerprint.
+  EXPECT_EQ(changed([](std::vector<rig::Bone>& b) {
+              b[2].length = 7;
+              b[2].xzx_max = Vec3(1, 2, 3);
+            }),
+            original);
+}
+
+TEST(KeyframeFile, SaveLoadSaveIsByteIdentical) {
+  const rig::Skeleton leg = MakeLeg();
+  const KeyframeDocument document = MakeLegDocument();
+  const std::string dir = testing::MakeTempDir("keys");
+  const std::string path = dir + "/walk.keys.json";
+  ASSERT_TRUE(SaveKeyframeFile(path, document, leg).ok());
+  const std::string first = Slurp(path);
+
+  const Result<KeyframeLoad> load = ReadKeyframeFile(path, leg);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_TRUE(load->fingerprint_matches);
+  EXPECT_TRUE(load->warnings.empty());
+  const KeyframeDocument& read = load->document;
+  EXPECT_EQ(read.rig_path, "../rigs/leg.json");
+  EXPECT_EQ(read.range, document.range);
+  EXPECT_EQ(read.clip.name, "walk");
+  ASSERT_EQ(read.clip.tracks.size(), 2u);  // the empty track is not written
+  EXPECT_EQ(read.clip.tracks[0], document.clip.tracks[2]);
+  EXPECT_EQ(read.clip.tracks[1], document.clip.tracks[0]);  // bit-exact: 17 digits round-trip
+  EXPECT_EQ(read.handles, document.handles);
+
+  ASSERT_TRUE(SaveKeyframeFile(path, read, leg).ok());
+  EXPECT_EQ(Slurp(path), first);
+  EXPECT_EQ(EntryCount(dir), 1);  // no temporary file left
+}
+
+TEST(KeyframeFile, RobotArmClipRoundTrip) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const SeedRig seed = ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json")).value();
+  // Computed independently from robot-arm.json with "%.17g" text and FNV-1a.
+  EXPECT_EQ(SkeletonFingerprint(seed.rig.skeleton), "97af35a7b4bbb67a");
+  KeyframeDocument document;
+  document.rig_path = "robot-arm.json";
+  document.range = {24.0, 0, 144};
+  document.clip = seed.clip;
+  document.handles = {{6, false}, {3, true}};
+  const std::string first = WriteKeyframeText(document, seed.rig.skeleton);
+  const Result<KeyframeLoad> load =
+      ReadKeyframeText(first, "robot-arm.keys.json", seed.rig.skeleton);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_EQ(load->document.clip.tracks, seed.clip.tracks);
+  EXPECT_EQ(load->document.clip.KeyCount(), 32);
+  EXPECT_EQ(load->document.handles, document.handles);
+  EXPECT_EQ(WriteKeyframeText(load->document, seed.rig.skeleton), first);
+}
+
+// The leg with "thigh" renamed "upper_leg": a different fingerprint, matched by name.
+TEST(KeyframeFile, DifferentFingerprintMatchesByNameAndWarns) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  document.clip.tracks[1].keys = {Key{0, Vec3(1, 2, 3), Interpolation::kLinear},
+                                  Key{1, Vec3(4, 5, 6), Interpolation::kLinear}};
+  document.handles.push_back({1, false});
+  const std::string text = WriteKeyframeText(document, leg);
+
+  std::vector<rig::Bone> bones(leg.bones().begin(), leg.bones().end());
+  bones[1].name = "upper_leg";
+  const rig::Skeleton renamed = rig::Skeleton::Create(bones, "renamed").value();
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", renamed);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_FALSE(load->fingerprint_matches);
+  const std::vector<std::string> expected = {
+      "walk.keys.json: rig.fingerprint: the keys were made for a different rig (fingerprint " +
+          SkeletonFingerprint(leg) + ", this rig's is " + SkeletonFingerprint(renamed) +
+          "); tracks and handles are matched by bone name",
+      "walk.keys.json: tracks[1].bone: \"thigh\" is not in the rig; its 2 keys are left out",
+      "walk.keys.json: ik_handles[2].bone: \"thigh\" is not in the rig; the handle is left out",
+      "walk.keys.json: rig bones without a track: \"upper_leg\", \"tail\""};
+  EXPECT_EQ(load->warnings, expected);
+  ASSERT_EQ(load->document.clip.tracks.size(), 2u);
+  EXPECT_EQ(load->document.clip.tracks[0].bone, 0);
+  EXPECT_EQ(load->document.clip.tracks[1].bone, 2);
+  EXPECT_EQ(load->document.clip.tracks[1].keys, document.clip.tracks[0].keys);
+  EXPECT_EQ(load->document.handles, (std::vector<rig::IkHandleSetup>{{2, true}, {0, false}}));
+}
+
+// A rig whose bones come in another order: every name is found, only the fingerprint warns.
+TEST(KeyframeFile, ReorderedRigMatchesEveryTrackByName) {
+  const rig::Skeleton leg = MakeLeg();
+  const KeyframeDocument document = MakeLegDocument();
+  const std::string text = WriteKeyframeText(document, leg);
+  std::vector<rig::Bone> bones(leg.bones().begin(), leg.bones().end());
+  std::vector<rig::Bone> reordered = {bones[3], bones[0], bones[1], bones[2]};
+  reordered[2].parent = 1;
+  reordered[3].parent = 2;
+  const rig::Skeleton other = rig::Skeleton::Create(reordered, "reordered").value();
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", other);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_FALSE(load->fingerprint_matches);
+  ASSERT_EQ(load->warnings.size(), 1u);
+  EXPECT_NE(load->warnings[0].find("rig.fingerprint: the keys were made for a different rig"),
+            std::string::npos);
+  ASSERT_EQ(load->document.clip.tracks.size(), 2u);
+  EXPECT_EQ(load->document.clip.tracks[0].bone, 1);  // hip
+  EXPECT_EQ(load->document.clip.tracks[0].keys, document.clip.tracks[2].keys);
+  EXPECT_EQ(load->document.clip.tracks[1].bone, 3);  // knee "L"
+  EXPECT_EQ(load->document.handles, (std::vector<rig::IkHandleSetup>{{3, true}, {1, false}}));
+}
+
+TEST(KeyframeFile, RigPathIsResolvedAgainstTheFileFolder) {
+  const std::string dir = testing::MakeTempDir("keys");
+  fs::create_directories(dir + "/rigs");
+  fs::create_directories(dir + "/anim");
+  WriteTestFile(dir + "/rigs", "leg.json", "{}");
+  const rig::Skeleton leg = MakeLeg();
+  const KeyframeDocument document = MakeLegDocument();  // rig_path "../rigs/leg.json"
+  const std::string path = dir + "/anim/walk.keys.json";
+  ASSERT_TRUE(SaveKeyframeFile(path, document, leg).ok());
+  const Result<std::string> rig_path = ReadKeyframeRigPath(path);
+  ASSERT_TRUE(rig_path.ok()) << rig_path.error().message;
+  EXPECT_EQ(*rig_path, dir + "/rigs/leg.json");
+
+  fs::remove(dir + "/rigs/leg.json");
+  const Result<std::string> missing = ReadKeyframeRigPath(path);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message,
+            "walk.keys.json: rig.path: rig file \"../rigs/leg.json\" not found (looked for " + dir +
+                "/rigs/leg.json)");
+  const Result<std::string> wrong_version = ReadKeyframeRigPath(
+      WriteTestFile(dir, "v2.keys.json", R"({"format": "marionette-keys", "version": 2})"));
+  ASSERT_FALSE(wrong_version.ok());
+  EXPECT_EQ(wrong_version.error().message,
+            "v2.keys.json: version: version 2 is not supported (supported: version 1)");
+  EXPECT_FALSE(ReadKeyframeRigPath(dir + "/absent.keys.json").ok());
+}
+
+TEST(KeyframeFile, RecognisesKeyframeFiles) {
+  const std::string dir = testing::MakeTempDir("keys");
+  EXPECT_TRUE(IsKeyframeFile(dir + "/not-there.keys.json"));  // by name
+  EXPECT_TRUE(IsKeyframeFile(
+      WriteTestFile(dir, "walk.json", R"({"format": "marionette-keys", "version": 7})")));
+  EXPECT_FALSE(IsKeyframeFile(WriteTestFile(dir, "rig.json", R"({"bones": []})")));
+  EXPECT_FALSE(IsKeyframeFile(WriteTestFile(dir, "eval.json", R"({"format": "marionette-eval"})")));
+  EXPECT_FALSE(IsKeyframeFile(WriteTestFile(dir, "broken.json", "{")));
+  EXPECT_FALSE(IsKeyframeFile(dir + "/walk.bvh"));
+}
+
+TEST(KeyframeFile, ClipIsNamedAfterTheFile) {
+  const rig::Skeleton chain = testing::MakeChain(1, 1.0);
+  KeyframeDocument document;
+  document.rig_path = "chain.json";
+  const std::string text = WriteKeyframeText(document, chain);
+  EXPECT_EQ(ReadKeyframeText(text, "walk.keys.json", chain)->document.clip.name, "walk");
+  EXPECT_EQ(ReadKeyframeText(text, "run.json", chain)->document.clip.name, "run");
+  EXPECT_EQ(ReadKeyframeText(text, "jump", chain)->document.clip.name, "jump");
+}
+
+TEST(KeyframeFile, SaveIntoAFolderThatCannotExistKeepsTheOldFileAndSaysWhy) {
+  const rig::Skeleton leg = MakeLeg();
+  const std::string dir = testing::MakeTempDir("keys");
+  const std::string old_path = dir + "/walk.keys.json";
+  ASSERT_TRUE(SaveKeyframeFile(old_path, MakeLegDocument(), leg).ok());
+  const std::string old_text = Slurp(old_path);
+  // The parent "folder" is the old file itself: no one, root included, can create a file there.
+  const Status status = SaveKeyframeFile(old_path + "/new.keys.json", MakeLegDocument(), leg);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().message,
+            "new.keys.json: cannot create a file in " + old_path + ": Not a directory");
+  EXPECT_EQ(Slurp(old_path), old_text);
+  EXPECT_EQ(EntryCount(dir), 1);
+
+  const Status missing =
+      SaveKeyframeFile(dir + "/no-such-folder/walk.keys.json", MakeLegDocument(), leg);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message, "walk.keys.json: cannot create a file in " + dir +
+                                         "/no-such-folder: No such file or directory");
+}
+
+// MARIONETTE_FAIL_WRITE_AFTER_BYTES (write_file_atomic.h) makes the write stop midway as on a
+// full disk.
+TEST(KeyframeFile, SaveFailingMidwayKeepsTheOldFileAndLeavesNoTemporary) {
+  const rig::Skeleton leg = MakeLeg();
+  const std::string dir = testing::MakeTempDir("keys");
+  const std::string path = dir + "/walk.keys.json";
+  KeyframeDocument old_document = MakeLegDocument();
+  old_document.clip.tracks.resize(1);
+  ASSERT_TRUE(SaveKeyframeFile(path, old_document, leg).ok());
+  const std::string old_text = Slurp(path);
+
+  ASSERT_EQ(setenv("MARIONETTE_FAIL_WRITE_AFTER_BYTES", "100", 1), 0);
+  const Status status = SaveKeyframeFile(path, MakeLegDocument(), leg);
+  unsetenv("MARIONETTE_FAIL_WRITE_AFTER_BYTES");
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().message, "walk.keys.json: write failed: No space left on device");
+  EXPECT_EQ(Slurp(path), old_text);
+  EXPECT_EQ(EntryCount(dir), 1);
+  ASSERT_TRUE(SaveKeyframeFile(path, MakeLegDocument(), leg).ok());  // without the hook
+  EXPECT_EQ(Slurp(path), WriteKeyframeText(MakeLegDocument(), leg));
+}
+
+TEST(KeyframeFile, MissingFileNamesIt) {
+  const Result<KeyframeLoad> load =
+      ReadKeyframeFile("/nonexistent-folder/walk.keys.json", MakeLeg());
+  ASSERT_FALSE(load.ok());
+  EXPECT_EQ(load.error().message.rfind("walk.keys.json: ", 0), 0u) << load.error().message;
+}
+
+}  // namespace
+}  // namespace marionette::io
