@@ -7,8 +7,11 @@
 
 namespace marionette::edit {
 
-Document::Document(rig::Rig rig, DocumentState state, std::string path)
-    : rig_(std::move(rig)), state_(std::move(state)), path_(std::move(path)) {
+Document::Document(rig::Rig rig, DocumentState state, std::string path, std::string rig_path)
+    : rig_(std::move(rig)),
+      state_(std::move(state)),
+      path_(std::move(path)),
+      rig_path_(rig_path.empty() ? path_ : std::move(rig_path)) {
   std::sort(state_.clip.tracks.begin(), state_.clip.tracks.end(),
             [](const animation::Track& a, const animation::Track& b) { return a.bone < b.bone; });
   assert(state_.pose_override.empty() ||

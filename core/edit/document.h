@@ -13,11 +13,14 @@ namespace marionette::edit {
 class Document {
  public:
   // Tracks of `state` are sorted by bone; a pose override must have #bones entries or none.
-  Document(rig::Rig rig, DocumentState state, std::string path);
+  // `path` is the file the document was opened from (or saved to); `rig_path` the rig file it
+  // animates ("" = the same as path, for a document opened from a rig).
+  Document(rig::Rig rig, DocumentState state, std::string path, std::string rig_path = "");
 
   const rig::Rig& rig() const { return rig_; }
   const DocumentState& state() const { return state_; }
   const std::string& path() const { return path_; }
+  const std::string& rig_path() const { return rig_path_; }
   int bone_count() const { return rig_.skeleton.size(); }
 
   // The pose shown at time t (seconds): the pose override when there is one, else the clip
@@ -34,6 +37,7 @@ class Document {
   rig::Rig rig_;
   DocumentState state_;
   std::string path_;
+  std::string rig_path_;
 };
 
 }  // namespace marionette::edit

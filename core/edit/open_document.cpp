@@ -1,6 +1,9 @@
 #include "core/edit/open_document.h"
 
 #include <cmath>
+#include <filesystem>
+
+#include "core/io/keyframe_file.h"
 
 namespace marionette::edit {
 
@@ -16,7 +19,42 @@ std::unique_ptr<Document> DocumentFromSeedRig(io::SeedRig seed, const std::strin
   return std::make_unique<Document>(std::move(seed.rig), std::move(state), path);
 }
 
+namespace {
+
+Result<OpenedDocument> OpenKeyframeFile(const std::string& path) {
+  Result<std::string> rig_path = io::ReadKeyframeRigPath(path);
+  if (!rig_path.ok()) return rig_path.error();
+  Result<io::SeedRig> seed = io::ReadSeedRig(*rig_path);
+  if (!seed.ok()) return seed.error();
+  Result<io::KeyframeLoad> keys = io::ReadKeyframeFile(path, seed->rig.skeleton);
+  if (!keys.ok()) return keys.error();
+  DocumentState state;
+  state.clip = std::move(keys->document.clip);
+  state.range = keys->document.range;
+  state.handles = std::move(keys->document.handles);
+  OpenedDocument opened;
+  opened.warnings = seed->warnings;
+  opened.warnings.insert(opened.warnings.end(), keys->warnings.begin(), keys->warnings.end());
+  opened.document =
+      std::make_unique<Document>(std::move(seed->rig), std::move(state), path, *rig_path);
+  return opened;
+}
+
+}  // namespace
+
+Status SaveDocument(const Document& document, const std::string& path) {
+  io::KeyframeDocument keys;
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  keys.rig_path =
+      std::filesystem::absolute(document.rig_path()).lexically_relative(folder).generic_string();
+  keys.range = document.state().range;
+  keys.clip = document.state().clip;
+  keys.handles = document.state().handles;
+  return io::SaveKeyframeFile(path, keys, document.rig().skeleton);
+}
+
 Result<OpenedDocument> OpenDocument(const std::string& path) {
+  if (io::IsKeyframeFile(path)) return OpenKeyframeFile(path);
   Result<io::SeedRig> seed = io::ReadSeedRig(path);
   if (!seed.ok()) return seed.error();
   OpenedDocument opened;

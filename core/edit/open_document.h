@@ -20,7 +20,13 @@ struct OpenedDocument {
 // handles, 24 fps, and a range from frame 0 to the last key (rounded up; 48 frames without keys).
 std::unique_ptr<Document> DocumentFromSeedRig(io::SeedRig seed, const std::string& path);
 
-// Opens a seed rig (.json with bones). Errors name the file and the place.
+// Opens a seed rig (.json with bones) or a keyframe file (with the rig it names; tracks are
+// matched by bone name and the warnings say what did not match). Errors name the file and the
+// place. Nothing else is touched: a failed open leaves the caller's document as it was.
 Result<OpenedDocument> OpenDocument(const std::string& path);
+
+// Saves the document's keys, range and IK handles as a keyframe file at `path` (atomically),
+// naming its rig relative to the file's folder.
+Status SaveDocument(const Document& document, const std::string& path);
 
 }  // namespace marionette::edit

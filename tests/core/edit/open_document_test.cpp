@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/animation/sample_track.h"
 #include "tests/support/test_data.h"
 
@@ -30,6 +32,46 @@ TEST(OpenDocument, IkConstraintsBecomeHandlesAndBadFilesFail) {
   Result<OpenedDocument> missing = OpenDocument("/nonexistent/rig.json");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("rig.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace marionette::edit
+
+namespace marionette::edit {
+namespace {
+
+TEST(SaveDocument, KeysSavedFromTheEditorReopenWithTheSameStateAndBytes) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  ASSERT_TRUE(opened.ok());
+  const std::string dir = testing::MakeTempDir("save");
+  const std::string path = dir + "/arm.keys.json";
+  ASSERT_TRUE(SaveDocument(*opened->document, path).ok());
+  Result<OpenedDocument> again = OpenDocument(path);
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->document->state().clip.tracks, opened->document->state().clip.tracks);
+  EXPECT_EQ(again->document->state().range, opened->document->state().range);
+  EXPECT_TRUE(again->warnings.empty());
+  const std::string path2 = dir + "/again.keys.json";
+  ASSERT_TRUE(SaveDocument(*again->document, path2).ok());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(path), slurp(path2));
+}
+
+TEST(SaveDocument, AFailedOpenLeavesTheOpenDocumentUntouched) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  ASSERT_TRUE(opened.ok());
+  const DocumentState before = opened->document->state();
+  const std::string dir = testing::MakeTempDir("bad");
+  std::ofstream(dir + "/broken.keys.json") << "{\"format\": \"marionette-keys\", \"version\": 1,";
+  Result<OpenedDocument> broken = OpenDocument(dir + "/broken.keys.json");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_NE(broken.error().message.find("broken.keys.json"), std::string::npos);
+  EXPECT_EQ(opened->document->state(), before);
 }
 
 }  // namespace
