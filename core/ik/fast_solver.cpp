@@ -320,7 +320,12 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
                         options,  budget, tolerance, skeleton.RestSize()};
   const Eigen::VectorXd start_theta =
       FlattenAngles(start).cwiseMax(setup.lower).cwiseMin(setup.upper);
-  Descent best = Descend(context, start_theta, options.max_iterations);
+  // A joint exactly on its stop is a poor start for a gradient method (a straight knee cannot
+  // tell which way to bend); when restarts are allowed (not during a drag), start with such
+  // channels moved slightly inside their range, as restart 0 would.
+  Descent best = Descend(
+      context, options.max_restarts > 0 ? RestartPose(channels, start_theta, 0) : start_theta,
+      options.max_iterations);
   int iterations = best.iterations;
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&
                   (best.reason == StopReason::kStalled || best.reason == StopReason::kLimit);

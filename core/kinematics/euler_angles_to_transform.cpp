@@ -31,7 +31,15 @@ Mat3 RotationZ(double degrees) {
 }
 
 Mat3 EulerAnglesToRotation(const Vec3& xzx_degrees) {
-  return RotationX(xzx_degrees.z()) * RotationZ(xzx_degrees.y()) * RotationX(xzx_degrees.x());
+  // Rx(θ3) · Rz(θ2) · Rx(θ1) multiplied out (the same as the three matrices, fewer operations).
+  const double c1 = std::cos(Radians(xzx_degrees.x())), s1 = std::sin(Radians(xzx_degrees.x()));
+  const double c2 = std::cos(Radians(xzx_degrees.y())), s2 = std::sin(Radians(xzx_degrees.y()));
+  const double c3 = std::cos(Radians(xzx_degrees.z())), s3 = std::sin(Radians(xzx_degrees.z()));
+  Mat3 r;
+  r << c2, -s2 * c1, s2 * s1,                                    //
+      c3 * s2, c3 * c2 * c1 - s3 * s1, -c3 * c2 * s1 - s3 * c1,  //
+      s3 * s2, s3 * c2 * c1 + c3 * s1, -s3 * c2 * s1 + c3 * c1;
+  return r;
 }
 
 Affine EulerAnglesToTransform(const Vec3& xzx_degrees) {

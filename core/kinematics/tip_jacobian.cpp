@@ -11,14 +11,6 @@ namespace {
 
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
-// True when bone `ancestor` is `bone` or one of its ancestors.
-bool IsAncestorOrSelf(const rig::Skeleton& skeleton, int ancestor, int bone) {
-  for (int b = bone; b >= 0; b = skeleton.bone(b).parent) {
-    if (b == ancestor) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 Affine ChannelFrame(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
@@ -56,11 +48,21 @@ void TipJacobian(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degree
     const rig::Bone& b = skeleton.bone(tip_bones[k]);
     tips[k] = transforms[static_cast<size_t>(tip_bones[k])] * (b.rest_T * Vec3(b.length, 0, 0));
   }
+  // moves[k * n + i]: bone i is tip k's bone or one of its ancestors.
+  std::vector<char> moves(tip_bones.size() * static_cast<size_t>(n), 0);
+  std::vector<char> any(static_cast<size_t>(n), 0);
+  for (size_t k = 0; k < tip_bones.size(); ++k) {
+    for (int b = tip_bones[k]; b >= 0; b = skeleton.bone(b).parent) {
+      moves[k * static_cast<size_t>(n) + static_cast<size_t>(b)] = 1;
+      any[static_cast<size_t>(b)] = 1;
+    }
+  }
   for (int i = 0; i < n; ++i) {
+    if (!any[static_cast<size_t>(i)]) continue;
     Vec3 joint;
     const Mat3 axes = ChannelAxes(skeleton, xzx_degrees, transforms, i, &joint);
     for (size_t k = 0; k < tip_bones.size(); ++k) {
-      if (!IsAncestorOrSelf(skeleton, i, tip_bones[k])) continue;
+      if (!moves[k * static_cast<size_t>(n) + static_cast<size_t>(i)]) continue;
       for (int c = 0; c < 3; ++c) {
         jacobian->block<3, 1>(3 * static_cast<Eigen::Index>(k), 3 * i + c) =
             kRadiansPerDegree * axes.col(c).cross(tips[k] - joint);
