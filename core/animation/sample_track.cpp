@@ -1,7 +1,5 @@
 #include "core/animation/sample_track.h"
 
-#include <algorithm>
-
 #include "core/animation/catmull_rom.h"
 
 namespace marionette::animation {
@@ -21,6 +19,18 @@ Vec3 SegmentValue(const std::vector<Key>& keys, size_t k, double t) {
       break;
   }
   return CatmullRomSegment(keys, k, t);
+}
+
+// The last key with time <= t, for keys[0].time <= t: std::upper_bound − 1, as a branch-free
+// binary search (its loop count depends only on #keys), because scrubbing to random times
+// mispredicts upper_bound's data-dependent branches about every other step.
+size_t LastKeyAtOrBefore(const std::vector<Key>& keys, double t) {
+  size_t base = 0;
+  for (size_t n = keys.size(); n > 1; n -= n / 2) {
+    const size_t middle = base + n / 2;
+    base = keys[middle].time <= t ? middle : base;
+  }
+  return base;
 }
 
 // True when t lies in segment k of keys (closed on the left, open on the right).
@@ -45,9 +55,7 @@ Vec3 SampleTrack(const Track& track, double t, size_t* segment_hint) {
     if (InSegment(keys, k + 1, t)) {
       ++k;
     } else {
-      const auto upper = std::upper_bound(keys.begin(), keys.end(), t,
-                                          [](double time, const Key& key) { return time < key.time; });
-      k = static_cast<size_t>(upper - keys.begin()) - 1;
+      k = LastKeyAtOrBefore(keys, t);
     }
   }
   *segment_hint = k;

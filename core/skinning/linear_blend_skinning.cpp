@@ -7,44 +7,54 @@
 namespace marionette::skinning {
 namespace {
 
-// Vertices per block: normals are renormalised a block at a time so sqrt and division (the
-// slowest instructions here) run as full-width vector instructions instead of once per vertex.
-constexpr int kBlock = 16;
+// Vertices per block. Normals are renormalised a block at a time: sqrt and division are the
+// slowest instructions here, and batched they run 4 lanes wide and overlap with the next block's
+// blending instead of stalling every vertex (bench/skinning_bench.cpp, docs/PERFORMANCE.md).
+constexpr int kBlock = 64;
 
-// Skins vertices [0, count) of a block with a compile-time slot count, so the slot loop unrolls.
-// The bone matrices are blended as Affine3d's 4x4 column-major storage (two 512-bit or four
-// 256-bit FMAs per influence); the blended columns then transform position and normal with
-// broadcast FMAs. Writes posed positions, unnormalised normals and their squared lengths.
-template <int kSlots>
+// True when all `Slots` weights of a vertex are 0 (weights are never negative).
+template <int Slots>
+bool NoInfluence(const double* w) {
+  double total = 0.0;
+  for (int k = 0; k < Slots; ++k) total += w[k];
+  return total == 0.0;
+}
+
+// Skins `count` vertices with a compile-time slot count, so the slot loop unrolls into
+// straight-line vector code. M = Σ_k w_k T_k is blended on Affine3d's own 4x4 column-major
+// storage (no repacking; two 512-bit or four 256-bit FMAs per influence), then the columns of M
+// transform the position and normal with broadcast FMAs.
+// Inputs: ids, w: count by Slots; p, rn: count by 3 (rest space; rn null for no normals).
+// Outputs: out_p count by 3 (posed space); normals[0, count) unnormalised (with rn only).
+template <int Slots>
 void SkinBlock(const AffineList& bones, const int32_t* ids, const double* w, const double* p,
-               const double* rn, int count, double* out_p, double* out_n, double* length2) {
-  for (int v = 0; v < count; ++v, ids += kSlots, w += kSlots, p += 3, out_p += 3) {
-    double total = w[0];
+               const double* rn, int count, double* out_p, Eigen::Vector4d* normals) {
+  for (int v = 0; v < count; ++v, ids += Slots, w += Slots, p += 3, out_p += 3) {
     Eigen::Matrix4d m = w[0] * bones[static_cast<size_t>(ids[0])].matrix();
-    for (int k = 1; k < kSlots; ++k) {
-      total += w[k];
-      m += w[k] * bones[static_cast<size_t>(ids[k])].matrix();
-    }
-    if (total == 0.0) m.setIdentity();  // no influence: keep the rest position and normal
+    for (int k = 1; k < Slots; ++k) m += w[k] * bones[static_cast<size_t>(ids[k])].matrix();
+    // The last row of an Affine3d is (0, 0, 0, 1), so m(3, 3) is Σ_k w_k: testing it first keeps
+    // the weight sum (a scalar dependency before every blend) off the common path.
+    if (m(3, 3) == 0.0 && NoInfluence<Slots>(w)) m.setIdentity();  // keeps the rest pose
     const Eigen::Vector4d pos = m.col(3) + m.col(0) * p[0] + m.col(1) * p[1] + m.col(2) * p[2];
     out_p[0] = pos[0];
     out_p[1] = pos[1];
     out_p[2] = pos[2];
     if (rn == nullptr) continue;
-    const Eigen::Vector4d nrm = m.col(0) * rn[0] + m.col(1) * rn[1] + m.col(2) * rn[2];
-    out_n[0] = nrm[0];
-    out_n[1] = nrm[1];
-    out_n[2] = nrm[2];
-    length2[v] = nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2];
+    normals[v] = m.col(0) * rn[0] + m.col(1) * rn[1] + m.col(2) * rn[2];
     rn += 3;
-    out_n += 3;
   }
 }
 
-// Divides the block's normals (count by 3) by their lengths; zero normals stay zero. Eigen's
-// 4-wide packet sqrt and division are exact IEEE operations (its 8-wide sqrt is a fast-math
-// approximation, and std::sqrt stays scalar because of errno).
-void NormaliseBlock(const double* length2, int count, double* normals) {
+// Writes a block's normals divided by their lengths to out_n (count by 3); zero normals stay
+// zero. Lanes past `count` (zeros or the previous block's normals) are computed, never written.
+// Eigen's 4-wide packet sqrt and division are the exact IEEE operations (std::sqrt would stay
+// scalar because of errno).
+void NormaliseBlock(const Eigen::Vector4d* normals, int count, double* out_n) {
+  alignas(32) double length2[kBlock];
+  for (int v = 0; v < kBlock; ++v) {  // written out: Eigen's head<3>() would not vectorise
+    const Eigen::Vector4d& n = normals[v];
+    length2[v] = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  }
   alignas(32) double inv[kBlock];
   for (int v = 0; v < kBlock; v += 4) {
     Eigen::Map<Eigen::Array4d, Eigen::Aligned32>(inv + v) =
@@ -52,25 +62,25 @@ void NormaliseBlock(const double* length2, int count, double* normals) {
   }
   for (int v = 0; v < kBlock; ++v) inv[v] = length2[v] > 0 ? inv[v] : 0.0;
   for (int v = 0; v < count; ++v) {
-    for (int c = 0; c < 3; ++c) normals[3 * v + c] *= inv[v];
+    for (int c = 0; c < 3; ++c) out_n[3 * v + c] = normals[v][c] * inv[v];
   }
 }
 
-template <int kSlots>
+template <int Slots>
 void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const MatX3d& rest_p,
              const MatX3d& rest_n, MatX3d* positions, MatX3d* normals) {
   const bool with_normals = rest_n.rows() > 0;
-  const int n = static_cast<int>(rest_p.rows());
-  for (int begin = 0; begin < n; begin += kBlock) {
-    const int count = std::min(kBlock, n - begin);
-    const size_t slot = static_cast<size_t>(begin) * kSlots;
-    alignas(32) double length2[kBlock] = {};
-    SkinBlock<kSlots>(bones, weights.all_bones().data() + slot,
-                      weights.all_weights().data() + slot, rest_p.data() + 3 * begin,
-                      with_normals ? rest_n.data() + 3 * begin : nullptr, count,
-                      positions->data() + 3 * begin,
-                      with_normals ? normals->data() + 3 * begin : nullptr, length2);
-    if (with_normals) NormaliseBlock(length2, count, normals->data() + 3 * begin);
+  const Eigen::Index n = rest_p.rows();
+  Eigen::Vector4d block_normals[kBlock];
+  for (Eigen::Vector4d& normal : block_normals) normal.setZero();
+  for (Eigen::Index begin = 0; begin < n; begin += kBlock) {
+    const int count = static_cast<int>(std::min<Eigen::Index>(kBlock, n - begin));
+    const Eigen::Index slot = begin * Slots;  // first weight slot of the block
+    const Eigen::Index xyz = 3 * begin;       // first coordinate of the block in #V by 3 arrays
+    SkinBlock<Slots>(bones, weights.all_bones().data() + slot, weights.all_weights().data() + slot,
+                     rest_p.data() + xyz, with_normals ? rest_n.data() + xyz : nullptr, count,
+                     positions->data() + xyz, block_normals);
+    if (with_normals) NormaliseBlock(block_normals, count, normals->data() + xyz);
   }
 }
 
@@ -93,7 +103,7 @@ void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normal
   if (with_normals) normals->resize(n, 3);
   if (n == 0) return;
   const int slots = weights.influences_per_vertex();
-  assert(slots >= 1 && slots <= rig::kMaxInfluences);
+  assert(slots >= 1 && slots <= rig::kMaxInfluences && "SkinWeights keeps 1..8 slots");
   kSkinBySlots[slots](transforms, weights, rest_positions, rest_normals, positions, normals);
 }
 

@@ -1,0 +1,158 @@
+// CPU skinning throughput: 100k vertices, 4 influences per vertex, 64 bones, positions + normals,
+// one thread. Compares marionette::skinning::LinearBlendSkinning with a naive per-influence
+// Eigen baseline in the same run (docs/PERFORMANCE.md).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/base/math_types.h"
+#include "core/rig/skin_weights.h"
+#include "core/skinning/linear_blend_skinning.h"
+#include "core/skinning/rigid_skinning.h"
+
+namespace marionette {
+namespace {
+
+constexpr int kVertices = 100'000;
+constexpr int kInfluences = 4;
+constexpr int kBones = 64;
+
+// Deterministic synthetic character: rest positions in [-1, 1]³ (rest space), unit normals,
+// 4 distinct bones per vertex with positive weights summing to 1, rigid bone transforms.
+struct SkinningData {
+  MatX3d rest_positions;  // #V by 3
+  MatX3d rest_normals;    // #V by 3, unit
+  rig::SkinWeights weights;
+  AffineList transforms;  // #bones, rest -> posed space
+};
+
+Vec3 RandomUnit(std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  return Vec3(normal(rng), normal(rng), normal(rng)).normalized();
+}
+
+SkinningData MakeData() {
+  std::mt19937 rng(20240611);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> positive(0.05, 1.0);
+  std::uniform_int_distribution<int32_t> bone(0, kBones - 1);
+  SkinningData data;
+  data.rest_positions.resize(kVertices, 3);
+  data.rest_normals.resize(kVertices, 3);
+  std::vector<int32_t> bones(static_cast<size_t>(kVertices) * kInfluences);
+  std::vector<double> weights(bones.size());
+  for (int v = 0; v < kVertices; ++v) {
+    data.rest_positions.row(v) = Vec3(unit(rng), unit(rng), unit(rng)).transpose();
+    data.rest_normals.row(v) = RandomUnit(rng).transpose();
+    for (int k = 0; k < kInfluences; ++k) {
+      const size_t slot = static_cast<size_t>(v) * kInfluences + static_cast<size_t>(k);
+      bool repeated = true;
+      while (repeated) {  // distinct bones within a vertex
+        bones[slot] = bone(rng);
+        repeated = false;
+        for (int j = 0; j < k; ++j)
+          repeated |= bones[slot - static_cast<size_t>(j + 1)] == bones[slot];
+      }
+      weights[slot] = positive(rng);
+    }
+  }
+  data.weights = rig::SkinWeights::FromSparse(kVertices, kInfluences, std::move(bones),
+                                              std::move(weights));  // renormalises to sum 1
+  for (int b = 0; b < kBones; ++b) {
+    Affine t = Affine::Identity();
+    const Vec3 axis = RandomUnit(rng);
+    t.linear() = Eigen::AngleAxisd(3.0 * unit(rng), axis).toRotationMatrix();
+    t.translation() = Vec3(unit(rng), unit(rng), unit(rng));
+    data.transforms.push_back(t);
+  }
+  return data;
+}
+
+const SkinningData& Data() {
+  static const SkinningData kData = MakeData();
+  return kData;
+}
+
+// The baseline: Σ_i w_i (T_i v) and Σ_i w_i (T_i.linear() n) per vertex with Eigen's Affine3d ×
+// Vector3d, then the normal renormalised.
+void NaiveSkinning(const SkinningData& data, MatX3d* positions, MatX3d* normals) {
+  const int n = static_cast<int>(data.rest_positions.rows());
+  positions->resize(n, 3);
+  normals->resize(n, 3);
+  for (int v = 0; v < n; ++v) {
+    const Vec3 rest_p = data.rest_positions.row(v).transpose();
+    const Vec3 rest_n = data.rest_normals.row(v).transpose();
+    Vec3 p = Vec3::Zero();
+    Vec3 normal = Vec3::Zero();
+    const auto bones = data.weights.bones(v);
+    const auto weights = data.weights.weights(v);
+    for (size_t k = 0; k < bones.size(); ++k) {
+      const Affine& t = data.transforms[static_cast<size_t>(bones[k])];
+      p += weights[k] * (t * rest_p);
+      normal += weights[k] * (t.linear() * rest_n);
+    }
+    positions->row(v) = p.transpose();
+    normals->row(v) = normal.normalized().transpose();
+  }
+}
+
+void BM_NaiveSkinning(benchmark::State& state) {
+  const SkinningData& data = Data();
+  MatX3d positions, normals;
+  for (auto _ : state) {
+    NaiveSkinning(data, &positions, &normals);
+    benchmark::DoNotOptimize(positions.data());
+    benchmark::DoNotOptimize(normals.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kVertices);
+}
+
+// Largest coordinate difference between two #V by 3 results.
+double MaxDifference(const MatX3d& a, const MatX3d& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+void BM_LinearBlendSkinning(benchmark::State& state) {
+  const SkinningData& data = Data();
+  MatX3d positions, normals, naive_positions, naive_normals;
+  skinning::LinearBlendSkinning(data.rest_positions, data.rest_normals, data.weights,
+                                data.transforms, &positions, &normals);
+  NaiveSkinning(data, &naive_positions, &naive_normals);
+  const double error =
+      std::max(MaxDifference(positions, naive_positions), MaxDifference(normals, naive_normals));
+  state.counters["max_diff_vs_naive"] = error;
+  if (!(error <= 1e-12)) state.SkipWithError("LinearBlendSkinning differs from the naive sum");
+  for (auto _ : state) {
+    skinning::LinearBlendSkinning(data.rest_positions, data.rest_normals, data.weights,
+                                  data.transforms, &positions, &normals);
+    benchmark::DoNotOptimize(positions.data());
+    benchmark::DoNotOptimize(normals.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kVertices);
+}
+
+// For information: each vertex follows only its heaviest bone.
+void BM_RigidSkinning(benchmark::State& state) {
+  const SkinningData& data = Data();
+  MatX3d positions, normals;
+  for (auto _ : state) {
+    skinning::RigidSkinning(data.rest_positions, data.rest_normals, data.weights, data.transforms,
+                            &positions, &normals);
+    benchmark::DoNotOptimize(positions.data());
+    benchmark::DoNotOptimize(normals.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kVertices);
+}
+
+BENCHMARK(BM_NaiveSkinning)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinearBlendSkinning)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RigidSkinning)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace marionette
+
+BENCHMARK_MAIN();
