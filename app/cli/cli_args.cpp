@@ -2,6 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "core/io/write_file_atomic.h"
 
 namespace marionette::cli {
 
@@ -12,6 +16,26 @@ bool ArgCursor::TakeValue(const std::string& name, std::string* value, std::stri
   }
   *value = Take();
   return true;
+}
+
+bool WantsHelp(const std::vector<std::string>& args) {
+  for (const std::string& arg : args) {
+    if (arg == "--help" || arg == "-h") return true;
+  }
+  return false;
+}
+
+int WriteOutput(const std::string& verb, const std::string& output, const std::string& text) {
+  if (output == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
+  }
+  const Status status = io::WriteFileAtomic(output, text);
+  if (!status.ok()) {
+    std::cerr << "marionette " << verb << ": " << status.error().message << "\n";
+    return kExitFailure;
+  }
+  return kExitOk;
 }
 
 std::optional<double> ParseDouble(const std::string& text) {

@@ -29,6 +29,13 @@ class ArgCursor {
   size_t next_ = 0;
 };
 
+// True when any argument is --help or -h.
+bool WantsHelp(const std::vector<std::string>& args);
+
+// Writes a verb's output: to standard output for "-", else atomically to the file. Returns the
+// exit code; a failure is reported on stderr as "marionette <verb>: <message>".
+int WriteOutput(const std::string& verb, const std::string& output, const std::string& text);
+
 // Parses a whole decimal number (no trailing characters, finite); nullopt otherwise.
 std::optional<double> ParseDouble(const std::string& text);
 std::optional<int> ParseInt(const std::string& text);

@@ -1,6 +1,5 @@
 #include "app/cli/eval_verb.h"
 
-#include <cstdio>
 #include <iostream>
 
 #include "app/cli/cli_args.h"
@@ -9,7 +8,6 @@
 #include "core/base/error_location.h"
 #include "core/io/eval_json_writer.h"
 #include "core/io/pose_file_reader.h"
-#include "core/io/write_file_atomic.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/skinning/linear_blend_skinning.h"
@@ -145,19 +143,6 @@ Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions
   return document;
 }
 
-int WriteOutput(const std::string& output, const std::string& text) {
-  if (output == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
-  }
-  const Status status = io::WriteFileAtomic(output, text);
-  if (!status.ok()) {
-    std::cerr << "marionette eval: " << status.error().message << "\n";
-    return kExitFailure;
-  }
-  return kExitOk;
-}
-
 // INPUT with its own animation; with --anim, the keyframe file's keys instead (and without INPUT,
 // the rig that file names).
 Result<LoadedInput> LoadEvalInput(const EvalOptions& options) {
@@ -192,11 +177,9 @@ const char* EvalHelp() {
 }
 
 int RunEval(const std::vector<std::string>& args) {
-  for (const std::string& arg : args) {
-    if (arg == "--help" || arg == "-h") {
-      std::cout << EvalHelp();
-      return kExitOk;
-    }
+  if (WantsHelp(args)) {
+    std::cout << EvalHelp();
+    return kExitOk;
   }
   EvalOptions options;
   std::string error;
@@ -215,7 +198,7 @@ int RunEval(const std::vector<std::string>& args) {
     std::cerr << "marionette eval: " << document.error().message << "\n";
     return kExitBadInput;
   }
-  return WriteOutput(options.output, io::WriteEvalJson(*document));
+  return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
 }
 
 }  // namespace marionette::cli

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -14,7 +13,6 @@
 #include "core/ik/seed_solver.h"
 #include "core/io/eval_json_writer.h"
 #include "core/io/pose_file_reader.h"
-#include "core/io/write_file_atomic.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 
@@ -225,11 +223,9 @@ const char* IkHelp() {
 }
 
 int RunIk(const std::vector<std::string>& args) {
-  for (const std::string& arg : args) {
-    if (arg == "--help" || arg == "-h") {
-      std::cout << IkHelp();
-      return kExitOk;
-    }
+  if (WantsHelp(args)) {
+    std::cout << IkHelp();
+    return kExitOk;
   }
   IkOptions options;
   std::string error;
@@ -251,13 +247,7 @@ int RunIk(const std::vector<std::string>& args) {
     start = std::move(pose).value();
   }
   const ik::IkResult result = Solve(skeleton, *problem, start, options);
-  const std::string text = IkJson(*input, options, result);
-  if (options.output == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
-  }
-  const Status written = io::WriteFileAtomic(options.output, text);
-  return written.ok() ? kExitOk : Fail(kExitFailure, written.error().message);
+  return WriteOutput("ik", options.output, IkJson(*input, options, result));
 }
 
 }  // namespace marionette::cli
