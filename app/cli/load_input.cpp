@@ -7,6 +7,7 @@
 #include "core/io/eval_json_writer.h"
 #include "core/io/keyframe_file.h"
 #include "core/io/seed_rig_reader.h"
+#include "core/skinning/ensure_skin_weights.h"
 
 namespace marionette::cli {
 namespace {
@@ -30,6 +31,7 @@ Result<LoadedInput> LoadRig(const std::string& path) {
   input.clip = std::move(seed->clip);
   input.ik_handle_bones = std::move(seed->ik_handle_bones);
   input.warnings = std::move(seed->warnings);
+  skinning::EnsureSkinWeights(&input.rig, &input.warnings);
   return input;
 }
 

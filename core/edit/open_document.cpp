@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/io/keyframe_file.h"
+#include "core/skinning/ensure_skin_weights.h"
 
 namespace marionette::edit {
 
@@ -34,6 +35,7 @@ Result<OpenedDocument> OpenKeyframeFile(const std::string& path) {
   state.handles = std::move(keys->document.handles);
   OpenedDocument opened;
   opened.warnings = seed->warnings;
+  skinning::EnsureSkinWeights(&seed->rig, &opened.warnings);
   opened.warnings.insert(opened.warnings.end(), keys->warnings.begin(), keys->warnings.end());
   opened.document =
       std::make_unique<Document>(std::move(seed->rig), std::move(state), path, *rig_path);
@@ -59,6 +61,7 @@ Result<OpenedDocument> OpenDocument(const std::string& path) {
   if (!seed.ok()) return seed.error();
   OpenedDocument opened;
   opened.warnings = seed->warnings;
+  skinning::EnsureSkinWeights(&seed->rig, &opened.warnings);
   opened.document = DocumentFromSeedRig(std::move(seed).value(), path);
   return opened;
 }

@@ -147,14 +147,19 @@ TEST(InfoVerb, DescribesTheRobotArm) {
   EXPECT_EQ(testing::RunMarionette("info --help").exit_code, 0);
 }
 
-TEST(InfoVerb, BeastWithoutWeightsWarns) {
+TEST(InfoVerb, BeastWithoutWeightsGetsAutomaticWeights) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/beast.json");
   const testing::CommandResult run =
       testing::RunMarionette("info '" + testing::SharedDataPath("seed-rigs/beast.json") + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("22 bones"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("weights: none"), std::string::npos) << run.out;
-  EXPECT_NE(run.err.find("warning: "), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("weights: up to 8 influences per vertex, 0 vertices without weight"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.err.find("weight file 'beast.dmat' not found"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("computed automatic skin weights (bone heat diffusion)"),
+            std::string::npos)
+      << run.err;
 }
 
 }  // namespace
