@@ -167,21 +167,36 @@ Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track) {
   return keys;
 }
 
-// One element of "tracks": appended to *clip when its bone is in the rig and it has keys.
-Status ReadTrack(const JsonValue& value, BoneMatcher* matcher,
-                 std::map<std::string, std::string>* seen, animation::Clip* clip) {
+// The "bone" member of a track or handle: its JSON value, its name, and the rig bone it names
+// (-1 when the rig lacks it and the fingerprint differs).
+struct BoneField {
+  JsonValue value;
+  std::string name;
+  int bone = -1;
+};
+
+Result<BoneField> ReadBoneField(const JsonValue& value, BoneMatcher* matcher,
+                                std::map<std::string, std::string>* seen) {
   Result<JsonValue> bone_value = value.Get("bone");
   if (!bone_value.ok()) return bone_value.error();
   Result<std::string> name = BoneMatcher::ReadName(*bone_value, seen);
   if (!name.ok()) return name.error();
   Result<int> bone = matcher->Find(*bone_value, *name);
   if (!bone.ok()) return bone.error();
+  return BoneField{*bone_value, std::move(name).value(), *bone};
+}
+
+// One element of "tracks": appended to *clip when its bone is in the rig and it has keys.
+Status ReadTrack(const JsonValue& value, BoneMatcher* matcher,
+                 std::map<std::string, std::string>* seen, animation::Clip* clip) {
+  Result<BoneField> field = ReadBoneField(value, matcher, seen);
+  if (!field.ok()) return field.error();
   Result<std::vector<animation::Key>> keys = ReadKeys(value);
   if (!keys.ok()) return keys.error();
-  if (*bone < 0) {
-    matcher->Drop(*bone_value, *name, KeysLeftOut(keys->size()));
+  if (field->bone < 0) {
+    matcher->Drop(field->value, field->name, KeysLeftOut(keys->size()));
   } else if (!keys->empty()) {
-    clip->tracks.push_back(animation::Track{*bone, std::move(keys).value()});
+    clip->tracks.push_back(animation::Track{field->bone, std::move(keys).value()});
   }
   return Status::Ok();
 }
@@ -208,20 +223,16 @@ Result<animation::Clip> ReadTracks(const JsonValue& root, BoneMatcher* matcher) 
 Status ReadHandle(const JsonValue& value, BoneMatcher* matcher,
                   std::map<std::string, std::string>* seen,
                   std::vector<rig::IkHandleSetup>* handles) {
-  Result<JsonValue> bone_value = value.Get("bone");
-  if (!bone_value.ok()) return bone_value.error();
-  Result<std::string> name = BoneMatcher::ReadName(*bone_value, seen);
-  if (!name.ok()) return name.error();
-  Result<int> bone = matcher->Find(*bone_value, *name);
-  if (!bone.ok()) return bone.error();
+  Result<BoneField> field = ReadBoneField(value, matcher, seen);
+  if (!field.ok()) return field.error();
   Result<JsonValue> pinned = value.Get("pinned");
   if (!pinned.ok()) return pinned.error();
   Result<bool> flag = pinned->Bool();
   if (!flag.ok()) return flag.error();
-  if (*bone < 0) {
-    matcher->Drop(*bone_value, *name, "the handle is left out");
+  if (field->bone < 0) {
+    matcher->Drop(field->value, field->name, "the handle is left out");
   } else {
-    handles->push_back(rig::IkHandleSetup{*bone, *flag});
+    handles->push_back(rig::IkHandleSetup{field->bone, *flag});
   }
   return Status::Ok();
 }
