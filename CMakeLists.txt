@@ -43,6 +43,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(assets)
 if(MARIONETTE_BUILD_APP)
   add_subdirectory(third_party)
   add_subdirectory(app)

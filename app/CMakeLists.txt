@@ -10,7 +10,10 @@ target_include_directories(marionette_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_app_lib PUBLIC marionette_core marionette_gui_deps
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(marionette_app_lib PRIVATE ${MARIONETTE_WARNINGS})
+target_compile_definitions(marionette_app_lib PRIVATE
+  MARIONETTE_DEFAULT_CHARACTER="${MARIONETTE_DEFAULT_CHARACTER}")
 
 add_executable(marionette main.cpp)
 target_link_libraries(marionette PRIVATE marionette_app_lib)
+add_dependencies(marionette marionette_default_character)
 target_compile_options(marionette PRIVATE ${MARIONETTE_WARNINGS})

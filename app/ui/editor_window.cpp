@@ -9,7 +9,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
+#include <string>
+
+#include "app/cli/default_character_path.h"
+#include "core/edit/open_document.h"
 
 namespace marionette::app {
 namespace {
@@ -27,7 +32,8 @@ constexpr const char* kNoWindowMessage =
 
 // What the menus and panels read and change during one session of the window.
 struct EditorState {
-  std::string file;  // as asked for on the command line; "" = the default character
+  std::string file;  // the file opened (the default character's when none was named)
+  std::unique_ptr<edit::Document> document;
   bool quit_requested = false;
   bool show_about = false;
 };
@@ -96,7 +102,7 @@ void DrawMainMenuBar(EditorState& state) {
   ImGui::EndMainMenuBar();
 }
 
-// A small fixed panel in the middle of the window: what this build can do, and the file asked for.
+// A small fixed panel in the middle of the window: the open document and what this build can do.
 void DrawUnderConstructionPanel(const EditorState& state) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_Always, ImVec2(0.5F, 0.5F));
@@ -104,9 +110,15 @@ void DrawUnderConstructionPanel(const EditorState& state) {
       ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
   ImGui::Begin("Marionette", nullptr, kFlags);
-  ImGui::TextUnformatted("The editor is under construction.");
-  ImGui::Text("File: %s", state.file.empty() ? "(the default character)" : state.file.c_str());
-  ImGui::TextUnformatted("The command line verbs work today: marionette eval, marionette info.");
+  const edit::Document& document = *state.document;
+  ImGui::Text("File: %s", state.file.c_str());
+  ImGui::Text("%d bones, %d vertices, %d triangles", document.bone_count(),
+              document.rig().mesh.vertex_count(), document.rig().mesh.triangle_count());
+  ImGui::Text("%d keys over %.2f s, %d IK handles", document.state().clip.KeyCount(),
+              document.state().clip.EndTime() - document.state().clip.StartTime(),
+              static_cast<int>(document.state().handles.size()));
+  ImGui::TextUnformatted("The viewport is under construction.");
+  ImGui::TextUnformatted("The command line verbs work today: marionette eval, ik, info.");
   ImGui::End();
 }
 
@@ -152,6 +164,15 @@ void RunEventLoop(GLFWwindow* window, EditorState& state, std::optional<long> ex
 }  // namespace
 
 int RunEditorWindow(const std::string& file_or_empty) {
+  const std::string file = file_or_empty.empty() ? cli::DefaultCharacterPath() : file_or_empty;
+  Result<edit::OpenedDocument> opened = edit::OpenDocument(file);
+  if (!opened.ok()) {
+    std::fprintf(stderr, "marionette: %s\n", opened.error().message.c_str());
+    return 2;
+  }
+  for (const std::string& warning : opened->warnings) {
+    std::fprintf(stderr, "marionette: warning: %s\n", warning.c_str());
+  }
   if (glfwInit() == GLFW_FALSE) {
     std::fprintf(stderr, "%s\n", kNoWindowMessage);
     return 1;
@@ -163,7 +184,7 @@ int RunEditorWindow(const std::string& file_or_empty) {
     return 1;
   }
   InitImGui(window);
-  EditorState state{.file = file_or_empty};
+  EditorState state{.file = file, .document = std::move(opened->document)};
   RunEventLoop(window, state, ExitAfterFramesFromEnvironment());
   ShutdownImGui();
   glfwDestroyWindow(window);

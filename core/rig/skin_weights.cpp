@@ -94,4 +94,19 @@ int SkinWeights::HeaviestBone(int v) const {
   return bones(v)[static_cast<size_t>(it - w.begin())];
 }
 
+Eigen::MatrixXd SkinWeights::ToDense(const Skeleton& skeleton) const {
+  int columns = 0;
+  for (const Bone& bone : skeleton.bones()) columns = std::max(columns, bone.weight_column + 1);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(vertex_count_, columns);
+  for (int v = 0; v < vertex_count_; ++v) {
+    for (int k = 0; k < slots_; ++k) {
+      const double w = weights(v)[static_cast<size_t>(k)];
+      if (w == 0) continue;  // unused slot
+      const int c = skeleton.bone(bones(v)[static_cast<size_t>(k)]).weight_column;
+      if (c >= 0) dense(v, c) += w;
+    }
+  }
+  return dense;
+}
+
 }  // namespace marionette::rig

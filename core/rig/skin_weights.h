@@ -52,6 +52,12 @@ class SkinWeights {
   // The bone with the largest weight of vertex v, -1 for a vertex with no influence.
   int HeaviestBone(int v) const;
 
+  // The dense #V by C weight matrix (FromDense reads it back up to renormalisation): C = 1 + the
+  // largest weight_column of `skeleton` (0 when no bone has one), entry (v, bone.weight_column) =
+  // the bone's weight at v (bones sharing a column add up); bones without a column are dropped.
+  // `skeleton` is the one these weights' bone indices refer to.
+  Eigen::MatrixXd ToDense(const Skeleton& skeleton) const;
+
  private:
   int vertex_count_ = 0;
   int slots_ = 0;

@@ -69,6 +69,20 @@ void CotangentLaplacian(const rig::Mesh& mesh, Eigen::SparseMatrix<double>* lapl
   laplacian->setFromTriplets(entries.begin(), entries.end());
 }
 
+// Sorts (weight, bone) pairs by decreasing weight and keeps at most `slots`. Weights tied with
+// the largest one cut (relative 1e-6) are cut with it, so mirror-image bones with equal weight
+// (the midline of a symmetric character) are kept or dropped together; at least one is kept.
+void PruneInfluences(int slots, std::vector<std::pair<double, int>>* row) {
+  std::sort(row->begin(), row->end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  if (static_cast<int>(row->size()) <= slots) return;
+  const double cut = (*row)[static_cast<size_t>(slots)].first * (1 + 1e-6);
+  size_t keep = 0;
+  while (keep < static_cast<size_t>(slots) && (*row)[keep].first > cut) ++keep;
+  row->resize(std::max<size_t>(keep, 1));
+}
+
 }  // namespace
 
 Result<rig::SkinWeights> BoneHeatWeights(const rig::Mesh& mesh, const rig::Skeleton& skeleton,
@@ -118,9 +132,7 @@ Result<rig::SkinWeights> BoneHeatWeights(const rig::Mesh& mesh, const rig::Skele
     }
     if (row.empty())
       row.emplace_back(1.0, segments[static_cast<size_t>(nearest[static_cast<size_t>(v)])].bone);
-    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
+    PruneInfluences(slots, &row);
     for (int k = 0; k < slots; ++k) {
       const bool used = k < static_cast<int>(row.size());
       bones.push_back(used ? row[static_cast<size_t>(k)].second : 0);

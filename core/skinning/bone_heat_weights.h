@@ -26,9 +26,9 @@
 namespace marionette::skinning {
 
 // Weights for every bone with a weight column (weight_column ≥ 0; bones without one never get
-// weight): #V vertices, at most `max_influences` per vertex (the largest, renormalised), each
-// in [0, 1] and summing to 1. Errors when the skeleton has no weighted bone or the system cannot
-// be factorised.
+// weight): #V vertices, at most `max_influences` per vertex (the largest, renormalised; weights
+// tied with the largest one cut are cut too, so mirror-image bones fare alike), each in [0, 1] and
+// summing to 1. Errors when the skeleton has no weighted bone or the system cannot be factorised.
 Result<rig::SkinWeights> BoneHeatWeights(const rig::Mesh& mesh, const rig::Skeleton& skeleton,
                                          int max_influences = rig::kMaxInfluences);
 

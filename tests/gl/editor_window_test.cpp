@@ -38,6 +38,15 @@ TEST(EditorWindowTest, OpensAndExitsCleanlyAfterFrames) {
   if (!HasDisplay()) GTEST_SKIP() << "DISPLAY is not set (scripts/test.sh starts Xvfb)";
   const ProcessResult result = RunShell("env MARIONETTE_EXIT_AFTER_FRAMES=5 " + Executable());
   EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.output, "");  // the default character opened without a warning
+}
+
+TEST(EditorWindowTest, AFileThatCannotBeOpenedExits2BeforeAnyWindow) {
+  const ProcessResult result = RunShell("env -u DISPLAY MARIONETTE_EXIT_AFTER_FRAMES=5 " +
+                                        Executable() + " /nonexistent.json");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("nonexistent.json"), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find('\n'), result.output.size() - 1) << result.output;  // one line
 }
 
 TEST(EditorWindowTest, WithoutDisplaySaysSoAndExits1) {

@@ -15,6 +15,11 @@ TEST(FormatNumber, WritesSeventeenSignificantDigits) {
   EXPECT_EQ(FormatNumber(2.5e-300), "2.5e-300");  // %g drops trailing zeros
 }
 
+TEST(FormatNumber, WritesNegativeZeroAsZero) {
+  EXPECT_EQ(FormatNumber(-0.0), "0");
+  EXPECT_EQ(FormatNumber(-1e-320), "-9.9998886718268301e-321");  // a denormal keeps its sign
+}
+
 TEST(FormatNumber, RoundTripsRandomDoubles) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> exponent(-300, 300);

@@ -78,5 +78,38 @@ TEST(SkinWeights, RejectsMissingColumnNegativeAndNaN) {
   EXPECT_NE(nan.error().message.find("not a finite number"), std::string::npos);
 }
 
+TEST(SkinWeights, ToDensePutsEachBoneWeightInItsColumn) {
+  // Vertex 0: bone 2 (column 0) 0.25, bone 1 (column 1) 0.75; vertex 1: bone 0 (column 2) alone,
+  // its unused slot also names bone 0 (weight 0), which must not clear column 2.
+  const SkinWeights w = SkinWeights::FromSparse(3, 2, {2, 1, 0, 0, 0, 0}, {0.25, 0.75, 1, 0, 0, 0});
+  const Eigen::MatrixXd dense = w.ToDense(ThreeBonesWithColumns());
+  Eigen::MatrixXd expected(3, 3);
+  expected << 0.25, 0.75, 0,  // vertex 0
+      0, 0, 1,                // vertex 1
+      0, 0, 0;                // vertex 2: no influence
+  EXPECT_EQ(dense, expected);
+
+  const Result<SkinWeights> back = SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->ToDense(ThreeBonesWithColumns()), expected);
+}
+
+TEST(SkinWeights, ToDenseHasOneColumnPastTheLargestAndDropsBonesWithout) {
+  std::vector<Bone> bones = {testing::MakeBone(-1, Vec3::Zero(), 1),
+                             testing::MakeBone(0, Vec3(1, 0, 0), 1)};
+  bones[1].weight_column = 3;  // bone 0 has no column
+  const Skeleton skeleton = std::move(Skeleton::Create(bones, "t").value());
+  const SkinWeights w = SkinWeights::FromSparse(2, 2, {0, 1, 1, 0}, {0.5, 0.5, 1, 0});
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(2, 4);
+  expected(0, 3) = 0.5;
+  expected(1, 3) = 1;
+  EXPECT_EQ(w.ToDense(skeleton), expected);
+
+  const Eigen::MatrixXd none = w.ToDense(testing::MakeChain(2, 1));  // no bone has a column
+  EXPECT_EQ(none.rows(), 2);
+  EXPECT_EQ(none.cols(), 0);
+  EXPECT_EQ(SkinWeights().ToDense(skeleton).size(), 0);
+}
+
 }  // namespace
 }  // namespace marionette::rig

@@ -104,6 +104,29 @@ TEST(BoneHeatWeights, DisconnectedPartsAndLooseVerticesGetWeights) {
   EXPECT_NEAR(WeightOf(*w, static_cast<int>(2 * n), 1), 1.0, 1e-12);  // the loose vertex
 }
 
+TEST(BoneHeatWeights, PruningTreatsMirrorImageBonesAlike) {
+  // The tube's axis bone, and two bones just outside it at y = ±0.25, mirror images in y = 0.
+  std::vector<rig::Bone> bones = {testing::MakeBone(-1, Vec3::Zero(), 2.0),
+                                  testing::MakeBone(0, Vec3(0.5, 0.25, 0), 1.0),
+                                  testing::MakeBone(0, Vec3(0.5, -0.25, 0), 1.0)};
+  for (int b = 0; b < 3; ++b) bones[static_cast<size_t>(b)].weight_column = b;
+  const rig::Skeleton skeleton = std::move(rig::Skeleton::Create(bones, "s").value());
+  const rig::Mesh tube = Tube();
+  // Two slots for three bones: on y = 0 the side bones tie and are cut together.
+  Result<rig::SkinWeights> w = BoneHeatWeights(tube, skeleton, 2);
+  ASSERT_TRUE(w.ok());
+  ExpectValidWeights(*w, tube.vertex_count());
+  int tied = 0;
+  for (int r = 0; r < 41; ++r) {
+    for (int a = 0; a < 16; ++a) {
+      const int v = r * 16 + a, mirror = r * 16 + (8 - a + 16) % 16;  // angle π − angle
+      EXPECT_NEAR(WeightOf(*w, v, 1), WeightOf(*w, mirror, 2), 1e-9) << "vertex " << v;
+      if (a == 4 || a == 12) tied += WeightOf(*w, v, 1) == 0 && WeightOf(*w, v, 2) == 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(tied, 10);  // the midline vertices between the side bones kept only the axis bone
+}
+
 TEST(BoneHeatWeights, NoWeightedBoneIsAnError) {
   std::vector<rig::Bone> bones = {testing::MakeBone(-1, Vec3::Zero(), 1.0)};
   const rig::Skeleton s = std::move(rig::Skeleton::Create(bones, "s").value());

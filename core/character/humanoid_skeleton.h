@@ -1,0 +1,23 @@
+// The default character's skeleton: a 32-bone humanoid in an A-pose, built in code.
+//
+// Rest space: metres, +y up, the character faces +z, its left side is +x; feet on y ≈ 0.
+// Bones: hips (root), spine.001–spine.003, neck, head, and per side (.L at +x, .R its mirror
+// image in x = 0): clavicle, upper_arm, forearm, hand, thumb.01–02, finger.01–03, thigh, shin,
+// foot, toe.
+//
+// Frames: canonical x runs along the bone; canonical y is the direction the tip moves for a
+// positive bend (θ2): forward for hips, spine, neck, head, upper arms, forearms and thighs;
+// backward for shins; up for clavicles, feet and toes; towards the palm for hands, fingers and
+// thumbs. So elbows, knees and fingers bend one way: their θ2 range is [0, max]. A .R bone's frame
+// is the mirror of its .L bone's with z negated (right-handed), so a mirrored pose has equal bends
+// and negated twists, and the .R twist limits are the .L ones negated.
+#pragma once
+
+#include "core/rig/skeleton.h"
+
+namespace marionette::character {
+
+// The skeleton; every bone has a weight column (its index).
+rig::Skeleton HumanoidSkeleton();
+
+}  // namespace marionette::character
