@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/io/seed_rig_reader.h"
+#include "core/skinning/linear_blend_skinning.h"
 #include "tests/support/rig_builders.h"
 #include "tests/support/test_data.h"
 
@@ -140,6 +141,12 @@ TEST(BoneHeatWeights, TheSeedBeastGetsValidWeights) {
   Result<rig::SkinWeights> w = BoneHeatWeights(beast.rig.mesh, beast.rig.skeleton);
   ASSERT_TRUE(w.ok()) << w.error().message;
   ExpectValidWeights(*w, beast.rig.mesh.vertex_count());
+  // Skinning at rest (every T_i the identity) gives the rest mesh.
+  const AffineList identity(static_cast<size_t>(beast.rig.skeleton.size()), Affine::Identity());
+  MatX3d positions, normals;
+  LinearBlendSkinning(beast.rig.mesh.vertices, beast.rig.mesh.normals, *w, identity, &positions,
+                      &normals);
+  EXPECT_LE((positions - beast.rig.mesh.vertices).cwiseAbs().maxCoeff(), 1e-12);
   // Each weighted bone's weight peaks near its own segment: at the vertex where bone b weighs
   // most, b's segment is at most twice as far as the nearest segment (buried bones such as the
   // beast's bone 9, inside the hips, peak low but still next to their own segment).
