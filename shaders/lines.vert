@@ -1,0 +1,12 @@
+// Unlit geometry drawn in posed space: grid, bones, IK handles, trails.
+layout(location = 0) in vec3 a_position;  // posed space, metres
+layout(location = 1) in vec4 a_color;     // linear RGBA
+
+uniform mat4 u_view_projection;
+
+out vec4 v_color;
+
+void main() {
+  v_color = a_color;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
