@@ -1,0 +1,210 @@
+#include "app/ui/properties_panel.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "app/ui/panel_window.h"
+
+namespace marionette::app {
+namespace {
+
+// Keys this close to the playhead are at it, seconds (as Timeline's key jumps count them).
+constexpr double kAtPlayhead = 5e-7;
+constexpr std::array<const char*, 3> kChannelLabels = {"theta1 twist", "theta2 bend",
+                                                       "theta3 twist"};
+constexpr ImU32 kKeyedColor = IM_COL32(255, 170, 40, 255);
+constexpr ImU32 kDimColor = IM_COL32(150, 150, 150, 255);
+
+const rig::IkHandleSetup* FindHandle(const edit::Editor& editor, int bone) {
+  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
+    if (handle.bone == bone) return &handle;
+  }
+  return nullptr;
+}
+
+bool HasKeyAtPlayhead(const edit::Editor& editor, int bone) {
+  const animation::Track* track = editor.document().state().clip.FindTrack(bone);
+  if (track == nullptr) return false;
+  const double t = editor.timeline().playhead();
+  for (const animation::Key& key : track->keys) {
+    if (std::abs(key.time - t) <= kAtPlayhead) return true;
+  }
+  return false;
+}
+
+// Which slider opened the editor's rotate drag: 0 for none, else its channel + 1. Kept in the
+// window's ImGui storage from one frame to the next (the panel holds no state of its own).
+class SliderDrag {
+ public:
+  explicit SliderDrag(edit::Editor& editor)
+      : editor_(editor), id_(ImGui::GetID("rotate slider drag")) {}
+
+  // Closes a drag whose slider went away without being released (the active bone changed), and
+  // cancels the drag on Esc.
+  void Settle() {
+    if (owner() == 0) return;
+    if (!ImGui::IsAnyItemActive()) {
+      if (editor_.dragging()) editor_.CommitDrag();
+      SetOwner(0);
+    } else if (editor_.dragging() &&
+               ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+      editor_.CancelDrag();  // the slider stays active until released, but changes nothing more
+    }
+  }
+
+  // After the slider of `channel` of `bone`, whose value is now xzx[channel].
+  void Track(int bone, int channel, const Vec3& xzx, bool changed) {
+    if (ImGui::IsItemActivated() && !editor_.dragging()) {
+      editor_.BeginRotate(bone);
+      SetOwner(channel + 1);
+    }
+    const bool mine = owner() == channel + 1 && editor_.dragging();
+    if (mine && (changed || ImGui::IsItemDeactivatedAfterEdit())) editor_.UpdateRotate(xzx);
+    if (ImGui::IsItemDeactivated() && owner() == channel + 1) {
+      if (mine) editor_.CommitDrag();
+      SetOwner(0);
+    }
+  }
+
+ private:
+  int owner() const { return ImGui::GetStateStorage()->GetInt(id_, 0); }
+  void SetOwner(int owner) { ImGui::GetStateStorage()->SetInt(id_, owner); }
+
+  edit::Editor& editor_;
+  ImGuiID id_;
+};
+
+void DrawBoneHeader(const edit::Editor& editor, int bone) {
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  ImGui::Text("Bone: %s", skeleton.bone(bone).name.c_str());
+  const int parent = skeleton.bone(bone).parent;
+  if (parent < 0) {
+    ImGui::TextUnformatted("Parent: none (root)");
+  } else {
+    ImGui::Text("Parent: %s", skeleton.bone(parent).name.c_str());
+  }
+}
+
+// Three sliders, degrees, each within the bone's limits; a locked channel is shown disabled.
+void DrawRotationSliders(edit::Editor& editor, int bone, SliderDrag& drag) {
+  const rig::Bone& b = editor.document().rig().skeleton.bone(bone);
+  Vec3 xzx = editor.CurrentPose()[static_cast<size_t>(bone)];
+  ImGui::TextUnformatted("Rotation, degrees (twist-bend-twist)");
+  ImGui::PushID(bone);
+  for (int c = 0; c < 3; ++c) {
+    const double lo = b.xzx_min[c], hi = b.xzx_max[c];
+    double value = xzx[c];
+    ImGui::BeginDisabled(lo == hi);
+    const bool changed =
+        ImGui::SliderScalar(kChannelLabels[static_cast<size_t>(c)], ImGuiDataType_Double, &value,
+                            &lo, &hi, "%.1f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::EndDisabled();
+    xzx[c] = value;
+    drag.Track(bone, c, xzx, changed);
+  }
+  ImGui::PopID();
+  if (ImGui::Button("Reset rotation (Alt+R)")) editor.ResetBone(bone);
+}
+
+void DrawLimits(const rig::Bone& bone) {
+  ImGui::TextUnformatted("Limits, degrees:");
+  for (int c = 0; c < 3; ++c) {
+    const char* label = kChannelLabels[static_cast<size_t>(c)];
+    if (bone.xzx_min[c] == bone.xzx_max[c]) {
+      ImGui::TextColored(ImColor(kDimColor), "  %s: locked at %.1f", label, bone.xzx_min[c]);
+    } else {
+      ImGui::Text("  %s: %.1f to %.1f", label, bone.xzx_min[c], bone.xzx_max[c]);
+    }
+  }
+}
+
+void DrawHandleControls(edit::Editor& editor, int bone) {
+  const rig::IkHandleSetup* handle = FindHandle(editor, bone);
+  bool has_handle = handle != nullptr;
+  bool pinned = handle != nullptr && handle->pinned;
+  if (ImGui::Checkbox("IK handle", &has_handle)) editor.ToggleHandle(bone);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(handle == nullptr);
+  if (ImGui::Checkbox("Pinned", &pinned)) editor.TogglePin(bone);
+  ImGui::EndDisabled();
+}
+
+void DrawKeyState(const edit::Editor& editor, int bone) {
+  const int frame = editor.timeline().CurrentFrame(editor.document().state().range);
+  if (HasKeyAtPlayhead(editor, bone)) {
+    ImGui::TextColored(ImColor(kKeyedColor), "Keyed at the playhead (frame %d)", frame);
+  } else {
+    ImGui::Text("No key at the playhead (frame %d)", frame);
+  }
+  if (!editor.document().state().pose_override.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kDimColor);
+    ImGui::TextWrapped("The pose is edited but not keyed: it is lost when the playhead moves.");
+    ImGui::PopStyleColor();
+  }
+}
+
+void DrawActiveBone(edit::Editor& editor, SliderDrag& drag) {
+  const int bone = editor.selection().active_bone();
+  if (bone < 0) {
+    ImGui::TextWrapped("No bone selected. Click a bone in the viewport or the outliner.");
+    return;
+  }
+  DrawBoneHeader(editor, bone);
+  ImGui::Separator();
+  DrawRotationSliders(editor, bone, drag);
+  DrawLimits(editor.document().rig().skeleton.bone(bone));
+  ImGui::Separator();
+  DrawHandleControls(editor, bone);
+  DrawKeyState(editor, bone);
+}
+
+// Every IK handle: its bone (a button that selects it) and a pin toggle.
+void DrawHandleList(edit::Editor& editor) {
+  // A copy: toggling a pin replaces the document's handle list.
+  const std::vector<rig::IkHandleSetup> handles = editor.document().state().handles;
+  ImGui::Text("IK handles (%d)", static_cast<int>(handles.size()));
+  if (handles.empty()) {
+    ImGui::TextColored(ImColor(kDimColor), "None. Tick \"IK handle\" on a bone to add one.");
+    return;
+  }
+  constexpr ImGuiTableFlags kTableFlags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
+  if (!ImGui::BeginTable("IK handles", 2, kTableFlags)) return;
+  ImGui::TableSetupColumn("Bone");
+  ImGui::TableSetupColumn("Pinned", ImGuiTableColumnFlags_WidthFixed);
+  for (const rig::IkHandleSetup& handle : handles) {
+    ImGui::PushID(handle.bone);
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    const std::string& name = editor.document().rig().skeleton.bone(handle.bone).name;
+    const bool active = editor.selection().active_bone() == handle.bone;
+    if (ImGui::Selectable(name.c_str(), active)) editor.selection().bones = {handle.bone};
+    ImGui::TableNextColumn();
+    bool pinned = handle.pinned;
+    if (ImGui::Checkbox("Pinned", &pinned)) editor.TogglePin(handle.bone);
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void DrawPropertiesPanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size) {
+  const bool visible = BeginPanelWindow("Properties", pos, size);
+  SliderDrag drag(editor);
+  drag.Settle();
+  if (visible) {
+    DrawActiveBone(editor, drag);
+    ImGui::Separator();
+    ImGui::Checkbox("Auto key", &editor.auto_key);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("Key the changed bones at the playhead when a pose drag ends");
+    }
+    ImGui::Separator();
+    DrawHandleList(editor);
+  }
+  ImGui::End();
+}
+
+}  // namespace marionette::app

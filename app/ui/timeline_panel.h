@@ -1,0 +1,23 @@
+// The timeline panel: the transport row, the ruler with the playhead, and the dope sheet.
+#pragma once
+
+#include <imgui.h>
+
+#include "core/edit/editor.h"
+
+namespace marionette::app {
+
+// Draws the timeline window at `pos` with `size` (screen pixels), without a title bar.
+//
+// Transport: jump to start / previous key / next key / end, play/pause, loop, the current frame
+// (Enter or the +/- buttons move the playhead), fps and the frame range. Ruler: a click or drag
+// scrubs to the whole frame under the mouse. Dope sheet: see dope_sheet_widget.h.
+//
+// While the mouse is over the panel: the wheel scrolls the dope sheet's rows, Ctrl+wheel zooms
+// time around the mouse, Shift+wheel (or a horizontal wheel) pans time; Delete or X (without
+// Ctrl, Alt or Super, and no text field active) deletes the selected keys. During a key drag, Esc
+// or a right click cancels it. The zoom, pan and row scroll are view state kept in the window's
+// ImGui storage; the view fits the playback range on first use and whenever the range changes.
+void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size);
+
+}  // namespace marionette::app
