@@ -27,6 +27,7 @@ void main() {
   float hemisphere = 0.5 + 0.5 * n.y;
   vec3 albedo = u_heat_bone >= 0 ? HeatColor(clamp(v_heat, 0.0, 1.0)) : u_base_color;
   vec3 color = albedo * (0.25 + 0.2 * hemisphere + 0.65 * diffuse);
-  float rim = pow(1.0 - max(dot(n, to_eye), 0.0), 3.0) * 0.15;
-  f_color = vec4(pow(color + rim, vec3(1.0 / 2.2)), u_alpha);
+  float facing = 1.0 - max(dot(n, to_eye), 0.0);
+  float rim = facing * facing * facing * 0.15;
+  f_color = vec4(sqrt(color + rim), u_alpha);  // gamma 2 (cheaper than pow on llvmpipe)
 }

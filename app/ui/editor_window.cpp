@@ -7,14 +7,22 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/default_character_path.h"
+#include "app/ui/app_report.h"
+#include "app/ui/editor_app.h"
+#include "app/ui/key_queue.h"
 #include "core/edit/open_document.h"
+#include "core/io/write_file_atomic.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/transformed_tips.h"
 
 namespace marionette::app {
 namespace {
@@ -23,22 +31,11 @@ constexpr const char* kWindowTitle = "Marionette";
 constexpr int kInitialWidth = 1280;  // screen pixels
 constexpr int kInitialHeight = 800;  // screen pixels
 constexpr const char* kGlslVersion = "#version 330 core";
-constexpr float kClearGrey = 0.16F;  // grey level of the background, 0..1
-// Longest wait for input between two frames, seconds: nothing animates yet, so an idle window
-// redraws at about 60 Hz even where swapping does not wait for the display (Xvfb).
+// Longest wait for input between two frames while nothing plays, seconds.
 constexpr double kMaxIdleWaitSeconds = 1.0 / 60.0;
 constexpr const char* kNoWindowMessage =
     "marionette: cannot open a window (no display? run under Xvfb: xvfb-run marionette)";
 
-// What the menus and panels read and change during one session of the window.
-struct EditorState {
-  std::string file;  // the file opened (the default character's when none was named)
-  std::unique_ptr<edit::Document> document;
-  bool quit_requested = false;
-  bool show_about = false;
-};
-
-// MARIONETTE_EXIT_AFTER_FRAMES as a positive frame count; nothing when unset or not a number > 0.
 std::optional<long> ExitAfterFramesFromEnvironment() {
   const char* text = std::getenv("MARIONETTE_EXIT_AFTER_FRAMES");
   if (text == nullptr) return std::nullopt;
@@ -48,8 +45,6 @@ std::optional<long> ExitAfterFramesFromEnvironment() {
   return frames;
 }
 
-// A visible window with a current OpenGL 3.3 core context and GL loaded; nullptr on failure
-// (the window, if any, is destroyed). glfwInit must have succeeded.
 GLFWwindow* CreateEditorWindow() {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -67,12 +62,13 @@ GLFWwindow* CreateEditorWindow() {
   return window;
 }
 
-// Dear ImGui with the GLFW (input) and OpenGL3 (drawing) backends, bound to `window`.
 void InitImGui(GLFWwindow* window) {
+  InstallKeyQueue(window);  // before ImGui's callbacks, which chain to it
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the working folder; layout is fixed
   ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0;
   ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
   ImGui_ImplOpenGL3_Init(kGlslVersion);
 }
@@ -83,87 +79,117 @@ void ShutdownImGui() {
   ImGui::DestroyContext();
 }
 
-// Global keyboard shortcuts (GLFW key codes, as Dear ImGui 1.86 indexes its keys).
-void HandleShortcuts(EditorState& state) {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, /*repeat=*/false)) state.quit_requested = true;
-}
-
-void DrawMainMenuBar(EditorState& state) {
-  if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) state.quit_requested = true;
-    ImGui::EndMenu();
+// Writes the report when it changed (not counting the frame number).
+class Reporter {
+ public:
+  Reporter() {
+    const char* path = std::getenv("MARIONETTE_REPORT_FILE");
+    if (path != nullptr && *path) path_ = path;
   }
-  if (ImGui::BeginMenu("Help")) {
-    if (ImGui::MenuItem("About")) state.show_about = true;
-    ImGui::EndMenu();
+  void Write(EditorApp& app, long frame) {
+    if (path_.empty()) return;
+    const std::string content = ReportJson(app, 0);
+    if (content == last_) return;
+    last_ = content;
+    (void)io::WriteFileAtomic(path_, ReportJson(app, frame));
   }
-  ImGui::EndMainMenuBar();
-}
 
-// A small fixed panel in the middle of the window: the open document and what this build can do.
-void DrawUnderConstructionPanel(const EditorState& state) {
-  const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_Always, ImVec2(0.5F, 0.5F));
-  constexpr ImGuiWindowFlags kFlags =
-      ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
-  ImGui::Begin("Marionette", nullptr, kFlags);
-  const edit::Document& document = *state.document;
-  ImGui::Text("File: %s", state.file.c_str());
-  ImGui::Text("%d bones, %d vertices, %d triangles", document.bone_count(),
-              document.rig().mesh.vertex_count(), document.rig().mesh.triangle_count());
-  ImGui::Text("%d keys over %.2f s, %d IK handles", document.state().clip.KeyCount(),
-              document.state().clip.EndTime() - document.state().clip.StartTime(),
-              static_cast<int>(document.state().handles.size()));
-  ImGui::TextUnformatted("The viewport is under construction.");
-  ImGui::TextUnformatted("The command line verbs work today: marionette eval, ik, info.");
-  ImGui::End();
-}
+ private:
+  std::string path_, last_;
+};
 
-void DrawAboutWindow(EditorState& state) {
-  if (!state.show_about) return;
-  ImGui::Begin("About Marionette", &state.show_about, ImGuiWindowFlags_AlwaysAutoResize);
-  ImGui::TextUnformatted("Marionette: a desktop editor for posing skinned characters.");
-  ImGui::Text("Dear ImGui %s, OpenGL %s", IMGUI_VERSION,
-              reinterpret_cast<const char*>(glGetString(GL_VERSION)));
-  ImGui::End();
-}
-
-// One frame: input already polled; builds the UI, clears to dark grey, draws it, presents.
-void RenderFrame(GLFWwindow* window, EditorState& state) {
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-  HandleShortcuts(state);
-  DrawMainMenuBar(state);
-  DrawUnderConstructionPanel(state);
-  DrawAboutWindow(state);
-  ImGui::Render();
-
-  int width = 0;
-  int height = 0;
-  glfwGetFramebufferSize(window, &width, &height);
-  glViewport(0, 0, width, height);
-  glClearColor(kClearGrey, kClearGrey, kClearGrey, 1.0F);
-  glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  glfwSwapBuffers(window);
-}
-
-// Runs frames until the window closes, a quit is asked for, or `exit_after_frames` have run.
-void RunEventLoop(GLFWwindow* window, EditorState& state, std::optional<long> exit_after_frames) {
-  for (long frame = 0; !glfwWindowShouldClose(window) && !state.quit_requested; ++frame) {
+void RunEventLoop(EditorApp& app, std::optional<long> exit_after_frames) {
+  Reporter reporter;
+  double last = glfwGetTime();
+  for (long frame = 0;; ++frame) {
     if (exit_after_frames && frame >= *exit_after_frames) break;
-    glfwWaitEventsTimeout(kMaxIdleWaitSeconds);
-    RenderFrame(window, state);
+    if (app.editor().timeline().playing() || app.editor().dragging()) {
+      glfwPollEvents();
+    } else {
+      glfwWaitEventsTimeout(kMaxIdleWaitSeconds);
+    }
+    const double now = glfwGetTime();
+    const bool keep_going = app.Frame(now - last);
+    last = now;
+    reporter.Write(app, frame);
+    if (!keep_going) break;
+  }
+}
+
+struct Stats {
+  double mean = 0, median = 0, p95 = 0, max = 0;
+};
+
+Stats Summarize(std::vector<double> values) {
+  Stats s;
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  for (double v : values) s.mean += v / static_cast<double>(values.size());
+  s.median = values[values.size() / 2];
+  s.p95 = values[std::min(values.size() - 1, values.size() * 95 / 100)];
+  s.max = values.back();
+  return s;
+}
+
+// Playback frames, then frames of a hand's IK handle dragged around a circle.
+void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
+  glfwSwapInterval(0);
+  edit::Editor& editor = app.editor();
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window, &width, &height);
+  std::vector<double> play_ms, drag_ms, ik_us;
+  editor.timeline().Play();
+  double last = glfwGetTime();
+  for (int f = 0; f < frames; ++f) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    app.Frame(now - last);
+    play_ms.push_back(1000 * (glfwGetTime() - now));
+    last = now;
+  }
+  editor.timeline().Pause();
+  int bone = -1;
+  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
+    if (!handle.pinned && bone < 0) bone = handle.bone;
+  }
+  if (bone >= 0) {
+    AffineList transforms;
+    kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(editor.CurrentPose()),
+                                  &transforms);
+    const Vec3 start = kinematics::TransformedTips(skeleton, transforms)[static_cast<size_t>(bone)];
+    const double radius = 0.05 * skeleton.RestSize();
+    editor.BeginIkDrag(bone);
+    for (int f = 0; f < frames; ++f) {
+      glfwPollEvents();
+      const double now = glfwGetTime();
+      const double angle = 6.283185307179586 * f / 120.0;
+      const Vec3 target = start + radius * Vec3(std::cos(angle) - 1, std::sin(angle), 0);
+      ik_us.push_back(1e6 * editor.UpdateIkDrag(target).seconds);
+      app.Frame(glfwGetTime() - last);
+      drag_ms.push_back(1000 * (glfwGetTime() - now));
+      last = now;
+    }
+    editor.CancelDrag();
+  }
+  const Stats play = Summarize(play_ms), drag = Summarize(drag_ms), ik = Summarize(ik_us);
+  std::printf("benchmark: %dx%d, %d vertices, %d bones, renderer %s\n", width, height,
+              editor.document().rig().mesh.vertex_count(), skeleton.size(),
+              reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  std::printf("playback: %d frames, frame ms mean %.2f median %.2f p95 %.2f max %.2f\n", frames,
+              play.mean, play.median, play.p95, play.max);
+  if (bone >= 0) {
+    std::printf(
+        "IK drag (%s): %d frames, frame ms mean %.2f median %.2f p95 %.2f max %.2f; "
+        "IK us mean %.1f median %.1f p95 %.1f max %.1f\n",
+        skeleton.bone(bone).name.c_str(), frames, drag.mean, drag.median, drag.p95, drag.max,
+        ik.mean, ik.median, ik.p95, ik.max);
   }
 }
 
 }  // namespace
 
-int RunEditorWindow(const std::string& file_or_empty) {
+int RunEditorWindow(const std::string& file_or_empty, const WindowOptions& options) {
   const std::string file = file_or_empty.empty() ? cli::DefaultCharacterPath() : file_or_empty;
   Result<edit::OpenedDocument> opened = edit::OpenDocument(file);
   if (!opened.ok()) {
@@ -184,12 +210,22 @@ int RunEditorWindow(const std::string& file_or_empty) {
     return 1;
   }
   InitImGui(window);
-  EditorState state{.file = file, .document = std::move(opened->document)};
-  RunEventLoop(window, state, ExitAfterFramesFromEnvironment());
+  int code = 0;
+  {
+    Result<std::unique_ptr<EditorApp>> app = EditorApp::Create(window, std::move(opened->document));
+    if (!app.ok()) {
+      std::fprintf(stderr, "marionette: %s\n", app.error().message.c_str());
+      code = 1;
+    } else if (options.benchmark_frames > 0) {
+      RunBenchmark(window, **app, options.benchmark_frames);
+    } else {
+      RunEventLoop(**app, ExitAfterFramesFromEnvironment());
+    }
+  }
   ShutdownImGui();
   glfwDestroyWindow(window);
   glfwTerminate();
-  return 0;
+  return code;
 }
 
 }  // namespace marionette::app

@@ -10,8 +10,8 @@
 
 namespace marionette::character {
 
-// Grid cell of the skin's marching tetrahedra, metres: about 45k vertices.
-inline constexpr double kDefaultCellSize = 0.014;
+// Grid cell of the skin's marching tetrahedra, metres: about 22k vertices.
+inline constexpr double kDefaultCellSize = 0.02;
 
 struct DefaultCharacter {
   rig::Rig rig;          // HumanoidSkeleton, BodyMesh skin (closed, manifold), bone heat weights

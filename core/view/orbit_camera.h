@@ -99,11 +99,11 @@ class OrbitCamera {
   // (the anchor's depth is kept): how an IK target is dragged. An anchor not in front of the
   // camera is returned unchanged.
   Vec3 DragOnViewPlane(const Vec3& anchor, double x, double y, double width, double height) const;
-
- private:
-  // World-space length of one pixel at camera depth `depth` in a viewport `height` pixels high.
+  // World-space length of one pixel at camera depth `depth` (metres along Forward()) in a
+  // viewport `height` pixels high: how big to draw a marker of constant screen size.
   double MetresPerPixel(double depth, double height) const;
 
+ private:
   Vec3 target_ = Vec3::Zero();
   double distance_ = 5.0;
   double yaw_degrees_ = 0.0;

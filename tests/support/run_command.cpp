@@ -20,9 +20,9 @@ std::string Slurp(const std::string& path) {
 
 }  // namespace
 
-CommandResult RunMarionette(const std::string& arguments) {
+CommandResult RunMarionette(const std::string& arguments, const std::string& environment) {
   const std::string dir = MakeTempDir("run");
-  const std::string command = std::string("'") + MARIONETTE_EXECUTABLE + "' " + arguments + " >" +
+  const std::string command = environment + " '" + MARIONETTE_EXECUTABLE + "' " + arguments + " >" +
                               dir + "/out 2>" + dir + "/err";
   const int status = std::system(command.c_str());
   CommandResult result;

@@ -11,7 +11,8 @@ struct CommandResult {
   std::string err;  // standard error
 };
 
-// Runs `MARIONETTE_EXECUTABLE <arguments>` through the shell (arguments are shell words).
-CommandResult RunMarionette(const std::string& arguments);
+// Runs `<environment> MARIONETTE_EXECUTABLE <arguments>` through the shell (arguments are shell
+// words; `environment` is a command prefix such as "env -u DISPLAY", or empty).
+CommandResult RunMarionette(const std::string& arguments, const std::string& environment = "");
 
 }  // namespace marionette::testing

@@ -223,3 +223,40 @@ TEST(DefaultCharacter, IkHandlesOnBothHandsAndFeet) {
 
 }  // namespace
 }  // namespace marionette::character
+
+namespace marionette::character {
+namespace {
+
+// The same generator on a 3 cm grid (fast enough for the sanitizer build): thin parts such as the
+// thumbs come apart at this resolution, but every part is still a closed, oriented sphere and the
+// weights keep their properties.
+TEST(DefaultCharacterCoarse, EveryPartIsAClosedSphereWithValidSymmetricWeights) {
+  Result<DefaultCharacter> coarse = MakeDefaultCharacter(0.03);
+  ASSERT_TRUE(coarse.ok());
+  const rig::Rig& rig = coarse->rig;
+  const geometry::MeshTopology topology =
+      geometry::AnalyzeMeshTopology(rig.mesh.triangles, rig.mesh.vertex_count());
+  EXPECT_TRUE(topology.IsClosedOrientedManifold());
+  EXPECT_EQ(topology.EulerCharacteristic(), 2 * topology.components);
+  EXPECT_GT(rig.mesh.vertex_count(), 5000);
+  for (int v = 0; v < rig.weights.vertex_count(); ++v) {
+    double sum = 0;
+    for (double w : rig.weights.weights(v)) sum += w;
+    ASSERT_NEAR(sum, 1.0, 1e-12);
+  }
+  const std::vector<int> mirror = MirrorVertices(rig.mesh.vertices, 1e-9);
+  const Eigen::MatrixXd dense = rig.weights.ToDense(rig.skeleton);
+  double worst = 0;
+  for (int v = 0; v < rig.mesh.vertex_count(); ++v) {
+    ASSERT_GE(mirror[v], 0);
+    for (int b = 0; b < rig.skeleton.size(); ++b) {
+      const std::string other = edit::MirroredBoneName(rig.skeleton.bone(b).name);
+      const int mb = other.empty() ? b : rig.skeleton.FindBone(other);
+      worst = std::max(worst, std::abs(dense(v, b) - dense(mirror[v], mb)));
+    }
+  }
+  EXPECT_LE(worst, 1e-9);
+}
+
+}  // namespace
+}  // namespace marionette::character

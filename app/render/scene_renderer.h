@@ -1,0 +1,82 @@
+// Draws one frame of the 3D view: the ground grid, the GPU-skinned mesh (shaded, wireframe or a
+// bone's weight heat map), onion-skin ghosts, bones, IK handles and a motion trail. The same
+// renderer serves the editor's viewport and `marionette render`. Needs a current OpenGL 3.3 core
+// context; all positions are posed space (metres).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "app/render/colored_geometry.h"
+#include "app/render/gl_program.h"
+#include "app/render/skinned_mesh_gpu.h"
+#include "core/base/result.h"
+#include "core/rig/rig.h"
+
+namespace marionette::render {
+
+struct SceneCamera {
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();        // posed space -> camera space
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();  // camera space -> clip space
+  Vec3 eye = Vec3::Zero();                                   // camera position, posed space
+};
+
+struct BoneDrawing {
+  Affine frame = Affine::Identity();  // the bone's canonical frame posed: T_i · rest_T_i
+  double length = 0;                  // metres
+  Color color{0.6F, 0.6F, 0.6F, 1.0F};
+};
+
+struct PointDrawing {
+  Vec3 position = Vec3::Zero();
+  double size = 0.02;  // half-size of the diamond, metres
+  Color color{1.0F, 0.8F, 0.1F, 1.0F};
+};
+
+struct Ghost {
+  AffineList transforms;  // #bones, a pose of the mesh drawn translucent
+  Color color{0.4F, 0.6F, 1.0F, 0.25F};
+};
+
+struct SceneFrame {
+  SceneCamera camera;
+  int x = 0, y = 0;           // lower-left corner of the drawn area in the framebuffer, pixels
+  int width = 0, height = 0;  // size of the drawn area, framebuffer pixels
+  AffineList transforms;      // #bones: the pose of the mesh (empty: rest)
+  bool grid = true;
+  bool mesh = true;
+  bool wireframe = false;  // wires over the shaded mesh
+  int heat_bone = -1;      // ≥ 0: colour the mesh by this bone's weight
+  Color mesh_color{0.74F, 0.66F, 0.58F, 1.0F};
+  std::vector<Ghost> ghosts;
+  std::vector<BoneDrawing> bones;     // drawn in front of the mesh
+  std::vector<PointDrawing> handles;  // drawn in front of everything
+  std::vector<Vec3> trail;            // a polyline
+  Color trail_color{1.0F, 0.55F, 0.1F, 1.0F};
+  Color background{0.16F, 0.17F, 0.19F, 1.0F};
+};
+
+class SceneRenderer {
+ public:
+  // Builds the programs and uploads the rig's mesh (a rig without a mesh draws no surface).
+  static Result<std::unique_ptr<SceneRenderer>> Create(const rig::Rig& rig);
+
+  // Clears the frame's area of the bound framebuffer and draws `frame` into it.
+  void Draw(const SceneFrame& frame);
+
+ private:
+  SceneRenderer() = default;
+  void DrawSurface(const SceneFrame& frame, const AffineList& transforms, const Color& color,
+                   int heat_bone);
+  void DrawOverlays(const SceneFrame& frame);
+  void BuildGrid();
+
+  int bone_count_ = 0;
+  GlProgram surface_;
+  GlProgram lines_;
+  std::unique_ptr<SkinnedMeshGpu> mesh_;
+  std::unique_ptr<ColoredGeometry> grid_;
+  std::unique_ptr<ColoredGeometry> overlay_;
+};
+
+}  // namespace marionette::render

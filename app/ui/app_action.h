@@ -1,0 +1,20 @@
+// What the menu bar and the keyboard shortcuts ask the editor application to do.
+#pragma once
+
+namespace marionette::app {
+
+enum class Action {
+  kNone,
+  // File
+  kOpen, kSave, kSaveAs, kQuit,
+  // Edit
+  kUndo, kRedo, kInsertKey, kDeleteKey, kCopyPose, kPastePose, kPastePoseMirrored, kResetRotation,
+  kToggleIkHandle, kToggleIkPin, kSelectParent, kSelectChild,
+  // Timeline
+  kPlayPause, kNextFrame, kPreviousFrame, kNextKey, kPreviousKey, kFirstFrame, kLastFrame,
+  // View
+  kFrameSelection, kToggleWireframe, kToggleHeatMap, kToggleOnionSkin, kToggleMotionTrail,
+  kShowShortcuts,
+};
+
+}  // namespace marionette::app

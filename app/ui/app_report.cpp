@@ -1,0 +1,34 @@
+#include "app/ui/app_report.h"
+
+#include "core/base/format_number.h"
+#include "core/io/eval_json_writer.h"
+
+namespace marionette::app {
+
+std::string ReportJson(EditorApp& app, long frame) {
+  const edit::Editor& editor = app.editor();
+  const edit::Document& document = editor.document();
+  std::string out = "{\"frame\": " + std::to_string(frame);
+  out += ", \"file\": " + io::JsonString(document.path());
+  out += std::string(", \"dirty\": ") + (editor.dirty() ? "true" : "false");
+  out += ", \"modal\": " + io::JsonString(app.OpenModal());
+  out += ", \"playhead\": " + FormatNumber(editor.timeline().playhead());
+  out += ", \"frame_number\": " +
+         std::to_string(editor.timeline().CurrentFrame(document.state().range));
+  const Mat3 axes = app.viewport().camera().Orientation();  // columns: right, up, back (world)
+  out += ", \"camera\": {\"right\": [" + FormatNumber(axes(0, 0)) + ", " + FormatNumber(axes(1, 0)) +
+         ", " + FormatNumber(axes(2, 0)) + "], \"up\": [" + FormatNumber(axes(0, 1)) + ", " +
+         FormatNumber(axes(1, 1)) + ", " + FormatNumber(axes(2, 1)) + "]}";
+  out += ", \"handles\": [";
+  bool first = true;
+  for (const HandleOnScreen& h : app.viewport().HandlesOnScreen(editor)) {
+    out += first ? "" : ", ";
+    first = false;
+    out += "{\"bone\": " + io::JsonString(document.rig().skeleton.bone(h.bone).name) +
+           ", \"x\": " + FormatNumber(h.x) + ", \"y\": " + FormatNumber(h.y) +
+           ", \"visible\": " + (h.visible ? "true" : "false") + "}";
+  }
+  return out + "]}\n";
+}
+
+}  // namespace marionette::app

@@ -1,0 +1,20 @@
+// A machine-readable account of the window's state, for end-to-end tests that drive the real
+// window with real X input: where the IK handles are on screen, the playhead, the dirty flag and
+// the open modal. Written (atomically) after every frame whose content changed, to the file named
+// by $MARIONETTE_REPORT_FILE; nothing is written when it is unset.
+#pragma once
+
+#include <string>
+
+#include "app/ui/editor_app.h"
+
+namespace marionette::app {
+
+// The report's JSON: {"frame": N, "file": "...", "dirty": bool, "modal": "...",
+// "playhead": seconds, "frame_number": k,
+// "camera": {"right": [x, y, z], "up": [x, y, z]} (the image's axes in world space),
+// "handles": [{"bone": "hand.L", "x": px, "y": px, "visible": bool}, ...]} — x, y in window
+// pixels from the top-left corner.
+std::string ReportJson(EditorApp& app, long frame);
+
+}  // namespace marionette::app

@@ -1,0 +1,115 @@
+#include "app/ui/file_browser.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+namespace marionette::app {
+namespace {
+
+constexpr const char* kPopup = "File##browser";
+
+}  // namespace
+
+void FileBrowser::Open(Mode mode, const std::string& folder, const std::string& file_name) {
+  mode_ = mode;
+  std::error_code error;
+  folder_ = folder.empty() ? std::filesystem::current_path(error).string() : folder;
+  std::snprintf(name_, sizeof(name_), "%s", file_name.c_str());
+  open_ = just_opened_ = true;
+  ReadFolder();
+}
+
+void FileBrowser::ReadFolder() {
+  folders_.clear();
+  files_.clear();
+  error_.clear();
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder_, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    std::error_code kind_error;
+    if (entry.is_directory(kind_error)) {
+      folders_.push_back(name);
+    } else if (entry.path().extension() == ".json") {
+      files_.push_back(name);
+    }
+  }
+  if (error) error_ = folder_ + ": " + error.message();
+  std::sort(folders_.begin(), folders_.end());
+  std::sort(files_.begin(), files_.end());
+}
+
+bool FileBrowser::DrawEntries(std::string* accepted) {
+  bool chosen = false;
+  ImGui::BeginChild("entries", ImVec2(560, 300), true);
+  if (ImGui::Selectable("../", false, ImGuiSelectableFlags_AllowDoubleClick) &&
+      ImGui::IsMouseDoubleClicked(0)) {
+    folder_ = std::filesystem::path(folder_).parent_path().string();
+    ReadFolder();
+  }
+  for (const std::string& name : folders_) {
+    if (ImGui::Selectable((name + "/").c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
+        ImGui::IsMouseDoubleClicked(0)) {
+      folder_ = (std::filesystem::path(folder_) / name).string();
+      ReadFolder();
+      break;
+    }
+  }
+  for (const std::string& name : files_) {
+    const bool selected = name == name_;
+    if (ImGui::Selectable(name.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+      std::snprintf(name_, sizeof(name_), "%s", name.c_str());
+      if (ImGui::IsMouseDoubleClicked(0)) chosen = true;
+    }
+  }
+  ImGui::EndChild();
+  if (chosen) *accepted = (std::filesystem::path(folder_) / name_).string();
+  return chosen;
+}
+
+std::optional<std::string> FileBrowser::Draw() {
+  if (!open_) return std::nullopt;
+  if (just_opened_) {
+    ImGui::OpenPopup(kPopup);
+    just_opened_ = false;
+  }
+  std::optional<std::string> result;
+  if (!ImGui::BeginPopupModal(kPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    open_ = false;
+    return result;
+  }
+  ImGui::TextUnformatted(mode_ == Mode::kOpen ? "Open a rig or keyframe file"
+                                              : "Save the keyframe file as");
+  ImGui::TextDisabled("%s", folder_.c_str());
+  if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4F, 0.3F, 1), "%s", error_.c_str());
+  std::string accepted;
+  bool accept = DrawEntries(&accepted);
+  ImGui::SetNextItemWidth(460);
+  if (ImGui::InputText("##name", name_, sizeof(name_), ImGuiInputTextFlags_EnterReturnsTrue)) {
+    accept = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(mode_ == Mode::kOpen ? "Open" : "Save")) accept = true;
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel") ||
+                      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  if (accept && name_[0] != '\0') {
+    const std::filesystem::path typed(name_);
+    result = accepted.empty()
+                 ? (typed.is_absolute() ? typed : std::filesystem::path(folder_) / typed).string()
+                 : accepted;
+  }
+  if (result || cancel) {
+    open_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  return result;
+}
+
+}  // namespace marionette::app

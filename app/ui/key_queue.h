@@ -1,0 +1,22 @@
+// Key presses queued as GLFW reports them, so that a key pressed and released between two frames
+// still counts (ImGui 1.86 only sees which keys are down when a frame starts).
+#pragma once
+
+#include <vector>
+
+struct GLFWwindow;
+
+namespace marionette::app {
+
+struct KeyPress {
+  int key = 0;  // GLFW key code
+  bool ctrl = false, shift = false, alt = false;
+  bool repeat = false;  // auto-repeat while held
+};
+
+// Sets the window's key callback (call before ImGui installs its own, which chains to it).
+void InstallKeyQueue(GLFWwindow* window);
+// The presses since the last call, oldest first.
+std::vector<KeyPress> TakeKeyPresses();
+
+}  // namespace marionette::app

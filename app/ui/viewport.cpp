@@ -1,0 +1,291 @@
+#include "app/ui/viewport.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/render/bone_drawings.h"
+#include "core/animation/sample_track.h"
+#include "core/kinematics/euler_angles_to_transform.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/rotation_to_euler_angles.h"
+#include "core/kinematics/transformed_tips.h"
+#include "core/view/picking.h"
+#include "core/view/trackball.h"
+
+namespace marionette::app {
+namespace {
+
+constexpr double kHandlePickPixels = 10;
+constexpr double kBonePickPixels = 6;
+constexpr double kDragThresholdPixels = 3;
+constexpr double kHandleSizePixels = 7;
+const render::Color kFreeHandle{1.0F, 0.85F, 0.15F, 1.0F};
+const render::Color kPinnedHandle{0.95F, 0.25F, 0.2F, 1.0F};
+const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
+
+AffineList TransformsOf(const rig::Skeleton& skeleton, const std::vector<Vec3>& xzx) {
+  AffineList transforms;
+  kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(xzx), &transforms);
+  return transforms;
+}
+
+// Key times of the clip just before and after t (over all tracks).
+std::vector<double> NeighbourKeyTimes(const animation::Clip& clip, double t) {
+  double before = -1e300, after = 1e300;
+  for (const animation::Track& track : clip.tracks) {
+    for (const animation::Key& key : track.keys) {
+      if (key.time < t - 1e-6) before = std::max(before, key.time);
+      if (key.time > t + 1e-6) after = std::min(after, key.time);
+    }
+  }
+  std::vector<double> times;
+  if (before > -1e300) times.push_back(before);
+  if (after < 1e300) times.push_back(after);
+  return times;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
+  std::unique_ptr<Viewport> viewport(new Viewport());
+  Result<std::unique_ptr<render::SceneRenderer>> renderer = render::SceneRenderer::Create(rig);
+  if (!renderer.ok()) return renderer.error();
+  viewport->renderer_ = std::move(renderer).value();
+  viewport->camera_.SetAngles(20, 10);
+  return viewport;
+}
+
+AffineList Viewport::PoseTransforms(const edit::Editor& editor) const {
+  return TransformsOf(editor.document().rig().skeleton, editor.CurrentPose());
+}
+
+void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width,
+                           double height) {
+  x_ = pos_x;
+  y_ = pos_y;
+  width_ = std::max(width, 1.0);
+  height_ = std::max(height, 1.0);
+  const ImGuiIO& io = ImGui::GetIO();
+  const double mx = io.MousePos.x - x_, my = io.MousePos.y - y_;
+  if (tool_ != Tool::kNone) {
+    const bool cancel = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) ||
+                        ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+    if (cancel) {
+      if (tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag) editor.CancelDrag();
+      tool_ = Tool::kNone;
+      last_ik_.reset();
+      return;
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+      EndTool(editor);
+      return;
+    }
+    UpdateTool(editor, mx, my);
+    return;
+  }
+  const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;
+  if (!inside || io.WantCaptureMouse) return;
+  if (io.MouseWheel != 0) camera_.Zoom(io.MouseWheel);
+  press_x_ = last_x_ = mx;
+  press_y_ = last_y_ = my;
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+    tool_ = io.KeyShift || io.KeyAlt ? Tool::kPan : Tool::kOrbit;
+  } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    if (io.KeyAlt) {
+      tool_ = io.KeyShift ? Tool::kPan : Tool::kOrbit;
+    } else {
+      BeginLeftPress(editor, mx, my, io.KeyShift);
+    }
+  }
+}
+
+void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shift) {
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  const AffineList transforms = PoseTransforms(editor);
+  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
+  std::vector<Vec3> handle_points;
+  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
+    handle_points.push_back(tips[static_cast<size_t>(handle.bone)]);
+  }
+  const int handle =
+      view::PickPoint(handle_points, camera_, x, y, width_, height_, kHandlePickPixels);
+  if (handle >= 0) {
+    tool_bone_ = editor.document().state().handles[static_cast<size_t>(handle)].bone;
+    drag_anchor_ = handle_points[static_cast<size_t>(handle)];
+    editor.selection().bones = {tool_bone_};
+    editor.BeginIkDrag(tool_bone_);
+    tool_ = Tool::kIkDrag;
+    last_ik_.reset();
+    return;
+  }
+  const std::vector<Vec3> tails = kinematics::TransformedTails(skeleton, transforms);
+  const int bone = view::PickSegment(tails, tips, camera_, x, y, width_, height_, kBonePickPixels);
+  std::vector<int>& selected = editor.selection().bones;
+  if (bone < 0) {
+    if (!shift) selected.clear();
+    return;
+  }
+  auto it = std::find(selected.begin(), selected.end(), bone);
+  if (shift && it != selected.end() && bone == editor.selection().active_bone()) {
+    selected.erase(it);
+    return;
+  }
+  if (it != selected.end()) selected.erase(it);
+  if (!shift) selected.clear();
+  selected.push_back(bone);
+  tool_ = Tool::kPressedOnBone;
+  tool_bone_ = bone;
+}
+
+void Viewport::UpdateTool(edit::Editor& editor, double x, double y) {
+  const double dx = x - last_x_, dy = y - last_y_;
+  last_x_ = x;
+  last_y_ = y;
+  switch (tool_) {
+    case Tool::kOrbit:
+      camera_.Orbit(dx, dy);
+      break;
+    case Tool::kPan:
+      camera_.Pan(dx, dy, height_);
+      break;
+    case Tool::kPressedOnBone:
+      if (std::hypot(x - press_x_, y - press_y_) >= kDragThresholdPixels) {
+        const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+        const rig::Bone& bone = skeleton.bone(tool_bone_);
+        const AffineList transforms = PoseTransforms(editor);
+        const Affine parent =
+            bone.parent < 0 ? Affine::Identity() : transforms[static_cast<size_t>(bone.parent)];
+        parent_frame_ = (parent * bone.rest_T).linear();
+        start_angles_ = editor.CurrentPose()[static_cast<size_t>(tool_bone_)];
+        start_rotation_ = kinematics::EulerAnglesToRotation(start_angles_);
+        drag_anchor_ = parent * bone.rest_T.translation();  // the joint, posed space
+        editor.BeginRotate(tool_bone_);
+        tool_ = Tool::kRotateBone;
+        UpdateRotate(editor, x, y);
+      }
+      break;
+    case Tool::kRotateBone:
+      UpdateRotate(editor, x, y);
+      break;
+    case Tool::kIkDrag: {
+      const Vec3 grab = camera_.DragOnViewPlane(drag_anchor_, press_x_, press_y_, width_, height_);
+      const Vec3 now = camera_.DragOnViewPlane(drag_anchor_, x, y, width_, height_);
+      last_ik_ = editor.UpdateIkDrag(drag_anchor_ + (now - grab));
+      break;
+    }
+    case Tool::kNone:
+      break;
+  }
+}
+
+void Viewport::UpdateRotate(edit::Editor& editor, double x, double y) {
+  const std::optional<Eigen::Vector3d> centre =
+      camera_.WorldToScreen(drag_anchor_, width_, height_);
+  const double cx = centre ? (*centre)[0] : width_ / 2, cy = centre ? (*centre)[1] : height_ / 2;
+  const double radius = 0.35 * std::min(width_, height_);
+  const Mat3 world = view::TrackballRotation(press_x_, press_y_, x, y, cx, cy, radius, camera_);
+  // The world rotation W about the joint, as a new local rotation: R' = Fᵀ W F R.
+  const Mat3 local = parent_frame_.transpose() * world * parent_frame_ * start_rotation_;
+  editor.UpdateRotate(kinematics::RotationToEulerAngles(local, start_angles_));
+}
+
+void Viewport::EndTool(edit::Editor& editor) {
+  if (tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag) editor.CommitDrag();
+  tool_ = Tool::kNone;
+}
+
+void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
+                      double framebuffer_scale, int framebuffer_height) {
+  const rig::Rig& rig = editor.document().rig();
+  const AffineList transforms = PoseTransforms(editor);
+  render::SceneFrame frame;
+  frame.width = static_cast<int>(width_ * framebuffer_scale);
+  frame.height = static_cast<int>(height_ * framebuffer_scale);
+  frame.x = static_cast<int>(x_ * framebuffer_scale);
+  frame.y = framebuffer_height - static_cast<int>((y_ + height_) * framebuffer_scale);
+  const double aspect = width_ / height_;
+  frame.camera = {camera_.View(), camera_.Projection(aspect), camera_.Eye()};
+  frame.transforms = transforms;
+  frame.grid = options.grid;
+  frame.wireframe = options.wireframe;
+  const int active = editor.selection().active_bone();
+  frame.heat_bone = options.heat_map ? active : -1;
+  if (options.bones) {
+    frame.bones = render::BoneDrawings(rig.skeleton, transforms, editor.selection().bones, active);
+  }
+  const std::vector<Vec3> tips = kinematics::TransformedTips(rig.skeleton, transforms);
+  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
+    render::PointDrawing point;
+    point.position = tips[static_cast<size_t>(handle.bone)];
+    const double depth = (point.position - camera_.Eye()).dot(camera_.Forward());
+    point.size = kHandleSizePixels * camera_.MetresPerPixel(depth, height_);
+    const bool dragged = tool_ == Tool::kIkDrag && handle.bone == tool_bone_;
+    point.color = dragged ? kDraggedHandle : handle.pinned ? kPinnedHandle : kFreeHandle;
+    frame.handles.push_back(point);
+  }
+  const edit::DocumentState& state = editor.document().state();
+  if (options.motion_trail && active >= 0 && !state.clip.tracks.empty()) {
+    std::vector<Vec3> xzx;
+    for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
+      animation::SampleClip(state.clip, f / state.range.fps, rig.skeleton.size(), &xzx);
+      const AffineList posed = TransformsOf(rig.skeleton, xzx);
+      frame.trail.push_back(kinematics::TransformedTips(rig.skeleton, posed)[static_cast<size_t>(active)]);
+    }
+  }
+  if (options.onion_skin) {
+    std::vector<Vec3> xzx;
+    for (double t : NeighbourKeyTimes(state.clip, editor.timeline().playhead())) {
+      animation::SampleClip(state.clip, t, rig.skeleton.size(), &xzx);
+      render::Ghost ghost;
+      ghost.transforms = TransformsOf(rig.skeleton, xzx);
+      ghost.color = t < editor.timeline().playhead() ? render::Color(1.0F, 0.45F, 0.35F, 0.22F)
+                                                     : render::Color(0.35F, 0.7F, 1.0F, 0.22F);
+      frame.ghosts.push_back(std::move(ghost));
+    }
+  }
+  renderer_->Draw(frame);
+}
+
+void Viewport::FrameSelection(const edit::Editor& editor) {
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  const AffineList transforms = PoseTransforms(editor);
+  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
+  const std::vector<Vec3> tails = kinematics::TransformedTails(skeleton, transforms);
+  std::vector<int> bones = editor.selection().bones;
+  if (bones.empty()) {
+    for (int b = 0; b < skeleton.size(); ++b) bones.push_back(b);
+  }
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int b : bones) {
+    for (const Vec3& p : {tips[static_cast<size_t>(b)], tails[static_cast<size_t>(b)]}) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const Vec3 margin = Vec3::Constant(0.1 * std::max((hi - lo).norm(), 0.05));
+  camera_.Frame(lo - margin, hi + margin, width_ / height_);
+}
+
+std::vector<HandleOnScreen> Viewport::HandlesOnScreen(const edit::Editor& editor) const {
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, PoseTransforms(editor));
+  std::vector<HandleOnScreen> out;
+  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
+    HandleOnScreen h;
+    h.bone = handle.bone;
+    const std::optional<Eigen::Vector3d> p =
+        camera_.WorldToScreen(tips[static_cast<size_t>(handle.bone)], width_, height_);
+    h.visible = p.has_value() && (*p)[0] >= 0 && (*p)[1] >= 0 && (*p)[0] < width_ &&
+                (*p)[1] < height_;
+    if (p) {
+      h.x = x_ + (*p)[0];
+      h.y = y_ + (*p)[1];
+    }
+    out.push_back(h);
+  }
+  return out;
+}
+
+}  // namespace marionette::app

@@ -1,0 +1,81 @@
+// The 3D view: the orbit camera, the GPU-drawn scene, and the mouse tools that pose the
+// character (bone picking and rotation by trackball, IK handle dragging), all through the
+// edit::Editor (one undo step per drag). Mouse (Blender-like; Maya's Alt combinations too):
+//   left click        select the bone under the mouse (Shift: add/remove), or nothing
+//   left drag         on an IK handle: move its target in the view plane at its depth (IK);
+//                     on the active bone: rotate it with a trackball about its joint
+//   middle drag / Alt+left drag         orbit      Shift+middle / Alt+middle / Alt+Shift+left  pan
+//   wheel                               zoom       Esc or right click during a drag          cancel
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "app/render/scene_renderer.h"
+#include "core/base/result.h"
+#include "core/edit/editor.h"
+#include "core/ik/ik_result.h"
+#include "core/view/orbit_camera.h"
+
+namespace marionette::app {
+
+struct ViewOptions {
+  bool wireframe = false;
+  bool heat_map = false;     // the active bone's weights
+  bool onion_skin = false;   // ghosts at the previous and next keys
+  bool motion_trail = true;  // the active bone's tip over the range
+  bool bones = true;
+  bool grid = true;
+};
+
+// Where an IK handle is drawn, for tests that drive the window with real input.
+struct HandleOnScreen {
+  int bone = -1;
+  double x = 0, y = 0;  // window pixels, top-left origin
+  bool visible = false;
+};
+
+class Viewport {
+ public:
+  static Result<std::unique_ptr<Viewport>> Create(const rig::Rig& rig);
+
+  // Reads the mouse over the area (window pixels: top-left `pos`, `size`) and runs the tools.
+  // Call every frame between ImGui::NewFrame and ImGui::Render.
+  void HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width, double height);
+  // Draws the scene into the area of the default framebuffer; `framebuffer_scale` is framebuffer
+  // pixels per window pixel.
+  void Render(const edit::Editor& editor, const ViewOptions& options, double framebuffer_scale,
+              int framebuffer_height);
+
+  // Looks at the selected bones (all of the character when none is selected).
+  void FrameSelection(const edit::Editor& editor);
+  std::vector<HandleOnScreen> HandlesOnScreen(const edit::Editor& editor) const;
+
+  // The last IK solve of the current drag (nothing outside IK drags).
+  const std::optional<ik::IkResult>& last_ik() const { return last_ik_; }
+  view::OrbitCamera& camera() { return camera_; }
+
+ private:
+  enum class Tool { kNone, kOrbit, kPan, kRotateBone, kIkDrag, kPressedOnBone };
+  Viewport() = default;
+  void BeginLeftPress(edit::Editor& editor, double x, double y, bool shift);
+  void UpdateTool(edit::Editor& editor, double x, double y);
+  void EndTool(edit::Editor& editor);
+  void UpdateRotate(edit::Editor& editor, double x, double y);
+  AffineList PoseTransforms(const edit::Editor& editor) const;
+
+  view::OrbitCamera camera_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  double x_ = 0, y_ = 0, width_ = 1, height_ = 1;  // the area, window pixels
+  Tool tool_ = Tool::kNone;
+  double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;  // viewport pixels
+  int tool_bone_ = -1;
+  Vec3 drag_anchor_ = Vec3::Zero();    // IK: the handle's tip when the drag began
+  Mat3 parent_frame_ = Mat3::Identity();  // rotate: rotation of T_parent · rest_T at drag begin
+  Mat3 start_rotation_ = Mat3::Identity();  // rotate: R(xzx) at drag begin
+  Vec3 start_angles_ = Vec3::Zero();
+  std::optional<ik::IkResult> last_ik_;
+};
+
+}  // namespace marionette::app

@@ -1,0 +1,110 @@
+// `marionette render` run as a real process: images of the default character, and its errors.
+// The drawing tests need a display (scripts/test.sh starts Xvfb) and skip without one.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/cli/default_character_path.h"
+#include "tests/support/run_command.h"
+#include "tests/support/test_data.h"
+
+namespace marionette::cli {
+namespace {
+
+bool HasDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  return display != nullptr && display[0] != '\0';
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;  // row 0 at the top
+};
+
+Image ReadPng(const std::string& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+  if (data == nullptr) return image;
+  image.rgb.assign(data, data + static_cast<size_t>(image.width) * image.height * 3);
+  stbi_image_free(data);
+  return image;
+}
+
+// Renders the default character with `options`; the PNG read back.
+Image Render(const std::string& options, const std::string& name) {
+  const std::string out = testing::MakeTempDir("render") + "/" + name + ".png";
+  const testing::CommandResult result = testing::RunMarionette(
+      "render '" + DefaultCharacterPath() + "' " + options + " -o '" + out + "'");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return ReadPng(out);
+}
+
+// Pixels that differ from the top-left corner's (the background) by more than 8 levels.
+double CoveredFraction(const Image& image) {
+  int covered = 0;
+  for (size_t p = 0; p + 2 < image.rgb.size(); p += 3) {
+    int difference = 0;
+    for (int c = 0; c < 3; ++c) difference += std::abs(image.rgb[p + c] - image.rgb[c]);
+    covered += difference > 8 ? 1 : 0;
+  }
+  return static_cast<double>(covered) / (image.width * image.height);
+}
+
+TEST(RenderVerb, DefaultCharacterFillsAPlausibleSilhouette) {
+  if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
+  const Image image = Render("--size 320x400 --no-grid", "rest");
+  ASSERT_EQ(image.width, 320);
+  ASSERT_EQ(image.height, 400);
+  // Framed to fit, a standing A-pose figure covers a sixth to a half of a portrait image.
+  const double covered = CoveredFraction(image);
+  EXPECT_GT(covered, 0.08);
+  EXPECT_LT(covered, 0.5);
+  std::printf("silhouette covers %.1f%% of the image\n", 100 * covered);
+}
+
+TEST(RenderVerb, ADifferentPoseGivesADifferentImage) {
+  if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
+  const Image rest = Render("--size 320x400 --no-grid --camera 0,0,4", "t0");
+  const Image wave = Render("--size 320x400 --no-grid --camera 0,0,4 --time 1.4", "t14");
+  const Image again = Render("--size 320x400 --no-grid --camera 0,0,4", "t0-again");
+  ASSERT_EQ(rest.rgb.size(), wave.rgb.size());
+  int changed = 0;
+  for (size_t p = 0; p < rest.rgb.size(); p += 3) {
+    changed += rest.rgb[p] != wave.rgb[p] || rest.rgb[p + 1] != wave.rgb[p + 1] ? 1 : 0;
+  }
+  EXPECT_GT(changed, rest.width * rest.height / 100);  // the raised arm moves > 1% of the pixels
+  EXPECT_EQ(rest.rgb, again.rgb);                      // and the same pose draws the same image
+}
+
+TEST(RenderVerb, WithoutADisplaySaysItNeedsOne) {
+  const std::string out = testing::MakeTempDir("render") + "/none.png";
+  const testing::CommandResult result =
+      testing::RunMarionette("render '" + DefaultCharacterPath() + "' -o '" + out + "'",
+                             /*environment=*/"env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("needs a display"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("Xvfb"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(RenderVerb, BadArgumentsExit2WithAReason) {
+  const std::string input = "'" + DefaultCharacterPath() + "'";
+  const testing::CommandResult size = testing::RunMarionette("render " + input + " --size 12 -o x.png");
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_NE(size.err.find("--size 12: expected WxH"), std::string::npos) << size.err;
+  const testing::CommandResult heat =
+      testing::RunMarionette("render " + input + " --heat tail -o x.png");
+  EXPECT_EQ(heat.exit_code, 2);
+  EXPECT_NE(heat.err.find("--heat tail: no such bone"), std::string::npos) << heat.err;
+  const testing::CommandResult output = testing::RunMarionette("render " + input);
+  EXPECT_EQ(output.exit_code, 2);
+  EXPECT_NE(output.err.find("missing -o OUT.png"), std::string::npos) << output.err;
+}
+
+}  // namespace
+}  // namespace marionette::cli
