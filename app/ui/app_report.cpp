@@ -1,5 +1,6 @@
 #include "app/ui/app_report.h"
 
+#include "app/ui/timeline_panel.h"
 #include "core/base/format_number.h"
 #include "core/io/eval_json_writer.h"
 
@@ -16,9 +17,14 @@ std::string ReportJson(EditorApp& app, long frame) {
   out += ", \"frame_number\": " +
          std::to_string(editor.timeline().CurrentFrame(document.state().range));
   const Mat3 axes = app.viewport().camera().Orientation();  // columns: right, up, back (world)
-  out += ", \"camera\": {\"right\": [" + FormatNumber(axes(0, 0)) + ", " + FormatNumber(axes(1, 0)) +
-         ", " + FormatNumber(axes(2, 0)) + "], \"up\": [" + FormatNumber(axes(0, 1)) + ", " +
-         FormatNumber(axes(1, 1)) + ", " + FormatNumber(axes(2, 1)) + "]}";
+  out += ", \"camera\": {\"right\": [" + FormatNumber(axes(0, 0)) + ", " +
+         FormatNumber(axes(1, 0)) + ", " + FormatNumber(axes(2, 0)) + "], \"up\": [" +
+         FormatNumber(axes(0, 1)) + ", " + FormatNumber(axes(1, 1)) + ", " +
+         FormatNumber(axes(2, 1)) + "]}";
+  const RulerOnScreen ruler = LastRulerOnScreen();
+  out += ", \"ruler\": {\"y\": " + FormatNumber(ruler.y) +
+         ", \"frame0_x\": " + FormatNumber(ruler.frame0_x) +
+         ", \"pixels_per_frame\": " + FormatNumber(ruler.pixels_per_frame) + "}";
   out += ", \"handles\": [";
   bool first = true;
   for (const HandleOnScreen& h : app.viewport().HandlesOnScreen(editor)) {

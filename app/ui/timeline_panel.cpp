@@ -146,6 +146,11 @@ void RememberLayout(const view::TimelineLayout& layout, TimelineView* view) {
   view->pixels_per_frame = static_cast<float>(layout.pixels_per_frame());
 }
 
+RulerOnScreen& LastRuler() {
+  static RulerOnScreen ruler;
+  return ruler;
+}
+
 void DrawTimelineContents(edit::Editor& editor) {
   DrawTimelineTransport(editor);
   const TimelineAreas areas = LayOutAreas(NameColumnWidth(editor));
@@ -158,6 +163,8 @@ void DrawTimelineContents(edit::Editor& editor) {
   layout.SetKeyRadius(kKeyRadius);
   RememberLayout(layout, &view);
   StoreView(view);
+  LastRuler() = {0.5 * (areas.ruler_min.y + areas.ruler_max.y), layout.FrameToX(0),
+                 layout.pixels_per_frame()};
   DrawTimelineRuler(editor, layout, areas.ruler_min, areas.ruler_max);
   DrawDopeSheet(editor, layout, areas.sheet_min, areas.sheet_max);
   DrawPlayhead(editor, layout, areas.ruler_min.y, areas.ruler_max.y, areas.sheet_max.y);
@@ -165,6 +172,8 @@ void DrawTimelineContents(edit::Editor& editor) {
 }
 
 }  // namespace
+
+RulerOnScreen LastRulerOnScreen() { return LastRuler(); }
 
 void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size) {
   constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |

@@ -20,4 +20,11 @@ namespace marionette::app {
 // ImGui storage; the view fits the playback range on first use and whenever the range changes.
 void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size);
 
+// Where the last DrawTimelinePanel drew the ruler (window pixels), for tests that scrub with real
+// input: frame f is at x = frame0_x + f · pixels_per_frame, at height y.
+struct RulerOnScreen {
+  double y = 0, frame0_x = 0, pixels_per_frame = 0;
+};
+RulerOnScreen LastRulerOnScreen();
+
 }  // namespace marionette::app

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "core/animation/sample_track.h"
 #include "core/ik/fast_solver.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
@@ -148,8 +149,25 @@ std::vector<int> Editor::SelectedOrAllBones() const {
   return selection_.bones.empty() ? AllBones() : selection_.bones;
 }
 
+std::vector<int> Editor::EditedBones() const {
+  const std::vector<Vec3>& edited = document_->state().pose_override;
+  std::vector<int> bones;
+  if (edited.empty()) return bones;
+  std::vector<Vec3> keyed;
+  animation::SampleClip(document_->state().clip, timeline_.playhead(), document_->bone_count(),
+                        &keyed);
+  for (size_t b = 0; b < edited.size(); ++b) {
+    if (edited[b] != keyed[b]) bones.push_back(static_cast<int>(b));
+  }
+  return bones;
+}
+
 bool Editor::InsertKeys(bool all) {
-  const std::vector<int> bones = all ? AllBones() : SelectedOrAllBones();
+  std::vector<int> bones = all ? AllBones() : SelectedOrAllBones();
+  for (int b : EditedBones()) {
+    if (std::find(bones.begin(), bones.end(), b) == bones.end()) bones.push_back(b);
+  }
+  std::sort(bones.begin(), bones.end());
   const std::vector<Vec3> pose = CurrentPose();
   const double t = timeline_.playhead();
   return Apply("Insert keys", [&](DocumentState* s) {

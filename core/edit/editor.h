@@ -68,7 +68,9 @@ class Editor {
   void CancelDrag();
 
   // --- single operations: one undo step each ---------------------------------------------
-  // Keys at the playhead for the selected bones (all bones when none is selected or `all`).
+  // Keys at the playhead for the selected bones (all bones when none is selected or `all`), and
+  // for every bone the unkeyed pose edit changed (an IK drag moves a whole chain while only the
+  // dragged bone is selected: its key holds the whole pose the user sees).
   bool InsertKeys(bool all = false);
   bool DeleteSelectedKeys();
   bool SetSelectedInterpolation(animation::Interpolation interpolation);
@@ -97,6 +99,8 @@ class Editor {
   void BeginDrag(DragKind kind, int bone, const std::string& label);
   std::vector<int> AllBones() const;
   std::vector<int> SelectedOrAllBones() const;
+  // Bones whose angles in the unkeyed pose edit differ from the clip at the playhead.
+  std::vector<int> EditedBones() const;
   void AutoKey(DocumentState* state, const std::vector<int>& bones) const;
 
   std::unique_ptr<Document> document_;

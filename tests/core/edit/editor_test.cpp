@@ -48,6 +48,22 @@ TEST(Editor, PinnedHandleHoldsWhileAnotherIsDragged) {
   EXPECT_LE((TipOf(e, 0) - pinned).norm(), 1e-5);
 }
 
+TEST(Editor, InsertKeyAfterAnIkDragKeysEveryBoneTheDragMoved) {
+  Editor e(ArmDocument());
+  e.BeginIkDrag(2);
+  for (int i = 1; i <= 20; ++i) e.UpdateIkDrag(Vec3(3.0 - 0.03 * i, 0.04 * i, 0));
+  e.CommitDrag();
+  const Vec3 dragged = TipOf(e, 2);
+  e.selection().bones = {2};  // only the handle's bone is selected, as after a viewport drag
+  ASSERT_TRUE(e.InsertKeys());
+  std::vector<int> keyed;
+  for (const animation::Track& track : e.document().state().clip.tracks)
+    keyed.push_back(track.bone);
+  EXPECT_EQ(keyed, (std::vector<int>{0, 1, 2}));
+  e.SetPlayhead(0.5);  // the keys, not an unkeyed edit, now hold the pose
+  EXPECT_LE((TipOf(e, 2) - dragged).norm(), 1e-12);
+}
+
 TEST(Editor, PosingWithoutAutoKeyShowsTheEditUntilThePlayheadMoves) {
   Editor e(ArmDocument());
   e.BeginRotate(1);
