@@ -6,14 +6,37 @@ namespace marionette::app {
 enum class Action {
   kNone,
   // File
-  kOpen, kSave, kSaveAs, kQuit,
+  kOpen,
+  kSave,
+  kSaveAs,
+  kQuit,
   // Edit
-  kUndo, kRedo, kInsertKey, kDeleteKey, kCopyPose, kPastePose, kPastePoseMirrored, kResetRotation,
-  kToggleIkHandle, kToggleIkPin, kSelectParent, kSelectChild,
+  kUndo,
+  kRedo,
+  kInsertKey,
+  kDeleteKey,
+  kCopyPose,
+  kPastePose,
+  kPastePoseMirrored,
+  kResetRotation,
+  kToggleIkHandle,
+  kToggleIkPin,
+  kSelectParent,
+  kSelectChild,
   // Timeline
-  kPlayPause, kNextFrame, kPreviousFrame, kNextKey, kPreviousKey, kFirstFrame, kLastFrame,
+  kPlayPause,
+  kNextFrame,
+  kPreviousFrame,
+  kNextKey,
+  kPreviousKey,
+  kFirstFrame,
+  kLastFrame,
   // View
-  kFrameSelection, kToggleWireframe, kToggleHeatMap, kToggleOnionSkin, kToggleMotionTrail,
+  kFrameSelection,
+  kToggleWireframe,
+  kToggleHeatMap,
+  kToggleOnionSkin,
+  kToggleMotionTrail,
   kShowShortcuts,
 };
 

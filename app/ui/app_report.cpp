@@ -34,7 +34,19 @@ std::string ReportJson(EditorApp& app, long frame) {
            ", \"x\": " + FormatNumber(h.x) + ", \"y\": " + FormatNumber(h.y) +
            ", \"visible\": " + (h.visible ? "true" : "false") + "}";
   }
-  return out + "]}\n";
+  out += "], \"bones\": [";
+  first = true;
+  for (const HandleOnScreen& b : app.viewport().BoneMiddlesOnScreen(editor)) {
+    out += first ? "" : ", ";
+    first = false;
+    out += "{\"bone\": " + io::JsonString(document.rig().skeleton.bone(b.bone).name) +
+           ", \"x\": " + FormatNumber(b.x) + ", \"y\": " + FormatNumber(b.y) + "}";
+  }
+  out += std::string("], \"active_bone\": ") +
+         io::JsonString(editor.selection().active_bone() < 0
+                            ? ""
+                            : document.rig().skeleton.bone(editor.selection().active_bone()).name);
+  return out + "}\n";
 }
 
 }  // namespace marionette::app

@@ -14,8 +14,9 @@ namespace marionette::app {
 // "playhead": seconds, "frame_number": k,
 // "camera": {"right": [x, y, z], "up": [x, y, z]} (the image's axes in world space),
 // "ruler": {"y": px, "frame0_x": px, "pixels_per_frame": px} (timeline_panel.h),
-// "handles": [{"bone": "hand.L", "x": px, "y": px, "visible": bool}, ...]} — x, y in window
-// pixels from the top-left corner.
+// "handles": [{"bone": "hand.L", "x": px, "y": px, "visible": bool}, ...],
+// "bones": [{"bone": "hips", "x": px, "y": px}, ...] (each bone's middle), "active_bone": "..."}
+// — x, y in window pixels from the top-left corner.
 std::string ReportJson(EditorApp& app, long frame);
 
 }  // namespace marionette::app

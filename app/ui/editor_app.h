@@ -52,7 +52,7 @@ class EditorApp {
   void DrawPanels();
 
   void RequestQuit();
-  void RequestOpen(const std::string& path);  // "" = choose with the file browser
+  void RequestOpen(const std::string& path);    // "" = choose with the file browser
   void ProceedToOpen(const std::string& path);  // after the unsaved-changes prompt
   void OpenFile(const std::string& path);
   bool Save();  // false when cancelled into Save As or failed

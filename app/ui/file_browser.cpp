@@ -96,8 +96,8 @@ std::optional<std::string> FileBrowser::Draw() {
   ImGui::SameLine();
   if (ImGui::Button(mode_ == Mode::kOpen ? "Open" : "Save")) accept = true;
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel") ||
-                      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  const bool cancel =
+      ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
   if (accept && name_[0] != '\0') {
     const std::filesystem::path typed(name_);
     result = accepted.empty()

@@ -78,7 +78,8 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
       last_ik_.reset();
       return;
     }
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+        !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
       EndTool(editor);
       return;
     }
@@ -231,7 +232,8 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
     for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
       animation::SampleClip(state.clip, f / state.range.fps, rig.skeleton.size(), &xzx);
       const AffineList posed = TransformsOf(rig.skeleton, xzx);
-      frame.trail.push_back(kinematics::TransformedTips(rig.skeleton, posed)[static_cast<size_t>(active)]);
+      frame.trail.push_back(
+          kinematics::TransformedTips(rig.skeleton, posed)[static_cast<size_t>(active)]);
     }
   }
   if (options.onion_skin) {
@@ -268,22 +270,38 @@ void Viewport::FrameSelection(const edit::Editor& editor) {
   camera_.Frame(lo - margin, hi + margin, width_ / height_);
 }
 
+HandleOnScreen Viewport::OnScreen(int bone, const Vec3& world) const {
+  HandleOnScreen h;
+  h.bone = bone;
+  const std::optional<Eigen::Vector3d> p = camera_.WorldToScreen(world, width_, height_);
+  h.visible =
+      p.has_value() && (*p)[0] >= 0 && (*p)[1] >= 0 && (*p)[0] < width_ && (*p)[1] < height_;
+  if (p) {
+    h.x = x_ + (*p)[0];
+    h.y = y_ + (*p)[1];
+  }
+  return h;
+}
+
 std::vector<HandleOnScreen> Viewport::HandlesOnScreen(const edit::Editor& editor) const {
   const rig::Skeleton& skeleton = editor.document().rig().skeleton;
   const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, PoseTransforms(editor));
   std::vector<HandleOnScreen> out;
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
-    HandleOnScreen h;
-    h.bone = handle.bone;
-    const std::optional<Eigen::Vector3d> p =
-        camera_.WorldToScreen(tips[static_cast<size_t>(handle.bone)], width_, height_);
-    h.visible = p.has_value() && (*p)[0] >= 0 && (*p)[1] >= 0 && (*p)[0] < width_ &&
-                (*p)[1] < height_;
-    if (p) {
-      h.x = x_ + (*p)[0];
-      h.y = y_ + (*p)[1];
-    }
-    out.push_back(h);
+    out.push_back(OnScreen(handle.bone, tips[static_cast<size_t>(handle.bone)]));
+  }
+  return out;
+}
+
+std::vector<HandleOnScreen> Viewport::BoneMiddlesOnScreen(const edit::Editor& editor) const {
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  const AffineList transforms = PoseTransforms(editor);
+  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
+  const std::vector<Vec3> tails = kinematics::TransformedTails(skeleton, transforms);
+  std::vector<HandleOnScreen> out;
+  for (int b = 0; b < skeleton.size(); ++b) {
+    out.push_back(
+        OnScreen(b, 0.5 * (tips[static_cast<size_t>(b)] + tails[static_cast<size_t>(b)])));
   }
   return out;
 }

@@ -51,6 +51,8 @@ class Viewport {
   // Looks at the selected bones (all of the character when none is selected).
   void FrameSelection(const edit::Editor& editor);
   std::vector<HandleOnScreen> HandlesOnScreen(const edit::Editor& editor) const;
+  // The middle of each bone (#bones, in skeleton order), where a click selects it.
+  std::vector<HandleOnScreen> BoneMiddlesOnScreen(const edit::Editor& editor) const;
 
   // The last IK solve of the current drag (nothing outside IK drags).
   const std::optional<ik::IkResult>& last_ik() const { return last_ik_; }
@@ -64,6 +66,7 @@ class Viewport {
   void EndTool(edit::Editor& editor);
   void UpdateRotate(edit::Editor& editor, double x, double y);
   AffineList PoseTransforms(const edit::Editor& editor) const;
+  HandleOnScreen OnScreen(int bone, const Vec3& world) const;
 
   view::OrbitCamera camera_;
   std::unique_ptr<render::SceneRenderer> renderer_;
@@ -71,8 +74,8 @@ class Viewport {
   Tool tool_ = Tool::kNone;
   double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;  // viewport pixels
   int tool_bone_ = -1;
-  Vec3 drag_anchor_ = Vec3::Zero();    // IK: the handle's tip when the drag began
-  Mat3 parent_frame_ = Mat3::Identity();  // rotate: rotation of T_parent · rest_T at drag begin
+  Vec3 drag_anchor_ = Vec3::Zero();         // IK: the handle's tip when the drag began
+  Mat3 parent_frame_ = Mat3::Identity();    // rotate: rotation of T_parent · rest_T at drag begin
   Mat3 start_rotation_ = Mat3::Identity();  // rotate: R(xzx) at drag begin
   Vec3 start_angles_ = Vec3::Zero();
   std::optional<ik::IkResult> last_ik_;
