@@ -485,8 +485,7 @@ void EditorApp::DrawUnsavedChangesModal() {
   ImGui::SameLine();
   const bool discard = ImGui::Button("Don't Save");
   ImGui::SameLine();
-  const bool cancel =
-      ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  const bool cancel = ImGui::Button("Cancel") || PressedThisFrame(GLFW_KEY_ESCAPE);
   if (save || discard || cancel) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
   const Pending pending = pending_;
@@ -504,9 +503,11 @@ void EditorApp::DrawErrorModal() {
   constexpr const char* kPopup = "Error";
   if (error_open_ && !ImGui::IsPopupOpen(kPopup)) ImGui::OpenPopup(kPopup);
   if (!ImGui::BeginPopupModal(kPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 45);
   ImGui::TextUnformatted(error_.c_str());
-  if (ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+  ImGui::PopTextWrapPos();
+  if (ImGui::Button("OK") || PressedThisFrame(GLFW_KEY_ENTER) ||
+      PressedThisFrame(GLFW_KEY_ESCAPE)) {
     error_open_ = false;
     ImGui::CloseCurrentPopup();
   }

@@ -1,5 +1,6 @@
 #include "app/ui/file_browser.h"
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -8,10 +9,18 @@
 #include <filesystem>
 #include <system_error>
 
+#include "app/ui/key_queue.h"
+
 namespace marionette::app {
 namespace {
 
 constexpr const char* kPopup = "File##browser";
+
+// A row of the list: returns whether it was double-clicked (clicked: whether it was clicked).
+bool Entry(const std::string& label, bool selected, bool* clicked) {
+  *clicked = ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick);
+  return ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
+}
 
 }  // namespace
 
@@ -20,7 +29,7 @@ void FileBrowser::Open(Mode mode, const std::string& folder, const std::string& 
   std::error_code error;
   folder_ = folder.empty() ? std::filesystem::current_path(error).string() : folder;
   std::snprintf(name_, sizeof(name_), "%s", file_name.c_str());
-  open_ = just_opened_ = true;
+  open_ = just_opened_ = focus_name_ = true;
   ReadFolder();
 }
 
@@ -45,29 +54,24 @@ void FileBrowser::ReadFolder() {
 }
 
 bool FileBrowser::DrawEntries(std::string* accepted) {
-  bool chosen = false;
+  bool chosen = false, clicked = false;
+  std::string enter;  // a folder to go into
   ImGui::BeginChild("entries", ImVec2(560, 300), true);
-  if (ImGui::Selectable("../", false, ImGuiSelectableFlags_AllowDoubleClick) &&
-      ImGui::IsMouseDoubleClicked(0)) {
-    folder_ = std::filesystem::path(folder_).parent_path().string();
-    ReadFolder();
-  }
+  if (Entry("../", false, &clicked)) enter = "..";
   for (const std::string& name : folders_) {
-    if (ImGui::Selectable((name + "/").c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
-        ImGui::IsMouseDoubleClicked(0)) {
-      folder_ = (std::filesystem::path(folder_) / name).string();
-      ReadFolder();
-      break;
-    }
+    if (Entry(name + "/", false, &clicked)) enter = name;
   }
   for (const std::string& name : files_) {
-    const bool selected = name == name_;
-    if (ImGui::Selectable(name.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
-      std::snprintf(name_, sizeof(name_), "%s", name.c_str());
-      if (ImGui::IsMouseDoubleClicked(0)) chosen = true;
-    }
+    const bool double_clicked = Entry(name, name == name_, &clicked);
+    if (clicked || double_clicked) std::snprintf(name_, sizeof(name_), "%s", name.c_str());
+    if (double_clicked) chosen = true;
   }
   ImGui::EndChild();
+  if (!enter.empty()) {
+    const std::filesystem::path folder(folder_);
+    folder_ = (enter == ".." ? folder.parent_path() : folder / enter).string();
+    ReadFolder();
+  }
   if (chosen) *accepted = (std::filesystem::path(folder_) / name_).string();
   return chosen;
 }
@@ -90,14 +94,18 @@ std::optional<std::string> FileBrowser::Draw() {
   std::string accepted;
   bool accept = DrawEntries(&accepted);
   ImGui::SetNextItemWidth(460);
-  if (ImGui::InputText("##name", name_, sizeof(name_), ImGuiInputTextFlags_EnterReturnsTrue)) {
+  if (focus_name_) {
+    ImGui::SetKeyboardFocusHere();
+    focus_name_ = false;
+  }
+  if (ImGui::InputText("##name", name_, sizeof(name_), ImGuiInputTextFlags_EnterReturnsTrue) ||
+      PressedThisFrame(GLFW_KEY_ENTER) || PressedThisFrame(GLFW_KEY_KP_ENTER)) {
     accept = true;
   }
   ImGui::SameLine();
   if (ImGui::Button(mode_ == Mode::kOpen ? "Open" : "Save")) accept = true;
   ImGui::SameLine();
-  const bool cancel =
-      ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  const bool cancel = ImGui::Button("Cancel") || PressedThisFrame(GLFW_KEY_ESCAPE);
   if (accept && name_[0] != '\0') {
     const std::filesystem::path typed(name_);
     result = accepted.empty()

@@ -27,6 +27,7 @@ class FileBrowser {
 
   bool open_ = false;
   bool just_opened_ = false;
+  bool focus_name_ = false;  // give the name field the keyboard on the next frame
   Mode mode_ = Mode::kOpen;
   std::string folder_;
   char name_[512] = {};

@@ -22,6 +22,21 @@ void OnKey(GLFWwindow* /*window*/, int key, int /*scancode*/, int action, int mo
 
 void InstallKeyQueue(GLFWwindow* window) { glfwSetKeyCallback(window, OnKey); }
 
-std::vector<KeyPress> TakeKeyPresses() { return std::exchange(Queue(), {}); }
+std::vector<KeyPress>& ThisFrame() {
+  static std::vector<KeyPress> presses;
+  return presses;
+}
+
+std::vector<KeyPress> TakeKeyPresses() {
+  ThisFrame() = std::exchange(Queue(), {});
+  return ThisFrame();
+}
+
+bool PressedThisFrame(int key) {
+  for (const KeyPress& press : ThisFrame()) {
+    if (press.key == key) return true;
+  }
+  return false;
+}
 
 }  // namespace marionette::app

@@ -16,7 +16,11 @@ struct KeyPress {
 
 // Sets the window's key callback (call before ImGui installs its own, which chains to it).
 void InstallKeyQueue(GLFWwindow* window);
-// The presses since the last call, oldest first.
+// The presses since the last call, oldest first; they are also this frame's presses for
+// PressedThisFrame until the next call.
 std::vector<KeyPress> TakeKeyPresses();
+// Whether `key` (a GLFW key code, any modifiers) was pressed since the frame began: for modals
+// (Enter, Esc) that must not miss a quick tap.
+bool PressedThisFrame(int key);
 
 }  // namespace marionette::app
