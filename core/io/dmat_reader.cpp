@@ -8,64 +8,11 @@
 #include <vector>
 
 #include "core/base/error_location.h"
+#include "core/io/line_tokens.h"
 #include "core/io/read_file_bytes.h"
 
 namespace marionette::io {
 namespace {
-
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// Whitespace-separated tokens of a text, line by line.
-class LineTokens {
- public:
-  explicit LineTokens(std::string_view text) : text_(text) {}
-
-  // The next token (in *token) and its 1-based line (in *line); false at the end of the text.
-  bool Next(std::string_view* token, int* line) {
-    while (offset_ < text_.size()) {
-      const char c = text_[offset_];
-      if (c == '\n') {
-        ++line_;
-        ++offset_;
-      } else if (IsSpace(c)) {
-        ++offset_;
-      } else {
-        const size_t start = offset_;
-        while (offset_ < text_.size() && text_[offset_] != '\n' && !IsSpace(text_[offset_])) {
-          ++offset_;
-        }
-        *token = text_.substr(start, offset_ - start);
-        *line = line_;
-        return true;
-      }
-    }
-    return false;
-  }
-
-  // The tokens left on the current line (consumed).
-  std::vector<std::string_view> RestOfLine() {
-    std::vector<std::string_view> tokens;
-    const int line = line_;
-    std::string_view token;
-    int token_line = 0;
-    size_t before = offset_;
-    while (Next(&token, &token_line)) {
-      if (token_line != line) {
-        offset_ = before;  // give the token on the next line back
-        line_ = line;
-        break;
-      }
-      tokens.push_back(token);
-      before = offset_;
-    }
-    return tokens;
-  }
-
- private:
-  std::string_view text_;
-  size_t offset_ = 0;
-  int line_ = 1;
-};
 
 bool ParseInt(std::string_view token, int64_t* value) {
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), *value);
