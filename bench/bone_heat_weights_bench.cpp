@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/shared_data.h"
 #include "core/character/body_mesh.h"
 #include "core/character/default_character.h"
 #include "core/character/humanoid_skeleton.h"
@@ -33,23 +34,10 @@ struct Subject {
   rig::Skeleton skeleton;
 };
 
-std::optional<std::filesystem::path> FindSharedData() {
-  std::vector<std::filesystem::path> candidates;
-  if (const char* env = std::getenv("MARIONETTE_SHARED_DATA")) candidates.emplace_back(env);
-  for (const char* relative : {"../shared/data", "../../shared/data", "../../../shared/data"}) {
-    candidates.emplace_back(relative);
-  }
-  for (const std::filesystem::path& dir : candidates) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(dir / "seed-rigs" / "beast.json", ec)) return dir;
-  }
-  return std::nullopt;
-}
-
 const Subject& Beast() {
   static const Subject beast = [] {
     Subject s;
-    const std::optional<std::filesystem::path> data = FindSharedData();
+    const std::optional<std::filesystem::path> data = bench::FindSharedData();
     if (!data) {
       s.error = "shared data (seed-rigs/beast.json) not found";
       return s;

@@ -33,6 +33,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/shared_data.h"
 #include "core/base/math_types.h"
 #include "core/base/result.h"
 #include "core/ik/fast_solver.h"
@@ -70,20 +71,6 @@ struct BenchRig {
 
 // ---------------------------------------------------------------------------------------------
 // Rigs
-
-// The shared data folder (holding seed-rigs/), or nothing.
-std::optional<std::filesystem::path> FindSharedData() {
-  std::vector<std::filesystem::path> candidates;
-  if (const char* env = std::getenv("MARIONETTE_SHARED_DATA")) candidates.emplace_back(env);
-  for (const char* relative : {"../shared/data", "../../shared/data", "../../../shared/data"}) {
-    candidates.emplace_back(relative);
-  }
-  for (const std::filesystem::path& dir : candidates) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(dir / "seed-rigs" / "robot-arm.json", ec)) return dir;
-  }
-  return std::nullopt;
-}
 
 // A bone from `tail` to `tip` (rest space, rig units) whose canonical y axis points as close to
 // `bend_toward` as possible, so a positive bend θ2 swings the tip that way. Limits in degrees.
@@ -228,7 +215,7 @@ BenchRig SharedRig(const std::optional<std::filesystem::path>& data, const std::
 }
 
 std::vector<BenchRig> MakeRigs() {
-  const std::optional<std::filesystem::path> data = FindSharedData();
+  const std::optional<std::filesystem::path> data = bench::FindSharedData();
   std::vector<BenchRig> rigs;
   rigs.push_back(SharedRig(data, "robot-arm", false, 1001, 20));
   rigs.push_back(SharedRig(data, "ikea-lamp", true, 1002, 20));

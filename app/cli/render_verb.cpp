@@ -23,9 +23,9 @@ namespace {
 struct RenderOptions {
   std::string input, output, anim_file;
   double time = 0;
-  int width = 1280, height = 800;     // pixels
-  double yaw = 25, pitch = 12;        // degrees (core/view/orbit_camera.h)
-  std::optional<double> distance;     // metres; none: framed to fit
+  int width = 1280, height = 800;  // pixels
+  double yaw = 25, pitch = 12;     // degrees (core/view/orbit_camera.h)
+  std::optional<double> distance;  // metres; none: framed to fit
   bool bones = false, wireframe = false, grid = true;
   std::string heat_bone;
 };
@@ -45,7 +45,8 @@ bool ParseNumbers(const std::string& text, char separator, std::vector<double>* 
 bool ParseSize(const std::string& value, RenderOptions* options, std::string* error) {
   const size_t x = value.find('x');
   const std::optional<int> w = x == std::string::npos ? std::nullopt : ParseInt(value.substr(0, x));
-  const std::optional<int> h = x == std::string::npos ? std::nullopt : ParseInt(value.substr(x + 1));
+  const std::optional<int> h =
+      x == std::string::npos ? std::nullopt : ParseInt(value.substr(x + 1));
   if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192) {
     *error = "--size " + value + ": expected WxH with 16 ≤ W, H ≤ 8192 pixels (e.g. 1280x800)";
     return false;

@@ -39,8 +39,7 @@ void ColoredGeometry::AddLine(const Vec3& a, const Vec3& b, const Color& color) 
   lines_.push_back(MakeVertex(b, color));
 }
 
-void ColoredGeometry::AddTriangle(const Vec3& a, const Vec3& b, const Vec3& c,
-                                  const Color& color) {
+void ColoredGeometry::AddTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Color& color) {
   triangles_.push_back(MakeVertex(a, color));
   triangles_.push_back(MakeVertex(b, color));
   triangles_.push_back(MakeVertex(c, color));

@@ -7,8 +7,9 @@ namespace marionette::render {
 
 Result<std::unique_ptr<HiddenGlContext>> HiddenGlContext::Create() {
   if (glfwInit() == GLFW_FALSE) {
-    return Error{"OpenGL needs a display, and none was found (set DISPLAY, or run under Xvfb: "
-                 "xvfb-run marionette ...)"};
+    return Error{
+        "OpenGL needs a display, and none was found (set DISPLAY, or run under Xvfb: "
+        "xvfb-run marionette ...)"};
   }
   glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);

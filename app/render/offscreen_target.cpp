@@ -46,8 +46,7 @@ void OffscreenTarget::Bind() const { glBindFramebuffer(GL_FRAMEBUFFER, multisamp
 std::vector<uint8_t> OffscreenTarget::ReadRgba() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_);
   const size_t row = static_cast<size_t>(width_) * 4;
   std::vector<uint8_t> pixels(row * static_cast<size_t>(height_));

@@ -29,7 +29,7 @@ class OffscreenTarget {
  private:
   int width_, height_;
   bool ok_ = false;
-  GLuint multisampled_ = 0, resolved_ = 0;     // framebuffers
+  GLuint multisampled_ = 0, resolved_ = 0;          // framebuffers
   GLuint color_ms_ = 0, depth_ms_ = 0, color_ = 0;  // renderbuffers
 };
 

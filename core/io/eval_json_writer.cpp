@@ -7,15 +7,6 @@
 namespace marionette::io {
 namespace {
 
-void AppendVec3(const Vec3& v, std::string* out) {
-  out->push_back('[');
-  for (int k = 0; k < 3; ++k) {
-    if (k) out->append(", ");
-    AppendNumber(v[k], out);
-  }
-  out->push_back(']');
-}
-
 void AppendTransform(const Affine& t, std::string* out) {
   out->push_back('[');
   for (int r = 0; r < 3; ++r) {
@@ -77,7 +68,7 @@ void AppendSample(const EvalDocument& document, const EvalSample& sample, std::s
   out->append("],\n   \"tips\": [");
   for (size_t i = 0; i < sample.tips.size(); ++i) {
     if (i) out->append(", ");
-    AppendVec3(sample.tips[i], out);
+    AppendJsonVec3(sample.tips[i], out);
   }
   out->append("]");
   if (document.with_vertices) {
@@ -92,6 +83,15 @@ void AppendSample(const EvalDocument& document, const EvalSample& sample, std::s
 }
 
 }  // namespace
+
+void AppendJsonVec3(const Vec3& v, std::string* out) {
+  out->push_back('[');
+  for (int k = 0; k < 3; ++k) {
+    if (k) out->append(", ");
+    AppendNumber(v[k], out);
+  }
+  out->push_back(']');
+}
 
 std::string JsonString(const std::string& text) {
   std::string out = "\"";

@@ -14,15 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void AppendVec3(const Vec3& v, std::string* out) {
-  out->push_back('[');
-  for (int k = 0; k < 3; ++k) {
-    if (k) out->append(", ");
-    AppendNumber(v[k], out);
-  }
-  out->push_back(']');
-}
-
 // rest_T as 4 row-major rows; the last row of a rigid transform is always 0 0 0 1.
 void AppendRestT(const Affine& rest_T, std::string* out) {
   out->push_back('[');
@@ -45,9 +36,9 @@ void AppendBone(const rig::Bone& bone, std::string* out) {
   out->append(",\n   \"rest_T\": ");
   AppendRestT(bone.rest_T, out);
   out->append(",\n   \"xzx_min\": ");
-  AppendVec3(bone.xzx_min, out);
+  AppendJsonVec3(bone.xzx_min, out);
   out->append(", \"xzx_max\": ");
-  AppendVec3(bone.xzx_max, out);
+  AppendJsonVec3(bone.xzx_max, out);
   out->push_back('}');
 }
 

@@ -94,7 +94,8 @@ TEST(RenderVerb, WithoutADisplaySaysItNeedsOne) {
 
 TEST(RenderVerb, BadArgumentsExit2WithAReason) {
   const std::string input = "'" + DefaultCharacterPath() + "'";
-  const testing::CommandResult size = testing::RunMarionette("render " + input + " --size 12 -o x.png");
+  const testing::CommandResult size =
+      testing::RunMarionette("render " + input + " --size 12 -o x.png");
   EXPECT_EQ(size.exit_code, 2);
   EXPECT_NE(size.err.find("--size 12: expected WxH"), std::string::npos) << size.err;
   const testing::CommandResult heat =
