@@ -1,11 +1,14 @@
 #include "app/ui/dope_sheet_widget.h"
 
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "app/ui/key_diamond.h"
+#include "app/ui/key_queue.h"
 #include "core/view/dope_sheet.h"
 
 namespace marionette::app {
@@ -52,8 +55,7 @@ bool DraggedPastThreshold() {
 }
 
 bool CancelPressed() {
-  return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) ||
-         ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  return PressedThisFrame(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(ImGuiMouseButton_Right);
 }
 
 bool IsSelected(const std::vector<KeyRef>& selection, const KeyRef& key) {

@@ -1,10 +1,13 @@
 #include "app/ui/properties_panel.h"
 
+#include <GLFW/glfw3.h>
+
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "app/ui/key_queue.h"
 #include "app/ui/panel_window.h"
 
 namespace marionette::app {
@@ -48,8 +51,7 @@ class SliderDrag {
     if (!ImGui::IsAnyItemActive()) {
       if (editor_.dragging()) editor_.CommitDrag();
       SetOwner(0);
-    } else if (editor_.dragging() &&
-               ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    } else if (editor_.dragging() && PressedThisFrame(GLFW_KEY_ESCAPE)) {
       editor_.CancelDrag();  // the slider stays active until released, but changes nothing more
     }
   }

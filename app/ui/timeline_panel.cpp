@@ -1,9 +1,12 @@
 #include "app/ui/timeline_panel.h"
 
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "app/ui/dope_sheet_widget.h"
+#include "app/ui/key_queue.h"
 #include "app/ui/panel_window.h"
 #include "app/ui/timeline_ruler.h"
 #include "app/ui/timeline_transport.h"
@@ -134,8 +137,7 @@ void HandleDeleteKeys(edit::Editor& editor) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows) || io.WantTextInput) return;
   if (io.KeyCtrl || io.KeyAlt || io.KeySuper || editor.dragging()) return;
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) ||
-      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_X), false)) {
+  if (PressedThisFrame(GLFW_KEY_DELETE) || PressedThisFrame(GLFW_KEY_X)) {
     editor.DeleteSelectedKeys();
   }
 }

@@ -1,11 +1,13 @@
 #include "app/ui/viewport.h"
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "app/render/bone_drawings.h"
+#include "app/ui/key_queue.h"
 #include "core/animation/sample_track.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -70,8 +72,8 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
   const ImGuiIO& io = ImGui::GetIO();
   const double mx = io.MousePos.x - x_, my = io.MousePos.y - y_;
   if (tool_ != Tool::kNone) {
-    const bool cancel = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) ||
-                        ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+    const bool cancel =
+        PressedThisFrame(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(ImGuiMouseButton_Right);
     if (cancel) {
       if (tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag) editor.CancelDrag();
       tool_ = Tool::kNone;
