@@ -4,7 +4,8 @@ include(GoogleTest)
 # Unit tests of core/: tests/core/<module>/<file>_test.cpp, one executable.
 file(GLOB_RECURSE MARIONETTE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(marionette_core_tests ${MARIONETTE_CORE_TESTS}
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp)
 target_include_directories(marionette_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_core_tests PRIVATE marionette_core GTest::gtest GTest::gtest_main
   nlohmann_json::nlohmann_json)
