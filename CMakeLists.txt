@@ -40,6 +40,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: a shared library, not header-only
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

@@ -2,5 +2,7 @@
 file(GLOB_RECURSE MARIONETTE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(marionette_core STATIC ${MARIONETTE_CORE_SOURCES})
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(marionette_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+# tinygltf is private: only the glTF reader in core/io uses it; core/io/gltf_reader.h hides it.
+target_link_libraries(marionette_core PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 target_compile_options(marionette_core PRIVATE ${MARIONETTE_WARNINGS})

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config                           # toolchain
-  libeigen3-dev nlohmann-json3-dev                           # core
+  libeigen3-dev nlohmann-json3-dev libtinygltf-dev           # core
   libglfw3-dev libglm-dev libgl-dev                          # editor window
   libimgui-dev libstb-dev python3-glad                       # Dear ImGui, glad generator
   libgtest-dev libgmock-dev libbenchmark-dev                 # tests, benchmarks
