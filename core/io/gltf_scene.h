@@ -12,8 +12,8 @@
 namespace marionette::io {
 
 struct GltfNode {
-  std::string name;         // "" when the file has none
-  int parent = -1;          // −1 for a root of the node forest
+  std::string name;  // "" when the file has none
+  int parent = -1;   // −1 for a root of the node forest
   std::vector<int> children;
   // Local transform: translation · rotation · scale (the "matrix" property is decomposed into
   // these when it is a TRS matrix; otherwise `matrix` holds it and has_matrix is true).
@@ -30,8 +30,8 @@ struct GltfNode {
 // 0 weight 0). Joint values index the skin's `joints` list, not nodes. Weights as stored
 // (normalised integers converted to [0, 1]); the reader does not renormalise them.
 struct GltfPrimitive {
-  MatX3d positions;  // #V by 3, mesh space
-  MatX3d normals;    // #V by 3 or 0 rows
+  MatX3d positions;                                               // #V by 3, mesh space
+  MatX3d normals;                                                 // #V by 3 or 0 rows
   Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uvs;  // TEXCOORD_0, #V by 2 or 0 rows
   MatX3i triangles;  // #F by 3 (mode TRIANGLES; non-indexed primitives get 0, 1, 2, ...)
   Eigen::Matrix<int, Eigen::Dynamic, 8, Eigen::RowMajor> joints;      // #V by 8 or 0 rows

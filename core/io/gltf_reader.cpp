@@ -1,0 +1,48 @@
+#include "core/io/gltf_reader.h"
+
+#include <utility>
+
+#include "core/base/error_location.h"
+#include "core/io/gltf_animation_reader.h"
+#include "core/io/gltf_mesh_reader.h"
+#include "core/io/gltf_model_loader.h"
+#include "core/io/gltf_node_reader.h"
+#include "core/io/gltf_skin_reader.h"
+
+namespace marionette::io {
+namespace {
+
+// Moves the value of `result` into *out; false (with *error set) when it is an error.
+template <typename T>
+bool Take(Result<T> result, T* out, Error* error) {
+  if (!result.ok()) {
+    *error = result.error();
+    return false;
+  }
+  *out = std::move(result).value();
+  return true;
+}
+
+}  // namespace
+
+Result<GltfScene> ReadGltf(const std::string& path) {
+  const std::string file = BaseName(path);
+  const Result<tinygltf::Model> model = LoadGltfModel(path);
+  if (!model.ok()) return model.error();
+  GltfScene scene;
+  Error error;
+  if (!Take(ReadGltfNodes(*model, file), &scene.nodes, &error) ||
+      !Take(ReadGltfMeshes(*model, file), &scene.meshes, &error) ||
+      !Take(ReadGltfSkins(*model, file), &scene.skins, &error)) {
+    return error;
+  }
+  const Status joints = CheckGltfSkinnedJoints(scene, file);
+  if (!joints.ok()) return joints.error();
+  if (!Take(ReadGltfAnimations(*model, file), &scene.animations, &error) ||
+      !Take(ReadGltfSceneRoots(*model, scene.nodes, file), &scene.scene_roots, &error)) {
+    return error;
+  }
+  return scene;
+}
+
+}  // namespace marionette::io
