@@ -3,10 +3,13 @@
 #include <iostream>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/gltf_input.h"
 #include "app/cli/load_input.h"
 #include "core/animation/sample_track.h"
 #include "core/base/error_location.h"
+#include "core/gltf/gltf_eval_document.h"
 #include "core/io/eval_json_writer.h"
+#include "core/io/gltf_reader.h"
 #include "core/io/pose_file_reader.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
@@ -20,6 +23,7 @@ struct EvalOptions {
   std::string output;
   std::string pose_file;
   std::string anim_file;  // a keyframe file whose keys replace the input's animation
+  std::string clip;       // glTF: the animation, by index or name ("" = the first)
   std::vector<double> times;
   int stride = 1;
   bool with_vertices = true;
@@ -32,7 +36,8 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options
     options->with_vertices = false;
     return true;
   }
-  if (arg != "--time" && arg != "--pose" && arg != "--anim" && arg != "--stride" && arg != "-o") {
+  if (arg != "--time" && arg != "--pose" && arg != "--anim" && arg != "--stride" && arg != "-o" &&
+      arg != "--clip") {
     *error = "unknown option " + arg;
     return false;
   }
@@ -43,6 +48,8 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options
     options->pose_file = value;
   } else if (arg == "--anim") {
     options->anim_file = value;
+  } else if (arg == "--clip") {
+    options->clip = value;
   } else if (arg == "--time") {
     const std::optional<double> t = ParseDouble(value);
     if (!t) *error = "--time " + value + ": not a finite number of seconds";
@@ -78,6 +85,11 @@ bool ParseEvalArgs(const std::vector<std::string>& args, EvalOptions* options, s
   if (!options->pose_file.empty() && !options->anim_file.empty() && error->empty()) {
     *error = "use either --pose or --anim, not both";
   }
+  const bool gltf = IsGltfPath(options->input);
+  if (gltf && (!options->pose_file.empty() || !options->anim_file.empty()) && error->empty()) {
+    *error = "--pose and --anim take Marionette rigs; a glTF input plays its own clips (--clip)";
+  }
+  if (!gltf && !options->clip.empty() && error->empty()) *error = "--clip is for glTF inputs";
   return error->empty();
 }
 
@@ -154,6 +166,16 @@ Result<LoadedInput> LoadEvalInput(const EvalOptions& options) {
   return input;
 }
 
+// A glTF INPUT, by the specification's evaluation (core/gltf/gltf_eval_document.h).
+Result<io::EvalDocument> EvaluateGltf(const EvalOptions& options) {
+  Result<io::GltfScene> scene = io::ReadGltf(options.input);
+  if (!scene.ok()) return scene.error();
+  Result<int> clip = ResolveClip(*scene, options.clip, BaseName(options.input));
+  if (!clip.ok()) return clip.error();
+  return gltf::GltfEvalDocument(*scene, BaseName(options.input), *clip, options.times,
+                                options.stride, options.with_vertices);
+}
+
 }  // namespace
 
 const char* EvalHelp() {
@@ -170,6 +192,7 @@ const char* EvalHelp() {
          "                 (matched by bone name); without INPUT, the rig is the one FILE names\n"
          "  --pose FILE    a JSON array of [θ1, θ2, θ3] per bone, degrees (instead of --time and\n"
          "                 --anim)\n"
+         "  --clip N|NAME  glTF: the animation to sample, by index or name (default: the first)\n"
          "  --stride K     write every K-th vertex (default 1)\n"
          "  --no-vertices  write no vertex positions\n"
          "  -o OUT         output file, or - for standard output\n"
@@ -186,6 +209,14 @@ int RunEval(const std::vector<std::string>& args) {
   if (!ParseEvalArgs(args, &options, &error)) {
     std::cerr << "marionette eval: " << error << " (see marionette eval --help)\n";
     return kExitBadInput;
+  }
+  if (IsGltfPath(options.input)) {
+    Result<io::EvalDocument> document = EvaluateGltf(options);
+    if (!document.ok()) {
+      std::cerr << "marionette eval: " << document.error().message << "\n";
+      return kExitBadInput;
+    }
+    return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
   }
   Result<LoadedInput> input = LoadEvalInput(options);
   if (!input.ok()) {

@@ -4,8 +4,10 @@
 #include <sstream>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/gltf_input.h"
 #include "app/cli/load_input.h"
 #include "core/base/error_location.h"
+#include "core/io/gltf_reader.h"
 
 namespace marionette::cli {
 namespace {
@@ -102,6 +104,15 @@ int RunInfo(const std::vector<std::string>& args) {
   if (args.size() != 1 || (!args[0].empty() && args[0][0] == '-')) {
     std::cerr << "marionette info: expected exactly one INPUT (see marionette info --help)\n";
     return kExitBadInput;
+  }
+  if (IsGltfPath(args[0])) {
+    Result<io::GltfScene> scene = io::ReadGltf(args[0]);
+    if (!scene.ok()) {
+      std::cerr << "marionette info: " << scene.error().message << "\n";
+      return kExitBadInput;
+    }
+    std::cout << DescribeGltf(*scene, BaseName(args[0]));
+    return kExitOk;
   }
   Result<LoadedInput> input = LoadInput(args[0]);
   if (!input.ok()) {

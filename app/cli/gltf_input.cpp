@@ -1,0 +1,99 @@
+#include "app/cli/gltf_input.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+#include "app/cli/cli_args.h"
+#include "core/gltf/gltf_eval_document.h"
+
+namespace marionette::cli {
+namespace {
+
+std::string Lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+std::string ClipList(const io::GltfScene& scene) {
+  std::string list;
+  for (size_t a = 0; a < scene.animations.size(); ++a) {
+    list += (a ? ", " : "") + std::to_string(a) + " \"" + scene.animations[a].name + "\"";
+  }
+  return list.empty() ? "none" : list;
+}
+
+// First and last key time over an animation's channels (0, 0 without keys).
+std::pair<double, double> TimeSpan(const io::GltfAnimation& animation) {
+  double first = 1e300, last = -1e300;
+  for (const io::GltfChannel& c : animation.channels) {
+    if (c.times.empty()) continue;
+    first = std::min(first, c.times.front());
+    last = std::max(last, c.times.back());
+  }
+  return first > last ? std::make_pair(0.0, 0.0) : std::make_pair(first, last);
+}
+
+void DescribeMeshes(const io::GltfScene& scene, std::ostream& out) {
+  int primitives = 0, vertices = 0, triangles = 0;
+  for (const io::GltfMesh& mesh : scene.meshes) {
+    for (const io::GltfPrimitive& p : mesh.primitives) {
+      ++primitives;
+      vertices += static_cast<int>(p.positions.rows());
+      triangles += static_cast<int>(p.triangles.rows());
+    }
+  }
+  out << "  meshes: " << scene.meshes.size() << " (" << primitives << " primitives, " << vertices
+      << " vertices, " << triangles << " triangles)\n";
+}
+
+}  // namespace
+
+bool IsGltfPath(const std::string& path) {
+  const std::string lower = Lower(path);
+  return lower.ends_with(".gltf") || lower.ends_with(".glb");
+}
+
+Result<int> ResolveClip(const io::GltfScene& scene, const std::string& clip,
+                        const std::string& file) {
+  const int count = static_cast<int>(scene.animations.size());
+  if (clip.empty()) return count > 0 ? 0 : -1;
+  if (const std::optional<int> index = ParseInt(clip); index.has_value()) {
+    if (*index >= 0 && *index < count) return *index;
+  }
+  for (int a = 0; a < count; ++a) {
+    if (scene.animations[static_cast<size_t>(a)].name == clip) return a;
+  }
+  return Error{file + ": --clip " + clip + ": no such animation (the file has: " + ClipList(scene) +
+               ")"};
+}
+
+std::string DescribeGltf(const io::GltfScene& scene, const std::string& file) {
+  std::ostringstream out;
+  out << file << ": glTF 2.0\n";
+  out << "  nodes: " << scene.nodes.size() << " (" << scene.scene_roots.size()
+      << " roots in the scene)\n";
+  DescribeMeshes(scene, out);
+  out << "  skins: " << scene.skins.size();
+  for (size_t s = 0; s < scene.skins.size(); ++s) {
+    out << (s ? ", " : " (") << scene.skins[s].joints.size() << " joints";
+  }
+  out << (scene.skins.empty() ? "\n" : ")\n");
+  out << "  animations: " << scene.animations.size() << "\n";
+  for (size_t a = 0; a < scene.animations.size(); ++a) {
+    const auto [first, last] = TimeSpan(scene.animations[a]);
+    out << "    " << a << " \"" << scene.animations[a].name
+        << "\": " << scene.animations[a].channels.size() << " channels, " << first << " s to "
+        << last << " s\n";
+  }
+  const std::vector<int> joints = gltf::JointNodes(scene);
+  out << "  joints (bones of eval):\n";
+  for (size_t j = 0; j < joints.size(); ++j) {
+    out << "    " << j << " " << scene.nodes[static_cast<size_t>(joints[j])].name << "  node "
+        << joints[j] << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,91 @@
+// `marionette eval` and `info` on glTF files, run as real processes, against values derived by
+// hand from the Khronos samples (../shared/data/gltf).
+#include "app/cli/gltf_input.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/run_command.h"
+#include "tests/support/test_data.h"
+
+namespace marionette::cli {
+namespace {
+
+using nlohmann::json;
+
+TEST(GltfInput, RecognisesGltfNames) {
+  EXPECT_TRUE(IsGltfPath("a/RiggedSimple.gltf"));
+  EXPECT_TRUE(IsGltfPath("Fox.GLB"));
+  EXPECT_FALSE(IsGltfPath("arm.json"));
+  EXPECT_FALSE(IsGltfPath("gltf"));
+}
+
+json Eval(const std::string& arguments) {
+  const testing::CommandResult result = testing::RunMarionette("eval " + arguments + " -o -");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return json::parse(result.out, nullptr, false);
+}
+
+Eigen::RowVector3d Vertex(const json& positions, int v) {
+  return Eigen::RowVector3d(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+}
+
+// SimpleSkin (the glTF tutorial's skin): a 1 × 2 strip of 10 vertices on joints 0 (at the origin)
+// and 1 (1 up), weights 1, 0.75, 0.5, 0.25, 0 on joint 0 by row. Its one clip turns joint 1 about
+// +z: at t = 1 s the key is (0, 0, 0.707, 0.707), exactly 90° once normalised. By hand, with
+// J1 v = (0, 1, 0) + Rz(90°)(v − (0, 1, 0)):
+//   vertex 9 (0.5, 2, 0), all joint 1:   (0, 1, 0) + (−1, 0.5, 0) = (−1, 1.5, 0)
+//   vertex 8 (−0.5, 2, 0), all joint 1:  (0, 1, 0) + (−1, −0.5, 0) = (−1, 0.5, 0)
+//   vertex 4 (−0.5, 1, 0), half and half: ((−0.5, 1, 0) + (0, 0.5, 0)) / 2 = (−0.25, 0.75, 0)
+TEST(GltfInput, SimpleSkinAtAKeyTimeMatchesTheHandValues) {
+  const std::string file = "gltf/SimpleSkin/SimpleSkin.gltf";
+  MARIONETTE_REQUIRE_SHARED_DATA(file);
+  const json eval = Eval("'" + testing::SharedDataPath(file) + "' --time 1");
+  ASSERT_EQ(eval["bones"].size(), 2u);
+  EXPECT_EQ(eval["bones"][1]["parent"], 0);
+  ASSERT_EQ(eval["meshes"].size(), 1u);
+  EXPECT_EQ(eval["meshes"][0]["node"], 0);
+  EXPECT_EQ(eval["meshes"][0]["primitive"], 0);
+  EXPECT_EQ(eval["meshes"][0]["vertex_count"], 10);
+  const json& positions = eval["samples"][0]["positions"][0];
+  const double tolerance = 1e-5 * std::sqrt(5.0);  // the strip's box diagonal is √5
+  EXPECT_LE((Vertex(positions, 9) - Eigen::RowVector3d(-1, 1.5, 0)).norm(), tolerance);
+  EXPECT_LE((Vertex(positions, 8) - Eigen::RowVector3d(-1, 0.5, 0)).norm(), tolerance);
+  EXPECT_LE((Vertex(positions, 4) - Eigen::RowVector3d(-0.25, 0.75, 0)).norm(), tolerance);
+  // Joint 1's tip (its world position) stays at (0, 1, 0): it turns in place.
+  const json& tip = eval["samples"][0]["tips"][1];
+  EXPECT_LE((Eigen::RowVector3d(tip[0], tip[1], tip[2]) - Eigen::RowVector3d(0, 1, 0)).norm(),
+            tolerance);
+}
+
+TEST(GltfInput, RestSampleIsTheBindPose) {
+  const std::string file = "gltf/SimpleSkin/SimpleSkin.gltf";
+  MARIONETTE_REQUIRE_SHARED_DATA(file);
+  const json eval = Eval("'" + testing::SharedDataPath(file) + "'");
+  EXPECT_TRUE(eval["samples"][0]["time"].is_null());
+  const json& positions = eval["samples"][0]["positions"][0];
+  EXPECT_LE((Vertex(positions, 9) - Eigen::RowVector3d(0.5, 2, 0)).norm(), 1e-12);
+}
+
+TEST(GltfInput, InfoAndClipErrors) {
+  const std::string file = "gltf/SimpleSkin/SimpleSkin.gltf";
+  MARIONETTE_REQUIRE_SHARED_DATA(file);
+  const std::string path = "'" + testing::SharedDataPath(file) + "'";
+  const testing::CommandResult info = testing::RunMarionette("info " + path);
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("skins: 1 (2 joints)"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("1 channels, 0 s to 5.5 s"), std::string::npos) << info.out;
+  const testing::CommandResult clip = testing::RunMarionette("eval " + path + " --clip walk -o -");
+  EXPECT_EQ(clip.exit_code, 2);
+  EXPECT_EQ(clip.err,
+            "marionette eval: SimpleSkin.gltf: --clip walk: no such animation (the file has: 0 "
+            "\"\")\n");
+  const testing::CommandResult pose =
+      testing::RunMarionette("eval " + path + " --pose p.json -o -");
+  EXPECT_EQ(pose.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace marionette::cli
