@@ -149,5 +149,30 @@ TEST(BvhReader, ReadsAFileAndNamesItInErrors) {
   EXPECT_EQ(bad.error().message.rfind("short.bvh: line ", 0), 0u) << bad.error().message;
 }
 
+// The corpus in tests/data/bvh (its README.md says what each file holds).
+std::string Corpus(const std::string& name) {
+  return std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/" + name;
+}
+
+TEST(BvhReader, CorpusFiles) {
+  Result<BvhFile> valid = ReadBvh(Corpus("valid.bvh"));
+  ASSERT_TRUE(valid.ok()) << valid.error().message;
+  EXPECT_LE((Global(*valid, 1, 0, Vec3(0, 0.5, 0)) - Vec3(0, 2, 0)).norm(), 1e-12);
+  // Frame 1: root at (0, 1, 1); the spine, 0.5 up, turns 90° about z: its end site (0, 0.5, 0)
+  // goes to (−0.5, 0, 0), so (0, 1.5, 1) + (−0.5, 0, 0).
+  EXPECT_LE((Global(*valid, 1, 1, Vec3(0, 0.5, 0)) - Vec3(-0.5, 1.5, 1)).norm(), 1e-12);
+  const std::pair<const char*, const char*> bad[] = {
+      {"wrong_channel_count.bvh",
+       "wrong_channel_count.bvh: line 20: frame 1 has 8 values, expected 9 (one per channel)"},
+      {"nan_key.bvh", "nan_key.bvh: line 20: frame 1, value 6: not a finite number (\"nan\")"},
+      {"truncated.bvh", "truncated.bvh: line 9: unexpected end of the file inside joint \"Spine\""},
+  };
+  for (const auto& [file, message] : bad) {
+    Result<BvhFile> bvh = ReadBvh(Corpus(file));
+    ASSERT_FALSE(bvh.ok()) << file;
+    EXPECT_EQ(bvh.error().message, message);
+  }
+}
+
 }  // namespace
 }  // namespace marionette::io
