@@ -45,6 +45,7 @@
 #include "core/kinematics/pose.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/rig/bone.h"
+#include "core/rig/make_bone.h"
 #include "core/rig/skeleton.h"
 
 namespace marionette {
@@ -76,14 +77,7 @@ struct BenchRig {
 // `bend_toward` as possible, so a positive bend θ2 swings the tip that way. Limits in degrees.
 rig::Bone MakeBone(const std::string& name, int parent, const Vec3& tail, const Vec3& tip,
                    const Vec3& bend_toward, const Vec3& lower, const Vec3& upper) {
-  const Vec3 x = (tip - tail).normalized();
-  const Vec3 y = (bend_toward - bend_toward.dot(x) * x).normalized();
-  rig::Bone bone;
-  bone.name = name;
-  bone.parent = parent;
-  bone.rest_T.linear() << x, y, x.cross(y);
-  bone.rest_T.translation() = tail;
-  bone.length = (tip - tail).norm();
+  rig::Bone bone = rig::MakeBone(name, parent, tail, tip, bend_toward);
   bone.xzx_min = lower;
   bone.xzx_max = upper;
   return bone;
@@ -169,9 +163,7 @@ std::vector<Vec3> RandomPose(const rig::Skeleton& skeleton, std::mt19937& rng) {
 
 // Tips of every bone in pose `xzx` (degrees), posed space.
 std::vector<Vec3> Tips(const rig::Skeleton& skeleton, const std::vector<Vec3>& xzx) {
-  AffineList transforms;
-  kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(xzx), &transforms);
-  return kinematics::TransformedTips(skeleton, transforms);
+  return kinematics::TransformedTips(skeleton, kinematics::PosedTransforms(skeleton, xzx));
 }
 
 // Fills the target set, the rest pose and the tolerance of a loaded rig.

@@ -18,7 +18,6 @@ class ArgCursor {
   explicit ArgCursor(std::vector<std::string> args) : args_(std::move(args)) {}
 
   bool done() const { return next_ >= args_.size(); }
-  const std::string& Peek() const { return args_[next_]; }
   std::string Take() { return args_[next_++]; }
 
   // The value after option `name`; false (with *error) when it is missing.

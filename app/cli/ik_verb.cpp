@@ -181,9 +181,7 @@ void AppendTriples(const std::vector<Vec3>& values, std::string* out) {
 }
 
 std::string IkJson(const LoadedInput& input, const IkOptions& options, const ik::IkResult& r) {
-  AffineList transforms;
-  kinematics::ForwardKinematics(input.rig.skeleton, kinematics::PoseFromEulerAngles(r.xzx),
-                                &transforms);
+  const AffineList transforms = kinematics::PosedTransforms(input.rig.skeleton, r.xzx);
   std::string out = "{\"format\": \"marionette-ik\", \"version\": 1, \"input\": " +
                     io::JsonString(BaseName(input.path)) + ", \"solver\": \"" + options.solver +
                     "\",\n \"energy\": " + FormatNumber(r.energy) +

@@ -182,9 +182,7 @@ render::SceneFrame MakeFrame(const LoadedInput& input, const RenderOptions& opti
 int Draw(const LoadedInput& input, const RenderOptions& options) {
   std::vector<Vec3> xzx;
   animation::SampleClip(input.clip, options.time, input.rig.skeleton.size(), &xzx);
-  AffineList transforms;
-  kinematics::ForwardKinematics(input.rig.skeleton, kinematics::PoseFromEulerAngles(xzx),
-                                &transforms);
+  const AffineList transforms = kinematics::PosedTransforms(input.rig.skeleton, xzx);
   Result<std::unique_ptr<render::HiddenGlContext>> context = render::HiddenGlContext::Create();
   if (!context.ok()) {
     std::cerr << "marionette render: " << context.error().message << "\n";

@@ -6,11 +6,14 @@
 
 namespace marionette::app {
 
-std::string ReportJson(EditorApp& app, long frame) {
+std::string ReportJson(long frame, std::string_view members) {
+  return "{\"frame\": " + std::to_string(frame) + ", " + std::string(members) + "}\n";
+}
+
+std::string ReportMembers(EditorApp& app) {
   const edit::Editor& editor = app.editor();
   const edit::Document& document = editor.document();
-  std::string out = "{\"frame\": " + std::to_string(frame);
-  out += ", \"file\": " + io::JsonString(document.path());
+  std::string out = "\"file\": " + io::JsonString(document.path());
   out += std::string(", \"dirty\": ") + (editor.dirty() ? "true" : "false");
   out += ", \"modal\": " + io::JsonString(app.OpenModal());
   out += ", \"playhead\": " + FormatNumber(editor.timeline().playhead());
@@ -46,7 +49,7 @@ std::string ReportJson(EditorApp& app, long frame) {
          io::JsonString(editor.selection().active_bone() < 0
                             ? ""
                             : document.rig().skeleton.bone(editor.selection().active_bone()).name);
-  return out + "}\n";
+  return out;
 }
 
 }  // namespace marionette::app

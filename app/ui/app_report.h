@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "app/ui/editor_app.h"
 
@@ -16,7 +17,11 @@ namespace marionette::app {
 // "ruler": {"y": px, "frame0_x": px, "pixels_per_frame": px} (timeline_panel.h),
 // "handles": [{"bone": "hand.L", "x": px, "y": px, "visible": bool}, ...],
 // "bones": [{"bone": "hips", "x": px, "y": px}, ...] (each bone's middle), "active_bone": "..."}
-// — x, y in window pixels from the top-left corner.
-std::string ReportJson(EditorApp& app, long frame);
+// — x, y in window pixels from the top-left corner. `members` is ReportMembers(app).
+std::string ReportJson(long frame, std::string_view members);
+
+// The report's members after "frame" (from "file" to "active_bone", without braces): what is
+// compared from frame to frame to decide whether to write.
+std::string ReportMembers(EditorApp& app);
 
 }  // namespace marionette::app

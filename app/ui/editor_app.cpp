@@ -104,9 +104,9 @@ bool EditorApp::Frame(double elapsed_seconds) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(window_);
   UpdateTitle();
-  frame_ms_ = 1000 * (glfwGetTime() - start);
+  const double frame_ms = 1000 * (glfwGetTime() - start);
   smoothed_frame_ms_ =
-      smoothed_frame_ms_ == 0 ? frame_ms_ : 0.9 * smoothed_frame_ms_ + 0.1 * frame_ms_;
+      smoothed_frame_ms_ == 0 ? frame_ms : 0.9 * smoothed_frame_ms_ + 0.1 * frame_ms;
   return !quit_;
 }
 
@@ -251,7 +251,7 @@ void EditorApp::DispatchEdit(Action action) {
       e.InsertKeys();
       break;
     case Action::kDeleteKey:
-      DeleteKeysAtPlayhead();
+      editor_->DeleteKeysAtPlayhead();
       break;
     case Action::kCopyPose:
       e.CopyPose();
@@ -342,32 +342,6 @@ void EditorApp::DispatchView(Action action) {
       break;
     default:
       break;
-  }
-}
-
-void EditorApp::DeleteKeysAtPlayhead() {
-  edit::Editor& e = *editor_;
-  const double t = e.timeline().playhead();
-  std::vector<int> bones = e.selection().bones;
-  if (bones.empty()) {
-    for (int b = 0; b < e.document().bone_count(); ++b) bones.push_back(b);
-  }
-  std::vector<edit::KeyRef> keys;
-  for (const animation::Track& track : e.document().state().clip.tracks) {
-    if (std::find(bones.begin(), bones.end(), track.bone) == bones.end()) continue;
-    for (const animation::Key& key : track.keys) {
-      if (std::abs(key.time - t) <= 0.5 / e.document().state().range.fps) {
-        keys.push_back({track.bone, key.time});
-      }
-    }
-  }
-  if (keys.empty()) return;
-  const std::vector<edit::KeyRef> kept = e.selection().keys;
-  e.selection().keys = keys;
-  e.DeleteSelectedKeys();
-  e.selection().keys.clear();
-  for (const edit::KeyRef& key : kept) {
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) e.selection().keys.push_back(key);
   }
 }
 

@@ -33,7 +33,6 @@ class EditorApp {
   Viewport& viewport() { return *viewport_; }
   // The modal open now ("unsaved-changes", "error", "file-browser"), or "".
   std::string OpenModal() const;
-  double last_frame_ms() const { return frame_ms_; }
 
  private:
   enum class Pending { kNone, kQuit, kOpen };
@@ -57,7 +56,6 @@ class EditorApp {
   void OpenFile(const std::string& path);
   bool Save();  // false when cancelled into Save As or failed
   bool SaveTo(const std::string& path);
-  void DeleteKeysAtPlayhead();
   void UpdateTitle();
   void ShowError(const std::string& message);
 
@@ -75,7 +73,7 @@ class EditorApp {
   bool show_shortcuts_ = false, show_about_ = false;
   bool quit_ = false;
   bool frame_on_first_draw_ = true;
-  double frame_ms_ = 0, smoothed_frame_ms_ = 0;
+  double smoothed_frame_ms_ = 0;
   std::string title_;
 };
 

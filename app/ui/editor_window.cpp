@@ -88,10 +88,10 @@ class Reporter {
   }
   void Write(EditorApp& app, long frame) {
     if (path_.empty()) return;
-    const std::string content = ReportJson(app, 0);
-    if (content == last_) return;
-    last_ = content;
-    (void)io::WriteFileAtomic(path_, ReportJson(app, frame));
+    std::string members = ReportMembers(app);
+    if (members == last_) return;
+    last_ = std::move(members);
+    (void)io::WriteFileAtomic(path_, ReportJson(frame, last_));
   }
 
  private:
@@ -154,9 +154,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
     if (!handle.pinned && bone < 0) bone = handle.bone;
   }
   if (bone >= 0) {
-    AffineList transforms;
-    kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(editor.CurrentPose()),
-                                  &transforms);
+    const AffineList transforms = kinematics::PosedTransforms(skeleton, editor.CurrentPose());
     const Vec3 start = kinematics::TransformedTips(skeleton, transforms)[static_cast<size_t>(bone)];
     const double radius = 0.05 * skeleton.RestSize();
     editor.BeginIkDrag(bone);

@@ -18,14 +18,15 @@ void OnKey(GLFWwindow* /*window*/, int key, int /*scancode*/, int action, int mo
                      (mods & GLFW_MOD_ALT) != 0, action == GLFW_REPEAT});
 }
 
-}  // namespace
-
-void InstallKeyQueue(GLFWwindow* window) { glfwSetKeyCallback(window, OnKey); }
-
+// The presses TakeKeyPresses took last.
 std::vector<KeyPress>& ThisFrame() {
   static std::vector<KeyPress> presses;
   return presses;
 }
+
+}  // namespace
+
+void InstallKeyQueue(GLFWwindow* window) { glfwSetKeyCallback(window, OnKey); }
 
 std::vector<KeyPress> TakeKeyPresses() {
   ThisFrame() = std::exchange(Queue(), {});

@@ -60,16 +60,9 @@ void ClickBone(edit::Selection* selection, int bone, bool toggle) {
   }
 }
 
-const rig::IkHandleSetup* FindHandle(const edit::Editor& editor, int bone) {
-  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
-    if (handle.bone == bone) return &handle;
-  }
-  return nullptr;
-}
-
 // After the bone's label: "IK" (or "IK pinned") for a handle, a diamond for a keyed bone.
 void DrawMarkers(const edit::Editor& editor, int bone) {
-  if (const rig::IkHandleSetup* handle = FindHandle(editor, bone)) {
+  if (const rig::IkHandleSetup* handle = rig::FindHandle(editor.document().state().handles, bone)) {
     ImGui::SameLine();
     if (handle->pinned) {
       ImGui::TextColored(ImColor(kPinnedColor), "IK pinned");

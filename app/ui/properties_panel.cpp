@@ -13,26 +13,17 @@
 namespace marionette::app {
 namespace {
 
-// Keys this close to the playhead are at it, seconds (as Timeline's key jumps count them).
-constexpr double kAtPlayhead = 5e-7;
 constexpr std::array<const char*, 3> kChannelLabels = {"theta1 twist", "theta2 bend",
                                                        "theta3 twist"};
 constexpr ImU32 kKeyedColor = IM_COL32(255, 170, 40, 255);
 constexpr ImU32 kDimColor = IM_COL32(150, 150, 150, 255);
-
-const rig::IkHandleSetup* FindHandle(const edit::Editor& editor, int bone) {
-  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
-    if (handle.bone == bone) return &handle;
-  }
-  return nullptr;
-}
 
 bool HasKeyAtPlayhead(const edit::Editor& editor, int bone) {
   const animation::Track* track = editor.document().state().clip.FindTrack(bone);
   if (track == nullptr) return false;
   const double t = editor.timeline().playhead();
   for (const animation::Key& key : track->keys) {
-    if (std::abs(key.time - t) <= kAtPlayhead) return true;
+    if (std::abs(key.time - t) <= animation::kSameKeyTime) return true;
   }
   return false;
 }
@@ -123,7 +114,7 @@ void DrawLimits(const rig::Bone& bone) {
 }
 
 void DrawHandleControls(edit::Editor& editor, int bone) {
-  const rig::IkHandleSetup* handle = FindHandle(editor, bone);
+  const rig::IkHandleSetup* handle = rig::FindHandle(editor.document().state().handles, bone);
   bool has_handle = handle != nullptr;
   bool pinned = handle != nullptr && handle->pinned;
   if (ImGui::Checkbox("IK handle", &has_handle)) editor.ToggleHandle(bone);

@@ -1,7 +1,6 @@
 #include "app/ui/shortcuts.h"
 
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 
 #include <array>
 

@@ -27,24 +27,13 @@ const render::Color kFreeHandle{1.0F, 0.85F, 0.15F, 1.0F};
 const render::Color kPinnedHandle{0.95F, 0.25F, 0.2F, 1.0F};
 const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
 
-AffineList TransformsOf(const rig::Skeleton& skeleton, const std::vector<Vec3>& xzx) {
-  AffineList transforms;
-  kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(xzx), &transforms);
-  return transforms;
-}
-
-// Key times of the clip just before and after t (over all tracks).
+// Key times of the clip just before and after t (over all tracks), earlier first.
 std::vector<double> NeighbourKeyTimes(const animation::Clip& clip, double t) {
-  double before = -1e300, after = 1e300;
-  for (const animation::Track& track : clip.tracks) {
-    for (const animation::Key& key : track.keys) {
-      if (key.time < t - 1e-6) before = std::max(before, key.time);
-      if (key.time > t + 1e-6) after = std::min(after, key.time);
-    }
-  }
   std::vector<double> times;
-  if (before > -1e300) times.push_back(before);
-  if (after < 1e300) times.push_back(after);
+  if (const std::optional<double> before = animation::PreviousKeyTime(clip, t)) {
+    times.push_back(*before);
+  }
+  if (const std::optional<double> after = animation::NextKeyTime(clip, t)) times.push_back(*after);
   return times;
 }
 
@@ -60,7 +49,7 @@ Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
 }
 
 AffineList Viewport::PoseTransforms(const edit::Editor& editor) const {
-  return TransformsOf(editor.document().rig().skeleton, editor.CurrentPose());
+  return kinematics::PosedTransforms(editor.document().rig().skeleton, editor.CurrentPose());
 }
 
 void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width,
@@ -202,23 +191,36 @@ void Viewport::EndTool(edit::Editor& editor) {
 void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
                       double framebuffer_scale, int framebuffer_height) {
   const rig::Rig& rig = editor.document().rig();
-  const AffineList transforms = PoseTransforms(editor);
   render::SceneFrame frame;
+  frame.transforms = PoseTransforms(editor);
   frame.width = static_cast<int>(width_ * framebuffer_scale);
   frame.height = static_cast<int>(height_ * framebuffer_scale);
   frame.x = static_cast<int>(x_ * framebuffer_scale);
   frame.y = framebuffer_height - static_cast<int>((y_ + height_) * framebuffer_scale);
   const double aspect = width_ / height_;
   frame.camera = {camera_.View(), camera_.Projection(aspect), camera_.Eye()};
-  frame.transforms = transforms;
   frame.grid = options.grid;
   frame.wireframe = options.wireframe;
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
   if (options.bones) {
-    frame.bones = render::BoneDrawings(rig.skeleton, transforms, editor.selection().bones, active);
+    frame.bones =
+        render::BoneDrawings(rig.skeleton, frame.transforms, editor.selection().bones, active);
   }
-  const std::vector<Vec3> tips = kinematics::TransformedTips(rig.skeleton, transforms);
+  AddHandles(editor, kinematics::TransformedTips(rig.skeleton, frame.transforms), &frame);
+  const edit::DocumentState& state = editor.document().state();
+  ForgetOverlaysOfAnotherClip(state);
+  if (options.motion_trail && active >= 0 && !state.clip.tracks.empty()) {
+    frame.trail = MotionTrail(rig.skeleton, state, active);
+  }
+  if (options.onion_skin) {
+    frame.ghosts = Ghosts(rig.skeleton, state, editor.timeline().playhead());
+  }
+  renderer_->Draw(frame);
+}
+
+void Viewport::AddHandles(const edit::Editor& editor, const std::vector<Vec3>& tips,
+                          render::SceneFrame* frame) const {
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
     render::PointDrawing point;
     point.position = tips[static_cast<size_t>(handle.bone)];
@@ -226,30 +228,49 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
     point.size = kHandleSizePixels * camera_.MetresPerPixel(depth, height_);
     const bool dragged = tool_ == Tool::kIkDrag && handle.bone == tool_bone_;
     point.color = dragged ? kDraggedHandle : handle.pinned ? kPinnedHandle : kFreeHandle;
-    frame.handles.push_back(point);
+    frame->handles.push_back(point);
   }
-  const edit::DocumentState& state = editor.document().state();
-  if (options.motion_trail && active >= 0 && !state.clip.tracks.empty()) {
-    std::vector<Vec3> xzx;
-    for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
-      animation::SampleClip(state.clip, f / state.range.fps, rig.skeleton.size(), &xzx);
-      const AffineList posed = TransformsOf(rig.skeleton, xzx);
-      frame.trail.push_back(
-          kinematics::TransformedTips(rig.skeleton, posed)[static_cast<size_t>(active)]);
-    }
+}
+
+void Viewport::ForgetOverlaysOfAnotherClip(const edit::DocumentState& state) {
+  if (overlays_.clip == state.clip && overlays_.range == state.range) return;
+  overlays_ = Overlays();
+  overlays_.clip = state.clip;
+  overlays_.range = state.range;
+}
+
+const std::vector<Vec3>& Viewport::MotionTrail(const rig::Skeleton& skeleton,
+                                               const edit::DocumentState& state, int bone) {
+  if (overlays_.trail_bone == bone) return overlays_.trail;
+  const rig::Bone& b = skeleton.bone(bone);
+  overlays_.trail.clear();
+  std::vector<Vec3> xzx;
+  for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
+    animation::SampleClip(state.clip, f / state.range.fps, skeleton.size(), &xzx);
+    const AffineList posed = kinematics::PosedTransforms(skeleton, xzx);
+    overlays_.trail.push_back(posed[static_cast<size_t>(bone)] * (b.rest_T * Vec3(b.length, 0, 0)));
   }
-  if (options.onion_skin) {
-    std::vector<Vec3> xzx;
-    for (double t : NeighbourKeyTimes(state.clip, editor.timeline().playhead())) {
-      animation::SampleClip(state.clip, t, rig.skeleton.size(), &xzx);
-      render::Ghost ghost;
-      ghost.transforms = TransformsOf(rig.skeleton, xzx);
-      ghost.color = t < editor.timeline().playhead() ? render::Color(1.0F, 0.45F, 0.35F, 0.22F)
-                                                     : render::Color(0.35F, 0.7F, 1.0F, 0.22F);
-      frame.ghosts.push_back(std::move(ghost));
-    }
+  overlays_.trail_bone = bone;
+  return overlays_.trail;
+}
+
+const std::vector<render::Ghost>& Viewport::Ghosts(const rig::Skeleton& skeleton,
+                                                   const edit::DocumentState& state,
+                                                   double playhead) {
+  std::vector<double> times = NeighbourKeyTimes(state.clip, playhead);
+  if (overlays_.ghost_times == times) return overlays_.ghosts;
+  overlays_.ghosts.clear();
+  std::vector<Vec3> xzx;
+  for (double t : times) {
+    animation::SampleClip(state.clip, t, skeleton.size(), &xzx);
+    render::Ghost ghost;
+    ghost.transforms = kinematics::PosedTransforms(skeleton, xzx);
+    ghost.color = t < playhead ? render::Color(1.0F, 0.45F, 0.35F, 0.22F)
+                               : render::Color(0.35F, 0.7F, 1.0F, 0.22F);
+    overlays_.ghosts.push_back(std::move(ghost));
   }
-  renderer_->Draw(frame);
+  overlays_.ghost_times = std::move(times);
+  return overlays_.ghosts;
 }
 
 void Viewport::FrameSelection(const edit::Editor& editor) {

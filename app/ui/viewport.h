@@ -54,7 +54,8 @@ class Viewport {
   // The middle of each bone (#bones, in skeleton order), where a click selects it.
   std::vector<HandleOnScreen> BoneMiddlesOnScreen(const edit::Editor& editor) const;
 
-  // The last IK solve of the current drag (nothing outside IK drags).
+  // The last IK solve of the current IK drag, or of the last committed one (the status bar keeps
+  // showing it); nothing before the first IK drag or after a cancelled one.
   const std::optional<ik::IkResult>& last_ik() const { return last_ik_; }
   view::OrbitCamera& camera() { return camera_; }
 
@@ -67,6 +68,16 @@ class Viewport {
   void UpdateRotate(edit::Editor& editor, double x, double y);
   AffineList PoseTransforms(const edit::Editor& editor) const;
   HandleOnScreen OnScreen(int bone, const Vec3& world) const;
+  void AddHandles(const edit::Editor& editor, const std::vector<Vec3>& tips,
+                  render::SceneFrame* frame) const;
+  // The active bone's tip at every frame of the range, and the ghosts at the keys before and
+  // after the playhead: recomputed only when the clip, the range, the bone or the neighbouring
+  // key times change, since each costs forward kinematics per frame or ghost.
+  const std::vector<Vec3>& MotionTrail(const rig::Skeleton& skeleton,
+                                       const edit::DocumentState& state, int bone);
+  const std::vector<render::Ghost>& Ghosts(const rig::Skeleton& skeleton,
+                                           const edit::DocumentState& state, double playhead);
+  void ForgetOverlaysOfAnotherClip(const edit::DocumentState& state);
 
   view::OrbitCamera camera_;
   std::unique_ptr<render::SceneRenderer> renderer_;
@@ -79,6 +90,16 @@ class Viewport {
   Mat3 start_rotation_ = Mat3::Identity();  // rotate: R(xzx) at drag begin
   Vec3 start_angles_ = Vec3::Zero();
   std::optional<ik::IkResult> last_ik_;
+
+  struct Overlays {
+    animation::Clip clip;  // what the trail and the ghosts were computed from
+    animation::TimeRange range;
+    std::optional<int> trail_bone;                   // nothing: no trail computed
+    std::vector<Vec3> trail;                         // posed space
+    std::optional<std::vector<double>> ghost_times;  // nothing: no ghosts computed
+    std::vector<render::Ghost> ghosts;
+  };
+  Overlays overlays_;
 };
 
 }  // namespace marionette::app

@@ -58,4 +58,24 @@ const Track* Clip::FindTrack(int bone) const {
   return nullptr;
 }
 
+std::optional<double> NextKeyTime(const Clip& clip, double t) {
+  std::optional<double> next;
+  for (const Track& track : clip.tracks) {
+    for (const Key& key : track.keys) {
+      if (key.time > t + kSameKeyTime && (!next || key.time < *next)) next = key.time;
+    }
+  }
+  return next;
+}
+
+std::optional<double> PreviousKeyTime(const Clip& clip, double t) {
+  std::optional<double> previous;
+  for (const Track& track : clip.tracks) {
+    for (const Key& key : track.keys) {
+      if (key.time < t - kSameKeyTime && (!previous || key.time > *previous)) previous = key.time;
+    }
+  }
+  return previous;
+}
+
 }  // namespace marionette::animation

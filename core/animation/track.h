@@ -1,6 +1,7 @@
 // Editable keyframe tracks: per bone, keys of twist-bend-twist angles (degrees) at times (seconds).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,5 +47,13 @@ struct Clip {
 
   bool operator==(const Clip&) const = default;
 };
+
+// Keys within this many seconds of a time count as keys at that time.
+inline constexpr double kSameKeyTime = 5e-7;
+
+// The earliest key time after t (the latest before t) over all of the clip's tracks; keys
+// within kSameKeyTime of t do not count. Nothing when there is no such key.
+std::optional<double> NextKeyTime(const Clip& clip, double t);
+std::optional<double> PreviousKeyTime(const Clip& clip, double t);
 
 }  // namespace marionette::animation

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/rig/make_bone.h"
+
 namespace marionette::character {
 namespace {
 
@@ -87,17 +89,7 @@ BoneSpec Mirrored(const BoneSpec& left) {
 }
 
 rig::Bone MakeBone(const BoneSpec& spec, int parent, int index) {
-  const Vec3 x = (spec.tip - spec.tail).normalized();
-  const Vec3 y = (spec.bend_towards - spec.bend_towards.dot(x) * x).normalized();
-  Mat3 frame;
-  frame << x, y, x.cross(y);
-  rig::Bone bone;
-  bone.name = spec.name;
-  bone.parent = parent;
-  bone.rest_T = Affine::Identity();
-  bone.rest_T.linear() = frame;
-  bone.rest_T.translation() = spec.tail;
-  bone.length = (spec.tip - spec.tail).norm();
+  rig::Bone bone = rig::MakeBone(spec.name, parent, spec.tail, spec.tip, spec.bend_towards);
   bone.xzx_min = spec.min;
   bone.xzx_max = spec.max;
   bone.weight_column = index;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 #include "core/animation/sample_track.h"
 #include "core/ik/fast_solver.h"
@@ -69,10 +70,8 @@ void Editor::BeginIkDrag(int bone) {
   BeginDrag(DragKind::kIk, bone, "Drag " + document_->rig().skeleton.bone(bone).name);
   // Pinned handles hold the tips they had when the drag began, for the whole drag.
   const rig::Skeleton& skeleton = document_->rig().skeleton;
-  AffineList transforms;
-  kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(drag_->pose),
-                                &transforms);
-  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
+  const std::vector<Vec3> tips =
+      kinematics::TransformedTips(skeleton, kinematics::PosedTransforms(skeleton, drag_->pose));
   for (const rig::IkHandleSetup& h : document_->state().handles) {
     if (h.pinned && h.bone != bone) {
       drag_->pins.push_back({h.bone, tips[static_cast<size_t>(h.bone)], 1.0});
@@ -181,6 +180,24 @@ bool Editor::DeleteSelectedKeys() {
   const bool changed = Apply("Delete keys", [&](DocumentState* s) { DeleteKeys(s, keys); });
   if (changed) selection_.keys.clear();
   return changed;
+}
+
+bool Editor::DeleteKeysAtPlayhead() {
+  const std::vector<int> bones = SelectedOrAllBones();
+  const DocumentState& state = document_->state();
+  const double t = timeline_.playhead(), half_frame = 0.5 / state.range.fps;
+  std::vector<KeyRef> keys;
+  for (const animation::Track& track : state.clip.tracks) {
+    if (std::find(bones.begin(), bones.end(), track.bone) == bones.end()) continue;
+    for (const animation::Key& key : track.keys) {
+      if (std::abs(key.time - t) <= half_frame) keys.push_back({track.bone, key.time});
+    }
+  }
+  if (!Apply("Delete keys", [&](DocumentState* s) { DeleteKeys(s, keys); })) return false;
+  std::erase_if(selection_.keys, [&](const KeyRef& key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  });
+  return true;
 }
 
 bool Editor::SetSelectedInterpolation(animation::Interpolation interpolation) {

@@ -73,6 +73,9 @@ class Editor {
   // dragged bone is selected: its key holds the whole pose the user sees).
   bool InsertKeys(bool all = false);
   bool DeleteSelectedKeys();
+  // The keys within half a frame of the playhead on the selected bones (all bones when none is
+  // selected); selected keys elsewhere stay selected.
+  bool DeleteKeysAtPlayhead();
   bool SetSelectedInterpolation(animation::Interpolation interpolation);
   // The active bone's rotation back to rest (in the shown pose).
   bool ResetBone(int bone);

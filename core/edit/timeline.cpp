@@ -5,11 +5,6 @@
 #include <limits>
 
 namespace marionette::edit {
-namespace {
-
-constexpr double kSameTime = 5e-7;  // seconds
-
-}  // namespace
 
 double FrameToSeconds(int frame, double fps) { return frame / fps; }
 
@@ -49,27 +44,15 @@ int Timeline::CurrentFrame(const animation::TimeRange& range) const {
 }
 
 bool Timeline::JumpToNextKey(const animation::Clip& clip, const animation::TimeRange& range) {
-  double next = std::numeric_limits<double>::infinity();
-  for (const animation::Track& track : clip.tracks) {
-    for (const animation::Key& key : track.keys) {
-      if (key.time > playhead_ + kSameTime) next = std::min(next, key.time);
-    }
-  }
-  if (std::isinf(next)) return false;
-  SetPlayhead(next, range);
-  return true;
+  const std::optional<double> next = animation::NextKeyTime(clip, playhead_);
+  if (next) SetPlayhead(*next, range);
+  return next.has_value();
 }
 
 bool Timeline::JumpToPreviousKey(const animation::Clip& clip, const animation::TimeRange& range) {
-  double previous = -std::numeric_limits<double>::infinity();
-  for (const animation::Track& track : clip.tracks) {
-    for (const animation::Key& key : track.keys) {
-      if (key.time < playhead_ - kSameTime) previous = std::max(previous, key.time);
-    }
-  }
-  if (std::isinf(previous)) return false;
-  SetPlayhead(previous, range);
-  return true;
+  const std::optional<double> previous = animation::PreviousKeyTime(clip, playhead_);
+  if (previous) SetPlayhead(*previous, range);
+  return previous.has_value();
 }
 
 }  // namespace marionette::edit

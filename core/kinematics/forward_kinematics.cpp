@@ -52,4 +52,10 @@ void ForwardKinematics(const rig::Skeleton& skeleton, const Pose& pose, AffineLi
   }
 }
 
+AffineList PosedTransforms(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees) {
+  AffineList transforms;
+  ForwardKinematics(skeleton, PoseFromEulerAngles(xzx_degrees), &transforms);
+  return transforms;
+}
+
 }  // namespace marionette::kinematics

@@ -4,6 +4,8 @@
 // identity parent and additionally get the pose's root translation (applied last).
 #pragma once
 
+#include <span>
+
 #include "core/base/math_types.h"
 #include "core/kinematics/pose.h"
 #include "core/rig/skeleton.h"
@@ -13,5 +15,9 @@ namespace marionette::kinematics {
 // Input: `skeleton` (parent-before-child), `pose` with skeleton.size() rotations.
 // Output: *transforms resized to #bones, T_i as above (rest space -> posed space).
 void ForwardKinematics(const rig::Skeleton& skeleton, const Pose& pose, AffineList* transforms);
+
+// The same transforms (#bones, rest space -> posed space) for per-bone twist-bend-twist angles
+// (#bones entries, degrees) and no root translation.
+AffineList PosedTransforms(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees);
 
 }  // namespace marionette::kinematics

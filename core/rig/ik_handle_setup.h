@@ -2,6 +2,7 @@
 // pinned (held in place while other handles are dragged).
 #pragma once
 
+#include <span>
 #include <vector>
 
 namespace marionette::rig {
@@ -11,5 +12,13 @@ struct IkHandleSetup {
   bool pinned = false;
   bool operator==(const IkHandleSetup&) const = default;
 };
+
+// The handle on `bone` among `handles`, or nullptr.
+inline const IkHandleSetup* FindHandle(std::span<const IkHandleSetup> handles, int bone) {
+  for (const IkHandleSetup& handle : handles) {
+    if (handle.bone == bone) return &handle;
+  }
+  return nullptr;
+}
 
 }  // namespace marionette::rig

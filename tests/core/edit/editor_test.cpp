@@ -113,6 +113,28 @@ TEST(Editor, InsertMoveDeleteKeysAndRotationLimits) {
   EXPECT_EQ(e.history().Labels().size(), 4u);
 }
 
+TEST(Editor, DeleteKeysAtPlayheadTakesTheSelectedBonesKeysWithinHalfAFrame) {
+  Editor e(ArmDocument());          // 24 fps: half a frame is 1/48 s
+  ASSERT_TRUE(e.InsertKeys(true));  // bones 0, 1, 2 at 0 s
+  e.SetPlayhead(0.5);
+  e.selection().bones = {1};
+  ASSERT_TRUE(e.InsertKeys());  // bone 1 at 0.5 s
+  e.selection().keys = {{0, 0.0}, {1, 0.5}};
+  e.timeline().SetPlayhead(0.51, e.document().state().range);  // off the frame, within 1/48 s
+  EXPECT_TRUE(e.DeleteKeysAtPlayhead());
+  ASSERT_EQ(e.document().state().clip.FindTrack(1)->keys.size(), 1u);
+  EXPECT_EQ(e.document().state().clip.FindTrack(1)->keys[0].time, 0.0);
+  EXPECT_EQ(e.selection().keys, (std::vector<KeyRef>{{0, 0.0}}));
+  EXPECT_FALSE(e.DeleteKeysAtPlayhead());  // nothing left there: no step
+  EXPECT_EQ(e.history().Labels().size(), 3u);
+  e.selection().bones.clear();  // none selected: every bone's keys
+  e.SetPlayhead(0.0);
+  EXPECT_TRUE(e.DeleteKeysAtPlayhead());
+  EXPECT_TRUE(e.document().state().clip.tracks.empty());
+  e.Undo();
+  EXPECT_EQ(e.document().state().clip.KeyCount(), 3);
+}
+
 TEST(Editor, CancelledDragLeavesNoStep) {
   Editor e(ArmDocument());
   e.BeginRotate(0);

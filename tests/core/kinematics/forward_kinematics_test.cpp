@@ -13,9 +13,7 @@ namespace marionette::kinematics {
 namespace {
 
 std::vector<Vec3> Tips(const rig::Skeleton& s, const std::vector<Vec3>& xzx) {
-  AffineList t;
-  ForwardKinematics(s, PoseFromEulerAngles(xzx), &t);
-  return TransformedTips(s, t);
+  return TransformedTips(s, PosedTransforms(s, xzx));
 }
 
 TEST(ForwardKinematics, RestPoseGivesIdentity) {
@@ -42,6 +40,17 @@ TEST(ForwardKinematics, TwistOfTheParentTurnsTheChildsBendPlane) {
   const std::vector<Vec3> tips = Tips(chain, {Vec3(90, 0, 0), Vec3(0, 90, 0)});
   EXPECT_TRUE(tips[0].isApprox(Vec3(1, 0, 0), 1e-15));
   EXPECT_NEAR((tips[1] - Vec3(1, 0, 1)).norm(), 0.0, 1e-15);
+}
+
+TEST(ForwardKinematics, PosedTransformsEqualForwardKinematicsOfTheAngles) {
+  const rig::Skeleton chain = testing::MakeChain(3, 1.0);
+  const std::vector<Vec3> xzx = {{10, 20, 30}, {-40, 50, 0}, {0, -60, 70}};
+  AffineList expected;
+  ForwardKinematics(chain, PoseFromEulerAngles(xzx), &expected);
+  const AffineList posed = PosedTransforms(chain, xzx);
+  ASSERT_EQ(posed.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(posed[i].matrix(), expected[i].matrix()) << i;
+  EXPECT_GT((posed[2].matrix() - Eigen::Matrix4d::Identity()).norm(), 0.5);
 }
 
 TEST(ForwardKinematics, RootTranslationMovesEverything) {
