@@ -107,12 +107,9 @@ io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx, 
                                 &sample.bone_transforms);
   sample.tips = kinematics::TransformedTips(rig.skeleton, sample.bone_transforms);
   if (with_vertices && rig.has_mesh()) {
-    MatX3d positions = rig.mesh.vertices;  // no weights: the mesh stays at rest
-    if (rig.has_weights()) {
-      MatX3d unused_normals;
-      skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights,
-                                    sample.bone_transforms, &positions, &unused_normals);
-    }
+    MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
+    skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights, sample.bone_transforms,
+                                  &positions, &unused_normals);
     sample.positions.push_back(EveryKthRow(positions, stride));
   }
   return sample;

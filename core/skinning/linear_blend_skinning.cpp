@@ -96,9 +96,14 @@ void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normal
                          const rig::SkinWeights& weights, const AffineList& transforms,
                          MatX3d* positions, MatX3d* normals) {
   const Eigen::Index n = rest_positions.rows();
-  assert(weights.vertex_count() == n && "one weight row per vertex");
   const bool with_normals = rest_normals.rows() > 0;
   assert(!with_normals || rest_normals.rows() == n);
+  if (weights.empty()) {
+    *positions = rest_positions;
+    if (with_normals) *normals = rest_normals;
+    return;
+  }
+  assert(weights.vertex_count() == n && "one weight row per vertex");
   positions->resize(n, 3);
   if (with_normals) normals->resize(n, 3);
   if (n == 0) return;

@@ -11,7 +11,8 @@ namespace marionette::skinning {
 // Inputs: rest_positions #V by 3 (rest space); rest_normals #V by 3 or 0 rows (then no normals
 // are written); weights over #V vertices; transforms #bones (rest -> posed space, from FK).
 // Outputs: *positions #V by 3 (posed space); *normals #V by 3 unit (posed space), only when
-// rest_normals has rows. A vertex without influences keeps its rest position and normal.
+// rest_normals has rows. A vertex without influences keeps its rest position and normal, and so
+// does every vertex when `weights` is empty (a mesh whose rig has no skin weights).
 void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normals,
                          const rig::SkinWeights& weights, const AffineList& transforms,
                          MatX3d* positions, MatX3d* normals);

@@ -51,6 +51,17 @@ TEST(LinearBlendSkinning, VertexWithoutInfluenceStaysAtRest) {
   EXPECT_EQ(out.row(0), rest.row(0));
 }
 
+TEST(LinearBlendSkinning, WithoutWeightsTheMeshStaysAtRest) {
+  const rig::Skeleton chain = testing::MakeChain(2, 1.0);
+  MatX3d rest(2, 3), normals(2, 3), out, out_normals;
+  rest << 0.3, 0.2, 0.1, 1.5, 0, 0;
+  normals << 0, 0, 1, 0, 1, 0;
+  LinearBlendSkinning(rest, normals, rig::SkinWeights(),
+                      Transforms(chain, {Vec3(10, 20, 30), Vec3(0, 90, 0)}), &out, &out_normals);
+  EXPECT_EQ(out, rest);
+  EXPECT_EQ(out_normals, normals);
+}
+
 struct RandomSkin {
   rig::Skeleton skeleton = testing::MakeChain(5, 0.4);
   MatX3d positions, normals;

@@ -27,5 +27,17 @@ TEST(RigidSkinning, EachVertexFollowsItsHeaviestBone) {
   EXPECT_NEAR((out_normals.row(1) - Eigen::RowVector3d(1, 0, 0)).norm(), 0, 1e-15);
 }
 
+TEST(RigidSkinning, WithoutWeightsTheMeshStaysAtRest) {
+  const rig::Skeleton chain = testing::MakeChain(2, 1.0);
+  const AffineList t =
+      kinematics::PosedTransforms(chain, std::vector<Vec3>{{0, 90, 0}, {0, 45, 0}});
+  MatX3d rest(1, 3), normals(1, 3), out, out_normals;
+  rest << 1.5, 0, 0;
+  normals << 1, 0, 0;
+  RigidSkinning(rest, normals, rig::SkinWeights(), t, &out, &out_normals);
+  EXPECT_EQ(out, rest);
+  EXPECT_EQ(out_normals, normals);
+}
+
 }  // namespace
 }  // namespace marionette::skinning
