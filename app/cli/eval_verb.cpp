@@ -99,12 +99,12 @@ MatX3d EveryKthRow(const MatX3d& rows, int k) {
   return out;
 }
 
-io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx, int stride,
-                        bool with_vertices) {
+// `root_translation`: the clip's at the sample's time (rest-space units).
+io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx,
+                        const Vec3& root_translation, int stride, bool with_vertices) {
   const rig::Rig& rig = input.rig;
   io::EvalSample sample;
-  kinematics::ForwardKinematics(rig.skeleton, kinematics::PoseFromEulerAngles(xzx),
-                                &sample.bone_transforms);
+  sample.bone_transforms = kinematics::PosedTransforms(rig.skeleton, xzx, root_translation);
   sample.tips = kinematics::TransformedTips(rig.skeleton, sample.bone_transforms);
   if (with_vertices && rig.has_mesh()) {
     MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
@@ -140,13 +140,16 @@ Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions
       if (!pose.ok()) return pose.error();
       xzx = std::move(pose).value();
     }
-    document.samples.push_back(Evaluate(input, xzx, options.stride, options.with_vertices));
+    document.samples.push_back(
+        Evaluate(input, xzx, Vec3::Zero(), options.stride, options.with_vertices));
     document.samples.back().rest = options.pose_file.empty();
   }
   for (const double t : options.times) {
     std::vector<Vec3> xzx;
     animation::SampleClip(input.clip, t, bone_count, &xzx);
-    document.samples.push_back(Evaluate(input, xzx, options.stride, options.with_vertices));
+    const Vec3 translation = animation::SampleRootTranslation(input.clip, t);
+    document.samples.push_back(
+        Evaluate(input, xzx, translation, options.stride, options.with_vertices));
     document.samples.back().time = t;
   }
   return document;
@@ -181,9 +184,9 @@ const char* EvalHelp() {
          "       marionette eval --anim FILE [--time T]... [--stride K] [--no-vertices] -o OUT|-\n"
          "Evaluates a rig: bone transforms T_i (3x4 row-major), bone tips, and skinned vertex\n"
          "positions, as JSON (format marionette-eval, version 1).\n"
-         "  INPUT          a seed rig (.json with bones), or a keyframe file (.keys.json, or "
-         ".json\n"
-         "                 with \"format\": \"marionette-keys\"): the rig it names with its keys\n"
+         "  INPUT          a seed rig (.json with bones), glTF (.gltf, .glb), BVH motion\n"
+         "                 (.bvh), or a keyframe file (.keys.json, or .json with \"format\":\n"
+         "                 \"marionette-keys\"): the rig it names with its keys\n"
          "  --time T       sample the animation at T seconds (repeatable); none = rest pose\n"
          "  --anim FILE    a keyframe file whose keys are the animation instead of INPUT's own\n"
          "                 (matched by bone name); without INPUT, the rig is the one FILE names\n"

@@ -39,6 +39,7 @@ std::string DescribeLimits(const rig::Bone& bone) {
 }
 
 void DescribeWeights(const rig::Rig& rig, std::ostream& out) {
+  if (!rig.has_mesh()) return;
   if (!rig.has_weights()) {
     out << "  weights: none (the mesh stays in its rest pose)\n";
     return;
@@ -80,6 +81,13 @@ void Describe(const LoadedInput& input, std::ostream& out) {
   out << "  animation: " << Plural(static_cast<int>(clip.tracks.size()), "track") << ", "
       << Plural(clip.KeyCount(), "key");
   if (clip.KeyCount() > 0) out << ", " << clip.StartTime() << " s to " << clip.EndTime() << " s";
+  if (!clip.root_translation.empty()) {
+    out << ", root translation " << Plural(static_cast<int>(clip.root_translation.size()), "key");
+  }
+  if (input.range) {
+    out << "\n  frames: " << input.range->start_frame << " to " << input.range->end_frame << " at "
+        << input.range->fps << " fps";
+  }
   out << "\n  IK handles:";
   if (input.ik_handle_bones.empty()) out << " none";
   for (int b : input.ik_handle_bones) out << " " << s.bone(b).name;

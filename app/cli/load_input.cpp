@@ -6,27 +6,30 @@
 #include "core/base/error_location.h"
 #include "core/io/eval_json_writer.h"
 #include "core/io/keyframe_file.h"
-#include "core/io/seed_rig_reader.h"
+#include "core/io/read_rig_file.h"
 #include "core/skinning/ensure_skin_weights.h"
 
 namespace marionette::cli {
 namespace {
 
-// A rig file (not a keyframe file): a seed rig `.json`.
+// A rig file (not a keyframe file): a seed rig `.json` or BVH motion capture.
 Result<LoadedInput> LoadRig(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return MakeError(BaseName(path), "", "file not found");
   const std::string extension = std::filesystem::path(path).extension().string();
-  if (extension != ".json") {
-    return MakeError(BaseName(path), "",
-                     "unsupported file type \"" + extension +
-                         "\" (expected a seed rig .json or a keyframe file .keys.json)");
+  const bool bvh = io::IsBvhPath(path);
+  if (extension != ".json" && !bvh) {
+    return MakeError(
+        BaseName(path), "",
+        "unsupported file type \"" + extension +
+            "\" (expected a seed rig .json, a BVH .bvh or a keyframe file .keys.json)");
   }
-  Result<io::SeedRig> seed = io::ReadSeedRig(path);
+  Result<io::SeedRig> seed = io::ReadRigFile(path);
   if (!seed.ok()) return seed.error();
   LoadedInput input;
   input.path = path;
-  input.kind = "seed rig";
+  input.kind = bvh ? "BVH motion" : "seed rig";
+  input.range = seed->range;
   input.rig = std::move(seed->rig);
   input.clip = std::move(seed->clip);
   input.ik_handle_bones = std::move(seed->ik_handle_bones);

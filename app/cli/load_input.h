@@ -1,9 +1,11 @@
 // Opens any INPUT the verbs accept (DESIGN §5) as a rig plus its animation.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/animation/time_range.h"
 #include "core/animation/track.h"
 #include "core/base/result.h"
 #include "core/rig/rig.h"
@@ -12,16 +14,17 @@ namespace marionette::cli {
 
 struct LoadedInput {
   std::string path;
-  std::string kind;  // "seed rig" or "keyframe file"
+  std::string kind;  // "seed rig", "BVH motion" or "keyframe file"
   rig::Rig rig;
-  animation::Clip clip;               // the file's animation (may have no tracks)
-  std::vector<int> ik_handle_bones;   // default IK handles
-  std::vector<std::string> warnings;  // printed to stderr by the verbs
+  animation::Clip clip;                       // the file's animation (may have no tracks)
+  std::vector<int> ik_handle_bones;           // default IK handles
+  std::vector<std::string> warnings;          // printed to stderr by the verbs
+  std::optional<animation::TimeRange> range;  // the file's frame rate and range (BVH), if any
 };
 
 // Reads `path` by its kind: a keyframe file (a name ending in ".keys.json", or a ".json" whose
-// "format" is "marionette-keys") as LoadKeyframeInput does; another ".json" as a seed rig. Other
-// kinds give an error naming the file.
+// "format" is "marionette-keys") as LoadKeyframeInput does; another ".json" as a seed rig; a
+// ".bvh" as BVH motion (io::BvhRig). Other kinds give an error naming the file.
 Result<LoadedInput> LoadInput(const std::string& path);
 
 // Reads the keyframe file at `path` and the rig it names (rig.path, relative to the file): the

@@ -182,7 +182,8 @@ render::SceneFrame MakeFrame(const LoadedInput& input, const RenderOptions& opti
 int Draw(const LoadedInput& input, const RenderOptions& options) {
   std::vector<Vec3> xzx;
   animation::SampleClip(input.clip, options.time, input.rig.skeleton.size(), &xzx);
-  const AffineList transforms = kinematics::PosedTransforms(input.rig.skeleton, xzx);
+  const AffineList transforms = kinematics::PosedTransforms(
+      input.rig.skeleton, xzx, animation::SampleRootTranslation(input.clip, options.time));
   Result<std::unique_ptr<render::HiddenGlContext>> context = render::HiddenGlContext::Create();
   if (!context.ok()) {
     std::cerr << "marionette render: " << context.error().message << "\n";

@@ -154,7 +154,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
     if (!handle.pinned && bone < 0) bone = handle.bone;
   }
   if (bone >= 0) {
-    const AffineList transforms = kinematics::PosedTransforms(skeleton, editor.CurrentPose());
+    const AffineList transforms = editor.CurrentTransforms();
     const Vec3 start = kinematics::TransformedTips(skeleton, transforms)[static_cast<size_t>(bone)];
     const double radius = 0.05 * skeleton.RestSize();
     editor.BeginIkDrag(bone);

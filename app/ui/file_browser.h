@@ -1,6 +1,6 @@
 // A modal ImGui file browser for Open and Save As: the folder's entries (folders first, then
-// .json files), a path field, and OK/Cancel. Enter accepts, Esc cancels, double-click opens a
-// folder or accepts a file.
+// .json and .bvh files), a path field, and OK/Cancel. Enter accepts, Esc cancels, double-click
+// opens a folder or accepts a file.
 #pragma once
 
 #include <optional>

@@ -48,10 +48,6 @@ Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
   return viewport;
 }
 
-AffineList Viewport::PoseTransforms(const edit::Editor& editor) const {
-  return kinematics::PosedTransforms(editor.document().rig().skeleton, editor.CurrentPose());
-}
-
 void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width,
                            double height) {
   x_ = pos_x;
@@ -95,7 +91,7 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
 
 void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shift) {
   const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-  const AffineList transforms = PoseTransforms(editor);
+  const AffineList transforms = editor.CurrentTransforms();
   const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
   std::vector<Vec3> handle_points;
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
@@ -146,7 +142,7 @@ void Viewport::UpdateTool(edit::Editor& editor, double x, double y) {
       if (std::hypot(x - press_x_, y - press_y_) >= kDragThresholdPixels) {
         const rig::Skeleton& skeleton = editor.document().rig().skeleton;
         const rig::Bone& bone = skeleton.bone(tool_bone_);
-        const AffineList transforms = PoseTransforms(editor);
+        const AffineList transforms = editor.CurrentTransforms();
         const Affine parent =
             bone.parent < 0 ? Affine::Identity() : transforms[static_cast<size_t>(bone.parent)];
         parent_frame_ = (parent * bone.rest_T).linear();
@@ -192,7 +188,7 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
                       double framebuffer_scale, int framebuffer_height) {
   const rig::Rig& rig = editor.document().rig();
   render::SceneFrame frame;
-  frame.transforms = PoseTransforms(editor);
+  frame.transforms = editor.CurrentTransforms();
   frame.width = static_cast<int>(width_ * framebuffer_scale);
   frame.height = static_cast<int>(height_ * framebuffer_scale);
   frame.x = static_cast<int>(x_ * framebuffer_scale);
@@ -246,8 +242,10 @@ const std::vector<Vec3>& Viewport::MotionTrail(const rig::Skeleton& skeleton,
   overlays_.trail.clear();
   std::vector<Vec3> xzx;
   for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
-    animation::SampleClip(state.clip, f / state.range.fps, skeleton.size(), &xzx);
-    const AffineList posed = kinematics::PosedTransforms(skeleton, xzx);
+    const double t = f / state.range.fps;
+    animation::SampleClip(state.clip, t, skeleton.size(), &xzx);
+    const AffineList posed =
+        kinematics::PosedTransforms(skeleton, xzx, animation::SampleRootTranslation(state.clip, t));
     overlays_.trail.push_back(posed[static_cast<size_t>(bone)] * (b.rest_T * Vec3(b.length, 0, 0)));
   }
   overlays_.trail_bone = bone;
@@ -264,7 +262,8 @@ const std::vector<render::Ghost>& Viewport::Ghosts(const rig::Skeleton& skeleton
   for (double t : times) {
     animation::SampleClip(state.clip, t, skeleton.size(), &xzx);
     render::Ghost ghost;
-    ghost.transforms = kinematics::PosedTransforms(skeleton, xzx);
+    ghost.transforms =
+        kinematics::PosedTransforms(skeleton, xzx, animation::SampleRootTranslation(state.clip, t));
     ghost.color = t < playhead ? render::Color(1.0F, 0.45F, 0.35F, 0.22F)
                                : render::Color(0.35F, 0.7F, 1.0F, 0.22F);
     overlays_.ghosts.push_back(std::move(ghost));
@@ -275,7 +274,7 @@ const std::vector<render::Ghost>& Viewport::Ghosts(const rig::Skeleton& skeleton
 
 void Viewport::FrameSelection(const edit::Editor& editor) {
   const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-  const AffineList transforms = PoseTransforms(editor);
+  const AffineList transforms = editor.CurrentTransforms();
   const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
   const std::vector<Vec3> tails = kinematics::TransformedTails(skeleton, transforms);
   std::vector<int> bones = editor.selection().bones;
@@ -308,7 +307,7 @@ HandleOnScreen Viewport::OnScreen(int bone, const Vec3& world) const {
 
 std::vector<HandleOnScreen> Viewport::HandlesOnScreen(const edit::Editor& editor) const {
   const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, PoseTransforms(editor));
+  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, editor.CurrentTransforms());
   std::vector<HandleOnScreen> out;
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
     out.push_back(OnScreen(handle.bone, tips[static_cast<size_t>(handle.bone)]));
@@ -318,7 +317,7 @@ std::vector<HandleOnScreen> Viewport::HandlesOnScreen(const edit::Editor& editor
 
 std::vector<HandleOnScreen> Viewport::BoneMiddlesOnScreen(const edit::Editor& editor) const {
   const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-  const AffineList transforms = PoseTransforms(editor);
+  const AffineList transforms = editor.CurrentTransforms();
   const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
   const std::vector<Vec3> tails = kinematics::TransformedTails(skeleton, transforms);
   std::vector<HandleOnScreen> out;

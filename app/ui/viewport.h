@@ -66,7 +66,6 @@ class Viewport {
   void UpdateTool(edit::Editor& editor, double x, double y);
   void EndTool(edit::Editor& editor);
   void UpdateRotate(edit::Editor& editor, double x, double y);
-  AffineList PoseTransforms(const edit::Editor& editor) const;
   HandleOnScreen OnScreen(int bone, const Vec3& world) const;
   void AddHandles(const edit::Editor& editor, const std::vector<Vec3>& tips,
                   render::SceneFrame* frame) const;

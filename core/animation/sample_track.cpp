@@ -1,5 +1,7 @@
 #include "core/animation/sample_track.h"
 
+#include <algorithm>
+
 #include "core/animation/catmull_rom.h"
 
 namespace marionette::animation {
@@ -69,6 +71,19 @@ void SampleClip(const Clip& clip, double t, int bone_count, std::vector<Vec3>* x
       (*xzx)[static_cast<size_t>(track.bone)] = SampleTrack(track, t);
     }
   }
+}
+
+Vec3 SampleRootTranslation(const Clip& clip, double t) {
+  const std::vector<TranslationKey>& keys = clip.root_translation;
+  if (keys.empty()) return Vec3::Zero();
+  if (!(t > keys.front().time)) return keys.front().offset;  // also catches NaN t
+  if (t >= keys.back().time) return keys.back().offset;
+  const auto right =
+      std::upper_bound(keys.begin(), keys.end(), t,
+                       [](double x, const TranslationKey& key) { return x < key.time; });
+  const TranslationKey& a = *(right - 1);
+  const double s = (t - a.time) / (right->time - a.time);
+  return a.offset + s * (right->offset - a.offset);
 }
 
 }  // namespace marionette::animation

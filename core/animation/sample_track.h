@@ -20,4 +20,8 @@ Vec3 SampleTrack(const Track& track, double t, size_t* segment_hint);
 // Output: *xzx resized to bone_count; bones without a track get (0, 0, 0).
 void SampleClip(const Clip& clip, double t, int bone_count, std::vector<Vec3>* xzx);
 
+// The clip's root translation at time t (rest-space units): linear between its keys, the end
+// key's outside them, zero without keys.
+Vec3 SampleRootTranslation(const Clip& clip, double t);
+
 }  // namespace marionette::animation

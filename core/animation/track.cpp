@@ -34,6 +34,7 @@ double Clip::StartTime() const {
   for (const Track& track : tracks) {
     if (!track.keys.empty()) start = std::min(start, track.keys.front().time);
   }
+  if (!root_translation.empty()) start = std::min(start, root_translation.front().time);
   return std::isinf(start) ? 0.0 : start;
 }
 
@@ -42,6 +43,7 @@ double Clip::EndTime() const {
   for (const Track& track : tracks) {
     if (!track.keys.empty()) end = std::max(end, track.keys.back().time);
   }
+  if (!root_translation.empty()) end = std::max(end, root_translation.back().time);
   return std::isinf(end) ? 0.0 : end;
 }
 

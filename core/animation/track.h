@@ -33,12 +33,25 @@ struct Track {
   bool operator==(const Track&) const = default;
 };
 
-// A clip: a set of tracks, at most one per bone.
+// A key of the root translation: where every root bone moves (rest-space units, added after its
+// rotation: kinematics::Pose::root_translation) at a time (seconds).
+struct TranslationKey {
+  double time = 0.0;
+  Vec3 offset = Vec3::Zero();
+
+  bool operator==(const TranslationKey&) const = default;
+};
+
+// A clip: a set of tracks, at most one per bone, and the root translation.
 struct Clip {
   std::string name;
   std::vector<Track> tracks;
+  // Strictly increasing times, linear between keys and clamped outside them; empty: no
+  // translation. Imported motion (BVH root positions) has it; the editor does not key it.
+  std::vector<TranslationKey> root_translation;
 
-  // [first key time, last key time] over all tracks; (0, 0) for a clip without keys.
+  // [first key time, last key time] over all tracks and the root translation; (0, 0) for a
+  // clip without keys. KeyCount counts the tracks' keys only.
   double StartTime() const;
   double EndTime() const;
   int KeyCount() const;

@@ -22,6 +22,15 @@ Editor::Editor(std::unique_ptr<Document> document) : document_(std::move(documen
 
 std::vector<Vec3> Editor::CurrentPose() const { return document_->PoseAt(timeline_.playhead()); }
 
+Vec3 Editor::CurrentRootTranslation() const {
+  return animation::SampleRootTranslation(document_->state().clip, timeline_.playhead());
+}
+
+AffineList Editor::CurrentTransforms() const {
+  return kinematics::PosedTransforms(document_->rig().skeleton, CurrentPose(),
+                                     CurrentRootTranslation());
+}
+
 void Editor::SetPlayhead(double t) {
   timeline_.SetPlayhead(t, document_->state().range);
   if (!document_->state().pose_override.empty() && !dragging()) {
@@ -83,7 +92,8 @@ ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds
   assert(dragging() && drag_->kind == DragKind::kIk);
   ik::IkProblem problem;
   problem.handles = drag_->pins;
-  problem.handles.push_back({drag_->bone, target, 1.0});
+  // The solver poses without the root translation, which moves every tip by the same offset.
+  problem.handles.push_back({drag_->bone, target - CurrentRootTranslation(), 1.0});
   ik::FastSolverOptions options;
   options.max_microseconds = budget_microseconds;
   options.max_restarts = 0;  // successive frames stay continuous

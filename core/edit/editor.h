@@ -41,6 +41,11 @@ class Editor {
 
   // The pose shown now (#bones xzx degrees): the unkeyed edit, else the clip at the playhead.
   std::vector<Vec3> CurrentPose() const;
+  // The clip's root translation at the playhead (rest-space units; imported motion only).
+  Vec3 CurrentRootTranslation() const;
+  // Forward kinematics of what is shown: CurrentPose with CurrentRootTranslation (#bones, rest
+  // space -> posed space).
+  AffineList CurrentTransforms() const;
 
   // Moves the playhead; an unkeyed pose edit is discarded, as in Blender.
   void SetPlayhead(double t);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/io/keyframe_file.h"
+#include "core/io/read_rig_file.h"
 #include "core/skinning/ensure_skin_weights.h"
 
 namespace marionette::edit {
@@ -16,6 +17,7 @@ std::unique_ptr<Document> DocumentFromSeedRig(io::SeedRig seed, const std::strin
   state.range.start_frame = 0;
   state.range.end_frame =
       state.clip.KeyCount() > 0 ? static_cast<int>(std::ceil(end * state.range.fps - 1e-9)) : 48;
+  if (seed.range) state.range = *seed.range;
   for (int bone : seed.ik_handle_bones) state.handles.push_back({bone, false});
   return std::make_unique<Document>(std::move(seed.rig), std::move(state), path);
 }
@@ -25,7 +27,7 @@ namespace {
 Result<OpenedDocument> OpenKeyframeFile(const std::string& path) {
   Result<std::string> rig_path = io::ReadKeyframeRigPath(path);
   if (!rig_path.ok()) return rig_path.error();
-  Result<io::SeedRig> seed = io::ReadSeedRig(*rig_path);
+  Result<io::SeedRig> seed = io::ReadRigFile(*rig_path);
   if (!seed.ok()) return seed.error();
   Result<io::KeyframeLoad> keys = io::ReadKeyframeFile(path, seed->rig.skeleton);
   if (!keys.ok()) return keys.error();
@@ -57,7 +59,7 @@ Status SaveDocument(const Document& document, const std::string& path) {
 
 Result<OpenedDocument> OpenDocument(const std::string& path) {
   if (io::IsKeyframeFile(path)) return OpenKeyframeFile(path);
-  Result<io::SeedRig> seed = io::ReadSeedRig(path);
+  Result<io::SeedRig> seed = io::ReadRigFile(path);
   if (!seed.ok()) return seed.error();
   OpenedDocument opened;
   opened.warnings = seed->warnings;

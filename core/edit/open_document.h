@@ -17,12 +17,14 @@ struct OpenedDocument {
 };
 
 // A document for a seed rig: its fk_animation becomes the clip, its ik_constraints the IK
-// handles, 24 fps, and a range from frame 0 to the last key (rounded up; 48 frames without keys).
+// handles, 24 fps, and a range from frame 0 to the last key (rounded up; 48 frames without keys);
+// a rig with its own range (BVH) keeps it.
 std::unique_ptr<Document> DocumentFromSeedRig(io::SeedRig seed, const std::string& path);
 
-// Opens a seed rig (.json with bones) or a keyframe file (with the rig it names; tracks are
-// matched by bone name and the warnings say what did not match). Errors name the file and the
-// place. Nothing else is touched: a failed open leaves the caller's document as it was.
+// Opens a seed rig (.json with bones), BVH motion (.bvh, io::BvhRig) or a keyframe file (with the
+// rig it names; tracks are matched by bone name and the warnings say what did not match). Errors
+// name the file and the place. Nothing else is touched: a failed open leaves the caller's document
+// as it was.
 Result<OpenedDocument> OpenDocument(const std::string& path);
 
 // Saves the document's keys, range and IK handles as a keyframe file at `path` (atomically),

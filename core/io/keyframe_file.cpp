@@ -115,6 +115,23 @@ void AppendTracks(const KeyframeDocument& document, const rig::Skeleton& skeleto
   *out += "],\n";
 }
 
+// " \"root_translation\": [{\"t\": t, \"offset\": [x, y, z]}, ...],\n", only when the clip has
+// root translation keys (imported motion).
+void AppendRootTranslation(const animation::Clip& clip, std::string* out) {
+  if (clip.root_translation.empty()) return;
+  *out += " \"root_translation\": [";
+  for (size_t k = 0; k < clip.root_translation.size(); ++k) {
+    const animation::TranslationKey& key = clip.root_translation[k];
+    assert((k == 0 || clip.root_translation[k - 1].time < key.time) && "times must increase");
+    *out += k == 0 ? "\n  {\"t\": " : ",\n  {\"t\": ";
+    AppendNumber(key.time, out);
+    *out += ", \"offset\": ";
+    AppendJsonVec3(key.offset, out);
+    *out += "}";
+  }
+  *out += "],\n";
+}
+
 void AppendHandles(const KeyframeDocument& document, const rig::Skeleton& skeleton,
                    std::string* out) {
   *out += " \"ik_handles\": [";
@@ -154,6 +171,7 @@ std::string WriteKeyframeText(const KeyframeDocument& document, const rig::Skele
   std::string out;
   AppendHeader(document, skeleton, &out);
   AppendTracks(document, skeleton, &out);
+  AppendRootTranslation(document.clip, &out);
   AppendHandles(document, skeleton, &out);
   return out;
 }

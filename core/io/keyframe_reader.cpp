@@ -136,10 +136,11 @@ Result<animation::Key> ReadKey(const JsonValue& value) {
   return key;
 }
 
-// Key k (at `value`) must come strictly after key k − 1.
-Status CheckKeyOrder(const JsonValue& value, size_t k, double previous, double time) {
+// Element k of `array` (at `value`) must come strictly after element k − 1.
+Status CheckKeyOrder(const JsonValue& value, std::string_view array, size_t k, double previous,
+                     double time) {
   if (time > previous) return Status::Ok();
-  const std::string before = "keys[" + std::to_string(k - 1) + "]";
+  const std::string before = std::string(array) + "[" + std::to_string(k - 1) + "]";
   if (time == previous) {
     return value.Get("t")->ErrorAt("duplicate key time " + FormatNumber(time) + " (" + before +
                                    " has the same time)");
@@ -159,10 +160,34 @@ Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track) {
     Result<animation::Key> key = ReadKey(element);
     if (!key.ok()) return key.error();
     if (k > 0) {
-      const Status order = CheckKeyOrder(element, k, keys.back().time, key->time);
+      const Status order = CheckKeyOrder(element, "keys", k, keys.back().time, key->time);
       if (!order.ok()) return order.error();
     }
     keys.push_back(*key);
+  }
+  return keys;
+}
+
+// The optional "root_translation": [{"t": seconds ≥ 0, "offset": [x, y, z]}, ...], times
+// strictly increasing.
+Result<std::vector<animation::TranslationKey>> ReadRootTranslation(const JsonValue& root) {
+  std::vector<animation::TranslationKey> keys;
+  const std::optional<JsonValue> value = root.Find("root_translation");
+  if (!value) return keys;
+  Result<std::vector<JsonValue>> elements = value->Elements();
+  if (!elements.ok()) return elements.error();
+  for (size_t k = 0; k < elements->size(); ++k) {
+    const JsonValue& element = (*elements)[k];
+    Result<double> t = ReadMember(element, "t", &JsonValue::Number);
+    if (!t.ok()) return t.error();
+    if (*t < 0) return element.Get("t")->ErrorAt("negative time " + FormatNumber(*t));
+    if (k > 0) {
+      const Status order = CheckKeyOrder(element, "root_translation", k, keys.back().time, *t);
+      if (!order.ok()) return order.error();
+    }
+    Result<Vec3> offset = ReadMember(element, "offset", &JsonValue::Vector3);
+    if (!offset.ok()) return offset.error();
+    keys.push_back({*t, *offset});
   }
   return keys;
 }
@@ -295,6 +320,9 @@ Status ReadBody(const JsonValue& root, std::string_view file, const rig::Skeleto
   BoneMatcher matcher(skeleton, load->fingerprint_matches, &load->warnings);
   Result<animation::Clip> clip = ReadTracks(root, &matcher);
   if (!clip.ok()) return clip.error();
+  Result<std::vector<animation::TranslationKey>> translation = ReadRootTranslation(root);
+  if (!translation.ok()) return translation.error();
+  clip->root_translation = std::move(translation).value();
   const int dropped_tracks = matcher.dropped();
   Result<std::vector<rig::IkHandleSetup>> handles = ReadHandles(root, &matcher);
   if (!handles.ok()) return handles.error();

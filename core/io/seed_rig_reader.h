@@ -2,9 +2,11 @@
 // (format: ../shared/data/README.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/animation/time_range.h"
 #include "core/animation/track.h"
 #include "core/base/result.h"
 #include "core/rig/rig.h"
@@ -17,6 +19,9 @@ struct SeedRig {
   std::vector<int>
       ik_handle_bones;  // ik_constraints (an int or an array of ints), skeleton indices
   std::vector<std::string> warnings;  // e.g. weight file missing
+  // The file's own frame rate and frame range (BVH motion); nothing for seed rigs, which are
+  // opened at 24 fps up to their last key.
+  std::optional<animation::TimeRange> range;
 };
 
 // The seed rig of the JSON file at `json_path`.

@@ -52,9 +52,12 @@ void ForwardKinematics(const rig::Skeleton& skeleton, const Pose& pose, AffineLi
   }
 }
 
-AffineList PosedTransforms(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees) {
+AffineList PosedTransforms(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
+                           const Vec3& root_translation) {
+  Pose pose = PoseFromEulerAngles(xzx_degrees);
+  pose.root_translation = root_translation;
   AffineList transforms;
-  ForwardKinematics(skeleton, PoseFromEulerAngles(xzx_degrees), &transforms);
+  ForwardKinematics(skeleton, pose, &transforms);
   return transforms;
 }
 

@@ -17,7 +17,8 @@ namespace marionette::kinematics {
 void ForwardKinematics(const rig::Skeleton& skeleton, const Pose& pose, AffineList* transforms);
 
 // The same transforms (#bones, rest space -> posed space) for per-bone twist-bend-twist angles
-// (#bones entries, degrees) and no root translation.
-AffineList PosedTransforms(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees);
+// (#bones entries, degrees) and a root translation (rest-space units).
+AffineList PosedTransforms(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
+                           const Vec3& root_translation = Vec3::Zero());
 
 }  // namespace marionette::kinematics

@@ -6,6 +6,10 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -39,6 +43,29 @@ TEST(EditorWindowTest, OpensAndExitsCleanlyAfterFrames) {
   const ProcessResult result = RunShell("env MARIONETTE_EXIT_AFTER_FRAMES=5 " + Executable());
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(result.output, "");  // the default character opened without a warning
+}
+
+// BVH motion opens as a rig without a mesh: the report lists its two joints' bones.
+TEST(EditorWindowTest, OpensBvhMotionAsARigWithoutAMesh) {
+  if (!HasDisplay()) GTEST_SKIP() << "DISPLAY is not set (scripts/test.sh starts Xvfb)";
+  const std::string report =
+      (std::filesystem::temp_directory_path() / "marionette_bvh_report.json").string();
+  std::filesystem::remove(report);
+  const ProcessResult result =
+      RunShell("env MARIONETTE_EXIT_AFTER_FRAMES=5 MARIONETTE_REPORT_FILE='" + report + "' " +
+               Executable() + " '" + MARIONETTE_SOURCE_DIR + "/tests/data/bvh/valid.bvh'");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.output, "");
+  std::ifstream in(report);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json json = nlohmann::json::parse(text.str(), nullptr, false);
+  ASSERT_FALSE(json.is_discarded()) << text.str();
+  EXPECT_EQ(json["dirty"], false);
+  ASSERT_EQ(json["bones"].size(), 2u);
+  EXPECT_EQ(json["bones"][0]["bone"], "Hips");
+  EXPECT_EQ(json["bones"][1]["bone"], "Spine");
+  EXPECT_LT(json["bones"][1]["y"], json["bones"][0]["y"]);  // the spine stands above the hips
 }
 
 TEST(EditorWindowTest, AFileThatCannotBeOpenedExits2BeforeAnyWindow) {

@@ -28,6 +28,19 @@ TEST(SampleTrack, NoKeyIsRestAndOneKeyIsConstant) {
   EXPECT_EQ(SampleTrack(one, 50.0), Vec3(1, 2, 3));
 }
 
+TEST(SampleRootTranslation, LinearBetweenKeysAndClampedOutside) {
+  Clip clip;
+  EXPECT_EQ(SampleRootTranslation(clip, 1.0), Vec3::Zero());
+  clip.root_translation = {{0.5, Vec3(1, 2, 3)}, {1.0, Vec3(3, 2, 1)}, {2.0, Vec3(3, 6, 1)}};
+  EXPECT_EQ(SampleRootTranslation(clip, 0.0), Vec3(1, 2, 3));
+  EXPECT_EQ(SampleRootTranslation(clip, 0.75), Vec3(2, 2, 2));
+  EXPECT_EQ(SampleRootTranslation(clip, 1.0), Vec3(3, 2, 1));
+  EXPECT_EQ(SampleRootTranslation(clip, 1.25), Vec3(3, 3, 1));
+  EXPECT_EQ(SampleRootTranslation(clip, 9.0), Vec3(3, 6, 1));
+  EXPECT_EQ(clip.StartTime(), 0.5);  // no tracks: the translation keys give the span
+  EXPECT_EQ(clip.EndTime(), 2.0);
+}
+
 TEST(SampleTrack, ClampsOutsideTheKeys) {
   for (Interpolation i :
        {Interpolation::kCatmullRom, Interpolation::kLinear, Interpolation::kStep}) {

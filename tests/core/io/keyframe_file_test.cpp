@@ -160,6 +160,37 @@ TEST(KeyframeFile, SaveLoadSaveIsByteIdentical) {
   EXPECT_EQ(EntryCount(dir), 1);  // no temporary file left
 }
 
+TEST(KeyframeFile, RootTranslationIsWrittenOnlyWhenPresentAndReadBackExactly) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  EXPECT_EQ(WriteKeyframeText(document, leg).find("root_translation"), std::string::npos);
+  document.clip.root_translation = {{0.0, Vec3(0.1, -2, 1.0 / 3.0)}, {0.04, Vec3(0, 0, 1e-17)}};
+  const std::string text = WriteKeyframeText(document, leg);
+  EXPECT_NE(
+      text.find(" \"root_translation\": [\n  {\"t\": 0, \"offset\": [0.10000000000000001, -2, "
+                "0.33333333333333331]},\n  {\"t\": 0.040000000000000001"),
+      std::string::npos)
+      << text;
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_EQ(load->document.clip.root_translation, document.clip.root_translation);
+  EXPECT_EQ(WriteKeyframeText(load->document, leg), text);
+}
+
+TEST(KeyframeFile, RootTranslationTimesMustIncrease) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  document.clip.root_translation = {{0.0, Vec3(1, 2, 3)}, {0.5, Vec3(1, 2, 3)}};
+  std::string text = WriteKeyframeText(document, leg);
+  const std::string second = "{\"t\": 0.5, \"offset\"";
+  text.replace(text.find(second), second.size(), "{\"t\": 0, \"offset\"");
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_FALSE(load.ok());
+  EXPECT_EQ(load.error().message,
+            "walk.keys.json: root_translation[1].t: duplicate key time 0 (root_translation[0] has "
+            "the same time)");
+}
+
 TEST(KeyframeFile, RobotArmClipRoundTrip) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
   const SeedRig seed = ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json")).value();

@@ -51,6 +51,13 @@ TEST(ForwardKinematics, PosedTransformsEqualForwardKinematicsOfTheAngles) {
   ASSERT_EQ(posed.size(), 3u);
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(posed[i].matrix(), expected[i].matrix()) << i;
   EXPECT_GT((posed[2].matrix() - Eigen::Matrix4d::Identity()).norm(), 0.5);
+  // The root translation is added to every bone's transform.
+  const AffineList moved = PosedTransforms(chain, xzx, Vec3(1, -2, 3));
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(moved[i].linear(), expected[i].linear()) << i;
+    EXPECT_NEAR((moved[i].translation() - expected[i].translation() - Vec3(1, -2, 3)).norm(), 0,
+                1e-15);
+  }
 }
 
 TEST(ForwardKinematics, RootTranslationMovesEverything) {

@@ -1,0 +1,144 @@
+#include "core/io/bvh_rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/base/error_location.h"
+#include "core/kinematics/rotation_to_euler_angles.h"
+#include "core/rig/make_bone.h"
+
+namespace marionette::io {
+namespace {
+
+constexpr double kFree = 1e10;  // degrees: no limit
+
+// Rest-space positions of every joint (#joints): the offsets summed from the root down.
+std::vector<Vec3> RestPositions(const BvhFile& bvh) {
+  std::vector<Vec3> positions;
+  for (const BvhJoint& joint : bvh.joints) {
+    const Vec3 parent =
+        joint.parent < 0 ? Vec3::Zero() : positions[static_cast<size_t>(joint.parent)];
+    positions.push_back(parent + joint.offset);
+  }
+  return positions;
+}
+
+// Where joint j's bone ends: its first child joint, else its End Site, else the joint itself.
+Vec3 BoneTip(const BvhFile& bvh, const std::vector<Vec3>& rest, int j) {
+  for (size_t c = 0; c < bvh.joints.size(); ++c) {
+    if (bvh.joints[c].parent == j) return rest[c];
+  }
+  const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
+  return rest[static_cast<size_t>(j)] + joint.end_site.value_or(Vec3::Zero());
+}
+
+// The first of +Z, +Y, +X least parallel to `direction` (unit).
+Vec3 BendAxis(const Vec3& direction) {
+  Vec3 best = Vec3::UnitZ();
+  for (const Vec3& axis : {Vec3(Vec3::UnitY()), Vec3(Vec3::UnitX())}) {
+    if (std::abs(axis.dot(direction)) < std::abs(best.dot(direction)) - 1e-12) best = axis;
+  }
+  return best;
+}
+
+rig::Bone JointBone(const BvhFile& bvh, const std::vector<Vec3>& rest, int j) {
+  const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
+  const Vec3 tail = rest[static_cast<size_t>(j)], tip = BoneTip(bvh, rest, j);
+  rig::Bone bone;
+  if ((tip - tail).norm() > 0) {
+    bone = rig::MakeBone(joint.name, joint.parent, tail, tip, BendAxis((tip - tail).normalized()));
+  } else {
+    bone.name = joint.name;
+    bone.parent = joint.parent;
+    bone.rest_T.translation() = tail;
+  }
+  bone.xzx_min = Vec3::Constant(-kFree);
+  bone.xzx_max = Vec3::Constant(kFree);
+  return bone;
+}
+
+bool HasChannel(const BvhJoint& joint, bool rotation) {
+  for (BvhChannel c : joint.channels) {
+    const bool is_rotation =
+        c == BvhChannel::kXrotation || c == BvhChannel::kYrotation || c == BvhChannel::kZrotation;
+    if (is_rotation == rotation) return true;
+  }
+  return false;
+}
+
+// One linear key per frame: the joint's rotation as twist-bend-twist angles of its bone.
+animation::Track RotationTrack(const BvhFile& bvh, const rig::Bone& bone, int j) {
+  animation::Track track;
+  track.bone = j;
+  const Mat3 axes = bone.rest_T.linear();
+  Vec3 previous = Vec3::Zero();
+  for (Eigen::Index f = 0; f < bvh.frames.rows(); ++f) {
+    const Mat3 q = BvhLocalTransform(bvh, j, static_cast<int>(f)).linear();
+    previous = kinematics::RotationToEulerAngles(axes.transpose() * q * axes, previous);
+    track.keys.push_back(
+        {static_cast<double>(f) * bvh.frame_time, previous, animation::Interpolation::kLinear});
+  }
+  return track;
+}
+
+// The first root's position channels, one key per frame.
+std::vector<animation::TranslationKey> RootTranslation(const BvhFile& bvh, int root) {
+  std::vector<animation::TranslationKey> keys;
+  const Vec3 offset = bvh.joints[static_cast<size_t>(root)].offset;
+  for (Eigen::Index f = 0; f < bvh.frames.rows(); ++f) {
+    const Vec3 at = BvhLocalTransform(bvh, root, static_cast<int>(f)).translation();
+    keys.push_back({static_cast<double>(f) * bvh.frame_time, at - offset});
+  }
+  return keys;
+}
+
+void AddMotion(const BvhFile& bvh, std::string_view file, SeedRig* out) {
+  bool translated = false;
+  for (int j = 0; j < static_cast<int>(bvh.joints.size()); ++j) {
+    const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
+    if (HasChannel(joint, true)) {
+      out->clip.tracks.push_back(RotationTrack(bvh, out->rig.skeleton.bone(j), j));
+    }
+    if (!HasChannel(joint, false)) continue;
+    if (joint.parent < 0 && !translated) {
+      out->clip.root_translation = RootTranslation(bvh, j);
+      translated = true;
+    } else {
+      out->warnings.push_back(std::string(file) + ": joint \"" + joint.name +
+                              "\": its position channels are left out (only the first root's " +
+                              "move the rig)");
+    }
+  }
+}
+
+}  // namespace
+
+Result<SeedRig> BvhRig(const BvhFile& bvh, std::string_view file) {
+  const std::vector<Vec3> rest = RestPositions(bvh);
+  std::vector<rig::Bone> bones;
+  for (int j = 0; j < static_cast<int>(bvh.joints.size()); ++j) {
+    bones.push_back(JointBone(bvh, rest, j));
+  }
+  Result<rig::Skeleton> skeleton = rig::Skeleton::Create(std::move(bones), file);
+  if (!skeleton.ok()) return skeleton.error();
+  SeedRig out;
+  std::string name(BaseName(file));
+  if (const size_t dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
+  out.rig.name = name;
+  out.rig.skeleton = std::move(skeleton).value();
+  out.clip.name = name;
+  AddMotion(bvh, file, &out);
+  out.range = animation::TimeRange{1.0 / bvh.frame_time, 0,
+                                   std::max(0, static_cast<int>(bvh.frames.rows()) - 1)};
+  return out;
+}
+
+Result<SeedRig> ReadBvhRig(const std::string& path) {
+  Result<BvhFile> bvh = ReadBvh(path);
+  if (!bvh.ok()) return bvh.error();
+  return BvhRig(*bvh, BaseName(path));
+}
+
+}  // namespace marionette::io
