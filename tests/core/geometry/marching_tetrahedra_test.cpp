@@ -87,6 +87,22 @@ TEST(MarchingTetrahedra, SamplesExactlyZeroStayManifold) {
   EXPECT_EQ(topology.boundary_edges, 0);
   EXPECT_EQ(topology.non_manifold_edges, 0);
   EXPECT_EQ(topology.misoriented_edges, 0);
+  EXPECT_GT(topology.triangle_count, 0);
+  EXPECT_TRUE(topology.IsClosedOrientedManifold());
+  EXPECT_EQ(topology.EulerCharacteristic(), 2);
+  EXPECT_EQ(topology.components, 1);
+  // Each crossed edge runs from an inside sample (−0.25) to a sample exactly 0 on the box, so its
+  // vertex is that sample: every vertex lies on the box surface max|p| = 0.5.
+  for (Eigen::Index v = 0; v < soup.vertices.rows(); ++v) {
+    EXPECT_NEAR(soup.vertices.row(v).cwiseAbs().maxCoeff(), 0.5, 1e-15) << "vertex " << v;
+  }
+  // The field is linear on each tetrahedron, so the enclosed region is the union of the
+  // tetrahedra of the 4 × 4 × 4 cells in the unit box [-0.5, 0.5]³ that have an inside corner
+  // (each 1/384 of the box). With every cell split around its (−,−,−) to (+,+,+) diagonal, 60 of
+  // the 384 have only corners on the box: 3 in each of the 12 cells along the 6 box edges where a
+  // low face (−x, −y or −z) meets a high one, and 4 in each of the 6 corner cells other than the
+  // (−,−,−) and (+,+,+) ones (36 + 24). Volume 1 − 60/384 = 27/32.
+  EXPECT_NEAR(SignedVolume(soup), 27.0 / 32.0, 1e-12);
 }
 
 // How many vertices have no mirror image (x → −x) among the vertices, to 1e-12.
