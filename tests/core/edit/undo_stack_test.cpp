@@ -125,14 +125,34 @@ TEST(UndoStack, HistoryIsBoundedInStepsAndBytes) {
   Document doc = MakeDocument(4);
   UndoStack stack(50, size_t{1} << 30);
   std::mt19937 rng(5);
-  for (int i = 0; i < 500; ++i) stack.Execute(&doc, RandomCommand(doc, &rng));
-  EXPECT_LE(stack.Labels().size(), 50u);
+  int recorded = 0;
+  for (int i = 0; i < 500; ++i) recorded += stack.Execute(&doc, RandomCommand(doc, &rng));
+  ASSERT_GT(recorded, 50);  // more steps than the history keeps
+  // The step bound is the binding one: exactly the last 50 steps are kept, all applied.
+  EXPECT_EQ(stack.Labels().size(), 50u);
+  EXPECT_EQ(stack.AppliedCount(), 50u);
   int undone = 0;
   while (stack.Undo(&doc)) ++undone;
-  EXPECT_LE(undone, 50);
+  EXPECT_EQ(undone, 50);
+  EXPECT_EQ(stack.AppliedCount(), 0u);
+  EXPECT_TRUE(stack.CanRedo());
+  EXPECT_EQ(stack.Labels().size(), 50u);  // undoing drops nothing
   UndoStack small(100000, 4096);
-  for (int i = 0; i < 500; ++i) small.Execute(&doc, RandomCommand(doc, &rng));
+  int small_recorded = 0;
+  for (int i = 0; i < 500; ++i) small_recorded += small.Execute(&doc, RandomCommand(doc, &rng));
   EXPECT_LE(small.ByteSize(), 4096u + 2048u);  // at most one command over the cap
+  // The newest step always stays (it can be undone); with more than one kept, the cap holds
+  // exactly. Here the byte bound is the binding one: far fewer steps than were recorded remain
+  // (7 of the 4-bone document's steps fit in 4096 bytes).
+  EXPECT_FALSE(small.Labels().empty());
+  EXPECT_TRUE(small.CanUndo());
+  EXPECT_GT(small.ByteSize(), 0u);
+  if (small.Labels().size() > 1) {
+    EXPECT_LE(small.ByteSize(), 4096u);
+  }
+  EXPECT_EQ(small.AppliedCount(), small.Labels().size());
+  EXPECT_GT(small_recorded, 100);
+  EXPECT_LT(small.Labels().size(), 50u);
 }
 
 }  // namespace
