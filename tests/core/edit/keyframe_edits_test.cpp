@@ -49,9 +49,22 @@ TEST(KeyframeEdits, MoveSnapsToFramesReplacesLandedKeysAndStaysNonNegative) {
   EXPECT_DOUBLE_EQ(refs[0].time, 1.0);
   ASSERT_EQ(s.clip.tracks[0].keys.size(), 2u);  // the key at 1 s was replaced
   EXPECT_EQ(s.clip.tracks[0].keys[1].xzx, Vec3(20, 0, 0));
+  // A key already at 0 s moved earlier stays at 0 s, unchanged.
   const std::vector<KeyRef> early = {{0, 0.0}};
-  MoveKeys(&s, early, -5.0, 0.0);
+  const std::vector<KeyRef> stayed = MoveKeys(&s, early, -5.0, 0.0);
   EXPECT_EQ(s.clip.tracks[0].keys[0].time, 0.0);
+  ASSERT_EQ(stayed.size(), 1u);
+  EXPECT_EQ(stayed[0], (KeyRef{0, 0.0}));
+  ASSERT_EQ(s.clip.tracks[0].keys.size(), 2u);
+  EXPECT_EQ(s.clip.tracks[0].keys[0].xzx, Vec3(0, 0, 0));
+  // The key at 1 s moved by −5 s stops at 0 s and replaces the key there.
+  const std::vector<KeyRef> second = {{0, 1.0}};
+  const std::vector<KeyRef> clamped = MoveKeys(&s, second, -5.0, 0.0);
+  ASSERT_EQ(clamped.size(), 1u);
+  EXPECT_EQ(clamped[0], (KeyRef{0, 0.0}));
+  ASSERT_EQ(s.clip.tracks[0].keys.size(), 1u);
+  EXPECT_EQ(s.clip.tracks[0].keys[0].time, 0.0);
+  EXPECT_EQ(s.clip.tracks[0].keys[0].xzx, Vec3(20, 0, 0));
   const std::vector<KeyRef> later = {{0, 0.0}};
   MoveKeys(&s, later, 0.3, 0.0);  // no snapping
   EXPECT_DOUBLE_EQ(s.clip.tracks[0].keys[0].time, 0.3);
