@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/edit/pose_mirror.h"
@@ -105,6 +107,14 @@ TEST(HumanoidSkeleton, HeadAndNeckCannotSpin) {
     EXPECT_LE(spin, 180) << name;  // total axial turn ≤ ±90°
     EXPECT_LE(bone.xzx_max.y(), 50) << name;
   }
+  // The largest twist θ1 + θ3 either way (docs/DEFAULT_CHARACTER.md): |θ1| + |θ3| ≤ 90° for the
+  // head, 80° for the neck.
+  const auto twist = [](const rig::Bone& bone) {
+    return std::max(std::abs(bone.xzx_min.x()), std::abs(bone.xzx_max.x())) +
+           std::max(std::abs(bone.xzx_min.z()), std::abs(bone.xzx_max.z()));
+  };
+  EXPECT_LE(twist(Bone("head")), 90);
+  EXPECT_LE(twist(Bone("neck")), 80);
 }
 
 }  // namespace
