@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -43,6 +44,10 @@ MatX3d Skin(const std::vector<Vec3>& xzx) {
 TEST(DefaultCharacter, SkinIsOneClosedManifoldSphere) {
   const rig::Mesh& mesh = Rig().mesh;
   EXPECT_GE(mesh.vertex_count(), 10000);
+  // The counts docs/DEFAULT_CHARACTER.md gives; the generator is deterministic, so any change to
+  // the body, the grid or the mesher shows here (and the document needs updating with it).
+  EXPECT_EQ(mesh.vertex_count(), 21832);
+  EXPECT_EQ(mesh.triangle_count(), 43660);
   const geometry::MeshTopology topology =
       geometry::AnalyzeMeshTopology(mesh.triangles, mesh.vertex_count());
   EXPECT_TRUE(topology.IsClosedOrientedManifold());
@@ -144,7 +149,7 @@ TEST(DefaultCharacter, MirroredBonesGetMirroredWeights) {
     }
   }
   EXPECT_EQ(unmatched, 0);
-  EXPECT_LE(worst, 1e-9);
+  EXPECT_LE(worst, 1e-10);  // measured 3.4e-12
   std::printf("largest |w_b(v) - w_mirror(b)(mirror(v))| = %.3g\n", worst);
 }
 
@@ -171,12 +176,14 @@ TEST(DefaultCharacter, BendingTheLeftElbowMovesOnlyTheLeftForearmAndHand) {
     }
     if (still.count(bone)) still_max = std::max(still_max, moved);
   }
-  // The hand swings about the elbow, 0.26 m to 0.37 m away: every hand vertex moves > 0.25 m.
+  // The hand turns rigidly with the forearm about the elbow's axis, from which its vertices are
+  // 0.26 m to 0.45 m away; a 90° turn moves a point at distance r by r√2, so every hand vertex
+  // moves 0.368 m or more (measured 0.3683 m).
   EXPECT_GT(hand_vertices, 500);
-  EXPECT_GT(hand_min, 0.25);
-  // Torso, head and right arm: still to within 0.1 mm (heat weights are exactly 0 there after
-  // pruning, or tiny).
-  EXPECT_LT(still_max, 1e-4);
+  EXPECT_GT(hand_min, 0.36);
+  // Torso, head and right arm: still to within rounding (heat weights are exactly 0 there after
+  // pruning, or tiny; measured 9.6e-16 m).
+  EXPECT_LT(still_max, 1e-14);
   std::printf("left hand moves >= %.4f m; torso, head, right arm move <= %.3g m\n", hand_min,
               still_max);
 }
@@ -255,7 +262,8 @@ TEST(DefaultCharacterCoarse, EveryPartIsAClosedSphereWithValidSymmetricWeights) 
       worst = std::max(worst, std::abs(dense(v, b) - dense(mirror[v], mb)));
     }
   }
-  EXPECT_LE(worst, 1e-9);
+  EXPECT_LE(worst, 1e-11);  // measured 1.2e-13
+  std::printf("3 cm grid: largest |w_b(v) - w_mirror(b)(mirror(v))| = %.3g\n", worst);
 }
 
 }  // namespace
