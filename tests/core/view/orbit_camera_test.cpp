@@ -280,7 +280,26 @@ TEST(OrbitCamera, FrameAtAnyAngleKeepsEveryCornerInside) {
     const Vec3 hi = lo + Vec3(2 * unit(rng), 2 * unit(rng), 2 * unit(rng));
     const double width = 200 + 1000 * unit(rng), height = 200 + 1000 * unit(rng);
     camera.Frame(lo, hi, width / height);
-    LargestNdcOfCorners(camera, lo, hi, width, height);
+    const double largest = LargestNdcOfCorners(camera, lo, hi, width, height);
+    // The bounding sphere fills the tighter half field of view: d = r / sin(atan(min tan)).
+    const double radius = 0.5 * (hi - lo).norm();
+    const double tan_v = std::tan(17.5 * kDeg), tan_h = tan_v * width / height;
+    const double distance = radius / std::sin(std::atan(std::min(tan_v, tan_h)));
+    EXPECT_NEAR(camera.distance(), distance, 1e-12 * distance) << i;
+    // And no room wasted: no corner is deeper than d + r, so the largest NDC is at least the
+    // largest offset of a corner from the centre along the image's right or up axis, over that
+    // axis's tan, at depth d + r. (A thin box seen end-on stays small: the least largest NDC here
+    // is 0.24, so no fixed floor such as the 0.95 and 0.8 of the tests above holds at any angle.)
+    const Mat3 axes = camera.Orientation();
+    double offset_ndc = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
+                   (corner & 4) ? hi.z() : lo.z());
+      const Vec3 offset = p - 0.5 * (lo + hi);
+      offset_ndc = std::max({offset_ndc, std::abs(offset.dot(axes.col(0))) / tan_h,
+                             std::abs(offset.dot(axes.col(1))) / tan_v});
+    }
+    EXPECT_GE(largest, offset_ndc / (distance + radius)) << i;
   }
 }
 
