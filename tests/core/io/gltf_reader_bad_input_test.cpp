@@ -3,6 +3,7 @@
 // the expected one-line message.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -217,19 +218,30 @@ TEST(GltfReaderCorruption, EveryNumberReplacedReadsOrFailsCleanly) {
       "[-1, 0, 1, 2, 3, 5, 7, 16, 255, 65536, 2147483647, -2147483648, 4294967296, 1e18, 0.5, "
       "1e300]");
   const std::string dir = testing::MakeTempDir("gltf-numbers");
+  int variants = 0, failures = 0;
   for (const auto& pointer : numbers) {
     for (const nlohmann::json& replacement : replacements) {
       nlohmann::json changed = valid;
       changed[pointer] = replacement;
+      ++variants;
       const Result<GltfScene> scene =
           ReadGltf(testing::WriteTestFile(dir, "bad.gltf", changed.dump()));
       if (scene.ok()) continue;
+      ++failures;
       const std::string& message = scene.error().message;
       const std::string where = pointer.to_string() + " = " + replacement.dump() + ": ";
       EXPECT_EQ(message.rfind("bad.gltf: ", 0), 0u) << where << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << where << message;
     }
   }
+  // Most values are wrong for most numbers (an index, count, offset or component type out of
+  // range, a non-integer index). What reads: any value of a translation entry (48 variants), and
+  // a number replaced by itself or by another value that still fits (an index, offset or
+  // count). Measured: 937 of the 1056 variants fail, 119 read.
+  EXPECT_EQ(variants, 66 * 16);
+  EXPECT_GE(failures, 900);
+  EXPECT_GE(variants - failures, 60);
+  std::printf("%d of %d variants fail, %d read\n", failures, variants, variants - failures);
 }
 
 TEST(GltfReaderBuffers, ProblemsTinygltfFindsInOurWords) {
