@@ -217,6 +217,14 @@ TEST_F(SeedRigWriterTest, RobotArmRoundTrip) {
 TEST_F(SeedRigWriterTest, IkeaLampRoundTripKeepsItsHandle) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/ikea-lamp.json");
   ExpectSharedRoundTrip("ikea-lamp.json", dir_);
+  // The lamp's file names one IK handle, "ik_constraints": 4 (bone 4 of the file, which keeps
+  // its index in the skeleton); the written file names the same one.
+  const Result<SeedRig> shared = ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json"));
+  ASSERT_TRUE(shared.ok()) << shared.error().message;
+  EXPECT_EQ(shared->ik_handle_bones, std::vector<int>{4});
+  const Result<SeedRig> written = ReadSeedRig(dir_ + "/ikea-lamp.json");
+  ASSERT_TRUE(written.ok()) << written.error().message;
+  EXPECT_EQ(written->ik_handle_bones, std::vector<int>{4});
 }
 
 TEST_F(SeedRigWriterTest, BeastWithoutWeightsRoundTrip) {
