@@ -113,6 +113,19 @@ TEST(KeyframeFile, FingerprintIsFnv1aOfNamesParentsAndRestTransforms) {
   const rig::Skeleton leg = MakeLeg();
   EXPECT_EQ(SkeletonFingerprint(leg), SkeletonFingerprint(MakeLeg()));
   EXPECT_EQ(SkeletonFingerprint(leg).size(), 16u);
+  // The leg's values, computed independently of this code from the 17-digit text of its rest
+  // transforms. The knee's turn·turn has cos² 30° − sin² 30° on its diagonal, which is
+  // 0.50000000000000011 when the product is fused (FMA, as -march=native builds on x86-64 with
+  // FMA do) and 0.50000000000000022 when it is rounded in two steps; the text, and so the
+  // fingerprint, follows. Every other number of the leg is the same either way.
+  const Mat3 knee = leg.bone(2).rest_T.linear();
+  EXPECT_EQ(knee(1, 1), knee(0, 0));
+  if (knee(0, 0) == 0.50000000000000011) {
+    EXPECT_EQ(SkeletonFingerprint(leg), "ed157c69cb793ca1");
+  } else {
+    EXPECT_EQ(knee(0, 0), 0.50000000000000022);
+    EXPECT_EQ(SkeletonFingerprint(leg), "a4b8d5f04e154939");
+  }
   std::vector<rig::Bone> bones(leg.bones().begin(), leg.bones().end());
   const auto changed = [&](auto change) {
     std::vector<rig::Bone> copy = bones;
