@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -96,46 +97,75 @@ TEST(BvhReader, LocalTransformsFollowTheChannelOrder) {
   EXPECT_LE((Global(bvh, 1, 2, Vec3(0, 4, 0)) - Vec3(0, 6, 5)).norm(), 1e-12);
 }
 
-void ExpectError(const std::string& text, const std::string& message) {
-  Result<BvhFile> bvh = ParseBvh(text, "bad.bvh");
-  ASSERT_FALSE(bvh.ok()) << "accepted:\n" << text;
-  EXPECT_EQ(bvh.error().message, message);
-}
-
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return text.replace(at, from.size(), to);
 }
 
-TEST(BvhReader, BadFilesGiveOneLineErrorsWithTheLine) {
-  const std::string good = kBvh;
-  ExpectError(Replace(good, "1 2 3 90 0 0 0 0 0", "1 2 3 90 0 0 0 0"),
-              "bad.bvh: line 29: frame 1 has 8 values, expected 9 (one per channel)");
-  ExpectError(Replace(good, "1 2 3 90 0 0 0 0 0", "1 2 3 90 0 nan 0 0 0"),
-              "bad.bvh: line 29: frame 1, value 5: not a finite number (\"nan\")");
-  ExpectError(Replace(good, "Xrotation Zrotation Yrotation", "Xrotation Wrotation Yrotation"),
-              "bad.bvh: line 9: unknown channel \"Wrotation\"");
-  ExpectError(Replace(good, "CHANNELS 3 Xrotation", "CHANNELS 4 Xrotation"),
-              "bad.bvh: line 9: CHANNELS 4 lists 3 channel names");
-  ExpectError(Replace(good, "JOINT Leg", "JOINT Chest"),
-              "bad.bvh: line 15: a second joint named \"Chest\"");
-  ExpectError(Replace(good, "Frames: 3", "Frames: 4"),
-              "bad.bvh: line 30: the file ends after 3 of 4 frames");
-  ExpectError(Replace(good, "Frames: 3", "Frames: 2"),
-              "bad.bvh: line 30: more frames than \"Frames: 2\" says");
-  ExpectError(Replace(good, "Frame Time: 0.0333333", "Frame Time: 0"),
-              "bad.bvh: line 27: Frame Time: needs a number of seconds > 0");
-  ExpectError(good.substr(0, good.find("  JOINT Leg")),
-              "bad.bvh: line 14: unexpected end of the file inside joint \"Hips\"");
-  ExpectError(Replace(good, "HIERARCHY", "HIERARCHIE"),
-              "bad.bvh: line 1: expected HIERARCHY (got \"HIERARCHIE\")");
-  ExpectError(Replace(good, "OFFSET 0 5 0", "OFFSET 0 five 0"),
-              "bad.bvh: line 8: OFFSET needs 3 finite numbers");
-  ExpectError(Replace(good, "MOTION", "MOTIONS"),
-              "bad.bvh: line 25: expected ROOT or MOTION (got \"MOTIONS\")");
-  ExpectError("", "bad.bvh: line 1: unexpected end of the file: expected HIERARCHY");
+// kBvh with one defect, and the whole one-line message it must give.
+struct BadText {
+  std::string name;      // the test's name
+  std::string from;      // the first occurrence of this in kBvh ...
+  std::string to;        // ... is replaced by this, unless `cut`
+  bool cut = false;      // the file ends just before `from`
+  std::string expected;  // the whole message
+};
+
+void PrintTo(const BadText& bad, std::ostream* out) { *out << bad.name; }
+
+std::string BadTextName(const ::testing::TestParamInfo<BadText>& info) { return info.param.name; }
+
+std::vector<BadText> BadTexts() {
+  return {
+      {"frame_with_too_few_values", "1 2 3 90 0 0 0 0 0", "1 2 3 90 0 0 0 0", false,
+       "bad.bvh: line 29: frame 1 has 8 values, expected 9 (one per channel)"},
+      {"nan_value", "1 2 3 90 0 0 0 0 0", "1 2 3 90 0 nan 0 0 0", false,
+       "bad.bvh: line 29: frame 1, value 5: not a finite number (\"nan\")"},
+      {"unknown_channel", "Xrotation Zrotation Yrotation", "Xrotation Wrotation Yrotation", false,
+       "bad.bvh: line 9: unknown channel \"Wrotation\""},
+      {"channel_count_mismatch", "CHANNELS 3 Xrotation", "CHANNELS 4 Xrotation", false,
+       "bad.bvh: line 9: CHANNELS 4 lists 3 channel names"},
+      {"duplicate_joint_name", "JOINT Leg", "JOINT Chest", false,
+       "bad.bvh: line 15: a second joint named \"Chest\""},
+      {"fewer_frames_than_declared", "Frames: 3", "Frames: 4", false,
+       "bad.bvh: line 30: the file ends after 3 of 4 frames"},
+      {"more_frames_than_declared", "Frames: 3", "Frames: 2", false,
+       "bad.bvh: line 30: more frames than \"Frames: 2\" says"},
+      {"zero_frame_time", "Frame Time: 0.0333333", "Frame Time: 0", false,
+       "bad.bvh: line 27: Frame Time: needs a number of seconds > 0"},
+      {"ends_inside_a_joint", "  JOINT Leg", "", true,
+       "bad.bvh: line 14: unexpected end of the file inside joint \"Hips\""},
+      {"misspelt_hierarchy", "HIERARCHY", "HIERARCHIE", false,
+       "bad.bvh: line 1: expected HIERARCHY (got \"HIERARCHIE\")"},
+      {"offset_not_a_number", "OFFSET 0 5 0", "OFFSET 0 five 0", false,
+       "bad.bvh: line 8: OFFSET needs 3 finite numbers"},
+      {"misspelt_motion", "MOTION", "MOTIONS", false,
+       "bad.bvh: line 25: expected ROOT or MOTION (got \"MOTIONS\")"},
+      {"empty_file", "HIERARCHY", "", true,
+       "bad.bvh: line 1: unexpected end of the file: expected HIERARCHY"},
+  };
 }
+
+class BvhReaderBadText : public ::testing::TestWithParam<BadText> {};
+
+// Each defect gives its whole one-line message, which names the line.
+TEST_P(BvhReaderBadText, FailsWithTheExpectedMessage) {
+  const BadText& bad = GetParam();
+  std::string text = kBvh;
+  const size_t at = text.find(bad.from);
+  ASSERT_NE(at, std::string::npos) << bad.from;
+  if (bad.cut) {
+    text.resize(at);
+  } else {
+    text.replace(at, bad.from.size(), bad.to);
+  }
+  const Result<BvhFile> bvh = ParseBvh(text, "bad.bvh");
+  ASSERT_FALSE(bvh.ok()) << "accepted:\n" << text;
+  EXPECT_EQ(bvh.error().message, bad.expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(BvhText, BvhReaderBadText, ::testing::ValuesIn(BadTexts()), BadTextName);
 
 TEST(BvhReader, ReadsAFileAndNamesItInErrors) {
   const std::string dir = testing::MakeTempDir("bvh");
@@ -161,18 +191,42 @@ TEST(BvhReader, CorpusFiles) {
   // Frame 1: root at (0, 1, 1); the spine, 0.5 up, turns 90° about z: its end site (0, 0.5, 0)
   // goes to (−0.5, 0, 0), so (0, 1.5, 1) + (−0.5, 0, 0).
   EXPECT_LE((Global(*valid, 1, 1, Vec3(0, 0.5, 0)) - Vec3(-0.5, 1.5, 1)).norm(), 1e-12);
-  const std::pair<const char*, const char*> bad[] = {
+}
+
+// The bad files of the corpus, each with the whole message it must give.
+struct BadFile {
+  std::string file;      // in tests/data/bvh
+  std::string expected;  // the whole message
+};
+
+void PrintTo(const BadFile& bad, std::ostream* out) { *out << bad.file; }
+
+std::string BadFileName(const ::testing::TestParamInfo<BadFile>& info) {
+  std::string name = info.param.file;
+  for (char& c : name) {
+    if (c == '.') c = '_';
+  }
+  return name;
+}
+
+std::vector<BadFile> BadFiles() {
+  return {
       {"wrong_channel_count.bvh",
        "wrong_channel_count.bvh: line 20: frame 1 has 8 values, expected 9 (one per channel)"},
       {"nan_key.bvh", "nan_key.bvh: line 20: frame 1, value 6: not a finite number (\"nan\")"},
       {"truncated.bvh", "truncated.bvh: line 9: unexpected end of the file inside joint \"Spine\""},
   };
-  for (const auto& [file, message] : bad) {
-    Result<BvhFile> bvh = ReadBvh(Corpus(file));
-    ASSERT_FALSE(bvh.ok()) << file;
-    EXPECT_EQ(bvh.error().message, message);
-  }
 }
+
+class BvhReaderBadFile : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(BvhReaderBadFile, FailsWithTheExpectedMessage) {
+  const Result<BvhFile> bvh = ReadBvh(Corpus(GetParam().file));
+  ASSERT_FALSE(bvh.ok()) << GetParam().file;
+  EXPECT_EQ(bvh.error().message, GetParam().expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(BvhCorpus, BvhReaderBadFile, ::testing::ValuesIn(BadFiles()), BadFileName);
 
 }  // namespace
 }  // namespace marionette::io
