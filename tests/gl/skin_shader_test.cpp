@@ -70,7 +70,7 @@ class SkinShaderTest : public ::testing::Test {
       std::printf("%s: max position error %.3g (%.3g x diagonal), normal error %.3g\n",
                   rig.name.c_str(), position_error, position_error / diagonal, normal_error);
       EXPECT_LE(position_error, 1e-5 * diagonal) << rig.name;
-      EXPECT_LE(normal_error, 1e-4) << rig.name;
+      EXPECT_LE(normal_error, 1e-5) << rig.name;  // measured at most 3.6e-7 (llvmpipe)
     }
   }
 

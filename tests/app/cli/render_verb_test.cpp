@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -61,11 +62,12 @@ TEST(RenderVerb, DefaultCharacterFillsAPlausibleSilhouette) {
   ASSERT_EQ(image.width, 320);
   ASSERT_EQ(image.height, 400);
   // Framed to fit (its bounding sphere in the view), the standing A-pose figure with its arms out
-  // covers about 8% of a portrait image: thin limbs, empty space between the arms and the body.
-  // Blank would be 0%, a mesh filling the view 100%.
+  // covers about 8% of a portrait image (measured 8.02%): thin limbs, empty space between the
+  // arms and the body. Blank would be 0%, a mesh filling the view 100%, the figure at half the
+  // size about 2%; 5% to 13% leaves about 40% of the measured value either way.
   const double covered = CoveredFraction(image);
-  EXPECT_GT(covered, 0.04);
-  EXPECT_LT(covered, 0.3);
+  EXPECT_GT(covered, 0.05);
+  EXPECT_LT(covered, 0.13);
   std::printf("silhouette covers %.2f%% of the image\n", 100 * covered);
 }
 
@@ -77,10 +79,16 @@ TEST(RenderVerb, ADifferentPoseGivesADifferentImage) {
   ASSERT_EQ(rest.rgb.size(), wave.rgb.size());
   int changed = 0;
   for (size_t p = 0; p < rest.rgb.size(); p += 3) {
-    changed += rest.rgb[p] != wave.rgb[p] || rest.rgb[p + 1] != wave.rgb[p + 1] ? 1 : 0;
+    const bool differs = rest.rgb[p] != wave.rgb[p] || rest.rgb[p + 1] != wave.rgb[p + 1] ||
+                         rest.rgb[p + 2] != wave.rgb[p + 2];
+    changed += differs ? 1 : 0;
   }
-  EXPECT_GT(changed, rest.width * rest.height / 100);  // the raised arm moves > 1% of the pixels
-  EXPECT_EQ(rest.rgb, again.rgb);                      // and the same pose draws the same image
+  // The raised arm, the turned head and the leaning chest change about 20% of the pixels
+  // (measured 19.6%); at least 5% must.
+  EXPECT_GT(changed, rest.width * rest.height / 20);
+  std::printf("the wave at 1.4 s changes %.1f%% of the pixels\n",
+              100.0 * changed / (rest.width * rest.height));
+  EXPECT_EQ(rest.rgb, again.rgb);  // and the same pose draws the same image
 }
 
 TEST(RenderVerb, WithoutADisplaySaysItNeedsOne) {
