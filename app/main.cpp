@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/eval_verb.h"
+#include "app/cli/export_verb.h"
 #include "app/cli/ik_verb.h"
 #include "app/cli/info_verb.h"
 #include "app/cli/render_verb.h"
@@ -19,6 +20,7 @@ const char* kUsage =
     "       marionette eval INPUT [opts] -o OUT   evaluate bone transforms, tips, vertices\n"
     "       marionette ik INPUT --target BONE=x,y,z ... -o OUT   solve inverse kinematics\n"
     "       marionette render INPUT --time T -o OUT.png [--size WxH]   draw one frame offscreen\n"
+    "       marionette export INPUT -o OUT.glb    write the rig and its keys as glTF 2.0\n"
     "       marionette info INPUT                 describe what a file holds\n"
     "Run `marionette VERB --help` for a verb's options.\n";
 
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   if (verb == "info") return cli::RunInfo(rest);
   if (verb == "ik") return cli::RunIk(rest);
   if (verb == "render") return cli::RunRender(rest);
+  if (verb == "export") return cli::RunExport(rest);
   if (verb == "--help" || verb == "-h" || verb == "help") {
     std::cout << kUsage;
     return cli::kExitOk;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/gltf/rig_gltf_scene.h"
+#include "core/io/gltf_writer.h"
 #include "core/io/keyframe_file.h"
 #include "core/io/read_rig_file.h"
 #include "core/skinning/ensure_skin_weights.h"
@@ -55,6 +57,11 @@ Status SaveDocument(const Document& document, const std::string& path) {
   keys.clip = document.state().clip;
   keys.handles = document.state().handles;
   return io::SaveKeyframeFile(path, keys, document.rig().skeleton);
+}
+
+Status ExportDocument(const Document& document, const std::string& path) {
+  const DocumentState& state = document.state();
+  return io::WriteGltf(gltf::RigGltfScene(document.rig(), state.clip, state.range), path);
 }
 
 Result<OpenedDocument> OpenDocument(const std::string& path) {

@@ -31,4 +31,8 @@ Result<OpenedDocument> OpenDocument(const std::string& path);
 // naming its rig relative to the file's folder.
 Status SaveDocument(const Document& document, const std::string& path);
 
+// Exports the rig, its mesh and skin, and the clip baked at every frame of the range as glTF 2.0
+// at `path` (.glb binary, else .gltf text; gltf::RigGltfScene), atomically.
+Status ExportDocument(const Document& document, const std::string& path);
+
 }  // namespace marionette::edit

@@ -1,0 +1,168 @@
+#include "core/gltf/rig_gltf_scene.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "core/animation/sample_track.h"
+#include "core/kinematics/euler_angles_to_transform.h"
+
+namespace marionette::gltf {
+namespace {
+
+// rest_T(parent)⁻¹ · rest_T of bone i (rest_T of a root): the bone node's rest local transform.
+Affine RestLocal(const rig::Skeleton& skeleton, int i) {
+  const rig::Bone& bone = skeleton.bone(i);
+  if (bone.parent < 0) return bone.rest_T;
+  return skeleton.bone(bone.parent).rest_T.inverse(Eigen::Isometry) * bone.rest_T;
+}
+
+void AddBoneNodes(const rig::Skeleton& skeleton, io::GltfScene* scene) {
+  for (int i = 0; i < skeleton.size(); ++i) {
+    const rig::Bone& bone = skeleton.bone(i);
+    io::GltfNode node;
+    node.name = bone.name;
+    node.parent = bone.parent;
+    const Affine local = RestLocal(skeleton, i);
+    node.translation = local.translation();
+    node.rotation = Quat(local.linear()).normalized();
+    scene->nodes.push_back(node);
+    if (bone.parent >= 0) {
+      scene->nodes[static_cast<size_t>(bone.parent)].children.push_back(i);
+    } else {
+      scene->scene_roots.push_back(i);
+    }
+  }
+}
+
+// Weights of vertex v over 8 slots, renormalised; a vertex without influences: bone 0, 1.
+void VertexInfluences(const rig::SkinWeights& weights, int v, io::GltfPrimitive* primitive) {
+  const std::span<const int32_t> bones = weights.bones(v);
+  const std::span<const double> w = weights.weights(v);
+  double sum = 0;
+  for (double x : w) sum += std::max(x, 0.0);
+  int slot = 0;
+  for (size_t k = 0; k < w.size() && sum > 0; ++k) {
+    if (w[k] <= 0) continue;
+    primitive->joints(v, slot) = bones[k];
+    primitive->weights(v, slot) = w[k] / sum;
+    ++slot;
+  }
+  if (slot == 0) primitive->weights(v, 0) = 1.0;
+}
+
+io::GltfPrimitive MeshPrimitive(const rig::Rig& rig) {
+  io::GltfPrimitive primitive;
+  primitive.positions = rig.mesh.vertices;
+  primitive.triangles = rig.mesh.triangles;
+  primitive.normals = rig.mesh.normals;
+  for (Eigen::Index v = 0; v < primitive.normals.rows(); ++v) {
+    if (primitive.normals.row(v).squaredNorm() == 0) primitive.normals.row(v) << 0, 1, 0;
+  }
+  if (!rig.has_weights()) return primitive;
+  const Eigen::Index n = rig.mesh.vertices.rows();
+  primitive.joints.setZero(n, 8);
+  primitive.weights.setZero(n, 8);
+  for (int v = 0; v < static_cast<int>(n); ++v) VertexInfluences(rig.weights, v, &primitive);
+  return primitive;
+}
+
+void AddMesh(const rig::Rig& rig, io::GltfScene* scene) {
+  io::GltfMesh mesh;
+  mesh.name = rig.name;
+  mesh.primitives.push_back(MeshPrimitive(rig));
+  scene->meshes.push_back(std::move(mesh));
+  io::GltfNode node;
+  node.name = rig.name;
+  node.mesh = 0;
+  if (rig.has_weights()) {
+    io::GltfSkin skin;
+    skin.name = rig.name;
+    for (int i = 0; i < rig.skeleton.size(); ++i) {
+      skin.joints.push_back(i);
+      skin.inverse_bind_matrices.push_back(
+          rig.skeleton.bone(i).rest_T.inverse(Eigen::Isometry).matrix());
+    }
+    skin.skeleton = scene->scene_roots.empty() ? -1 : scene->scene_roots.front();
+    scene->skins.push_back(std::move(skin));
+    node.skin = 0;
+  }
+  scene->scene_roots.push_back(static_cast<int>(scene->nodes.size()));
+  scene->nodes.push_back(node);
+}
+
+// The frames' times (seconds) the animation is baked at.
+std::vector<double> BakeTimes(const animation::TimeRange& range) {
+  std::vector<double> times;
+  for (int f = std::max(0, range.start_frame); f <= range.end_frame; ++f) {
+    times.push_back(f / range.fps);
+  }
+  return times;
+}
+
+io::GltfChannel RotationChannel(const rig::Skeleton& skeleton, const animation::Track& track,
+                                const std::vector<double>& times) {
+  io::GltfChannel channel;
+  channel.node = track.bone;
+  channel.path = io::GltfPath::kRotation;
+  channel.times = times;
+  channel.values.resize(static_cast<Eigen::Index>(times.size()), 4);
+  const Mat3 rest = RestLocal(skeleton, track.bone).linear();
+  Quat previous = Quat::Identity();
+  for (size_t k = 0; k < times.size(); ++k) {
+    const Mat3 r = kinematics::EulerAnglesToRotation(animation::SampleTrack(track, times[k]));
+    Quat q = Quat(rest * r).normalized();
+    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
+    const auto row = static_cast<Eigen::Index>(k);
+    for (int c = 0; c < 4; ++c) channel.values(row, c) = q.coeffs()[c];  // x, y, z, w
+    previous = q;
+  }
+  return channel;
+}
+
+io::GltfChannel TranslationChannel(const io::GltfNode& root, int node, const animation::Clip& clip,
+                                   const std::vector<double>& times) {
+  io::GltfChannel channel;
+  channel.node = node;
+  channel.path = io::GltfPath::kTranslation;
+  channel.times = times;
+  channel.values.resize(static_cast<Eigen::Index>(times.size()), 3);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const Vec3 at = root.translation + animation::SampleRootTranslation(clip, times[k]);
+    for (int c = 0; c < 3; ++c) channel.values(static_cast<Eigen::Index>(k), c) = at[c];
+  }
+  return channel;
+}
+
+void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
+                  const animation::TimeRange& range, io::GltfScene* scene) {
+  const std::vector<double> times = BakeTimes(range);
+  if (times.empty()) return;
+  io::GltfAnimation animation;
+  animation.name = clip.name.empty() ? "clip" : clip.name;
+  for (const animation::Track& track : clip.tracks) {
+    if (!track.keys.empty()) {
+      animation.channels.push_back(RotationChannel(rig.skeleton, track, times));
+    }
+  }
+  if (!clip.root_translation.empty()) {
+    for (int i = 0; i < rig.skeleton.size(); ++i) {
+      if (rig.skeleton.bone(i).parent >= 0) continue;
+      const io::GltfNode& root = scene->nodes[static_cast<size_t>(i)];
+      animation.channels.push_back(TranslationChannel(root, i, clip, times));
+    }
+  }
+  if (!animation.channels.empty()) scene->animations.push_back(std::move(animation));
+}
+
+}  // namespace
+
+io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
+                           const animation::TimeRange& range) {
+  io::GltfScene scene;
+  AddBoneNodes(rig.skeleton, &scene);
+  if (rig.has_mesh()) AddMesh(rig, &scene);
+  AddAnimation(rig, clip, range, &scene);
+  return scene;
+}
+
+}  // namespace marionette::gltf

@@ -1,0 +1,139 @@
+#include "core/gltf/rig_gltf_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "core/animation/sample_track.h"
+#include "core/character/default_character.h"
+#include "core/gltf/gltf_evaluation.h"
+#include "core/io/bvh_rig.h"
+#include "core/io/gltf_reader.h"
+#include "core/io/gltf_writer.h"
+#include "core/io/seed_rig_reader.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/skinning/linear_blend_skinning.h"
+#include "tests/support/rig_builders.h"
+#include "tests/support/test_data.h"
+
+namespace marionette::gltf {
+namespace {
+
+// A 2-bone chain along +x (bone 1 from (1,0,0) to (2,0,0)), with one linear key at 1 s bending
+// bone 1 by 90° about its canonical z: R(0, 90, 0) = Rz(90°).
+rig::Rig ChainRig() {
+  rig::Rig rig;
+  rig.name = "chain";
+  rig.skeleton = testing::MakeChain(2, 1.0);
+  return rig;
+}
+
+TEST(RigGltfScene, BoneNodesAreTheCanonicalFramesAndKeysAreBakedPerFrame) {
+  animation::Clip clip;
+  clip.tracks.push_back(
+      {1, {{0.0, Vec3::Zero(), animation::Interpolation::kLinear}, {1.0, Vec3(0, 90, 0)}}});
+  const io::GltfScene scene = RigGltfScene(ChainRig(), clip, {2.0, -1, 2});
+  ASSERT_EQ(scene.nodes.size(), 2u);  // no mesh: no mesh node, no skin
+  EXPECT_TRUE(scene.skins.empty());
+  EXPECT_EQ(scene.nodes[1].parent, 0);
+  EXPECT_EQ(scene.nodes[0].children, std::vector<int>{1});
+  EXPECT_EQ(scene.scene_roots, std::vector<int>{0});
+  EXPECT_EQ(scene.nodes[1].translation, Vec3(1, 0, 0));  // rest_T(0)⁻¹ · rest_T(1)
+  ASSERT_EQ(scene.animations.size(), 1u);
+  const io::GltfChannel& channel = scene.animations[0].channels.at(0);
+  EXPECT_EQ(channel.node, 1);
+  EXPECT_EQ(channel.interpolation, io::GltfInterpolation::kLinear);
+  EXPECT_EQ(channel.times, (std::vector<double>{0, 0.5, 1.0}));  // frames 0..2 at 2 fps (not −1)
+  // Frame 2 (1 s): a quarter turn about z is (0, 0, sin 45°, cos 45°).
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR((channel.values.row(2) - Eigen::RowVector4d(0, 0, h, h)).norm(), 0, 1e-15);
+  // Frame 1 (0.5 s): the linear key is halfway, 45°.
+  const double s = std::sin(std::numbers::pi / 8), c = std::cos(std::numbers::pi / 8);
+  EXPECT_NEAR((channel.values.row(1) - Eigen::RowVector4d(0, 0, s, c)).norm(), 0, 1e-15);
+}
+
+struct Reimport {
+  double diagonal = 0;
+  double worst_joint = 0;  // |global(joint) − T_i · rest_T_i| (translation + diagonal × linear)
+  double worst_vertex = 0;  // skinned positions
+};
+
+// Exports rig + clip (as `file`), reads it back with the glTF reader, and compares the glTF
+// evaluation at every frame of the range with Marionette's forward kinematics and skinning.
+Reimport ExportAndCompare(const rig::Rig& rig, const animation::Clip& clip,
+                          const animation::TimeRange& range, const std::string& file) {
+  const std::string path = testing::MakeTempDir("export") + "/" + file;
+  EXPECT_TRUE(io::WriteGltf(RigGltfScene(rig, clip, range), path).ok());
+  const Result<io::GltfScene> read = io::ReadGltf(path);
+  EXPECT_TRUE(read.ok()) << read.error().message;
+  Reimport out;
+  if (!read.ok()) return out;
+  const Eigen::AlignedBox3d box =
+      rig.has_mesh() ? Eigen::AlignedBox3d(rig.mesh.vertices.colwise().minCoeff().transpose(),
+                                           rig.mesh.vertices.colwise().maxCoeff().transpose())
+                     : Eigen::AlignedBox3d();
+  out.diagonal = rig.has_mesh() ? box.diagonal().norm() : rig.skeleton.RestSize();
+  std::vector<Vec3> xzx;
+  for (int f = std::max(0, range.start_frame); f <= range.end_frame; ++f) {
+    const double t = f / range.fps;
+    animation::SampleClip(clip, t, rig.skeleton.size(), &xzx);
+    const AffineList transforms =
+        kinematics::PosedTransforms(rig.skeleton, xzx, animation::SampleRootTranslation(clip, t));
+    const AffineList globals = GlobalTransforms(*read, LocalTransforms(*read, 0, t));
+    for (int i = 0; i < rig.skeleton.size(); ++i) {
+      const Affine expected = transforms[static_cast<size_t>(i)] * rig.skeleton.bone(i).rest_T;
+      const Affine& got = globals[static_cast<size_t>(i)];
+      out.worst_joint =
+          std::max(out.worst_joint, (got.translation() - expected.translation()).norm() +
+                                        out.diagonal * (got.linear() - expected.linear()).norm());
+    }
+    if (!rig.has_mesh()) continue;
+    MatX3d skinned, normals;
+    skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights, transforms, &skinned,
+                                  &normals);
+    const MatX3d positions =
+        PrimitivePositions(*read, static_cast<int>(read->nodes.size()) - 1, 0, globals);
+    out.worst_vertex =
+        std::max(out.worst_vertex, (positions - skinned).rowwise().norm().maxCoeff());
+  }
+  std::printf(
+      "%s: diagonal %.4g, worst joint %.3g (%.3g x diag), worst vertex %.3g (%.3g x diag)\n",
+      file.c_str(), out.diagonal, out.worst_joint, out.worst_joint / out.diagonal, out.worst_vertex,
+      out.worst_vertex / out.diagonal);
+  return out;
+}
+
+TEST(RigGltfScene, TheDefaultCharactersWaveComesBackAtEveryFrame) {
+  // The 4 cm grid: the same generator and weights as the 2 cm character, 4× faster to build.
+  Result<character::DefaultCharacter> character = character::MakeDefaultCharacter(0.04);
+  ASSERT_TRUE(character.ok()) << character.error().message;
+  for (const char* file : {"wave.glb", "wave.gltf"}) {
+    const Reimport r = ExportAndCompare(character->rig, character->clip, {24.0, 0, 72}, file);
+    EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal) << file;
+    EXPECT_LE(r.worst_vertex, 1e-4 * r.diagonal) << file;
+    EXPECT_GT(r.diagonal, 1.0);
+  }
+}
+
+TEST(RigGltfScene, TheRobotArmsClipComesBackAtEveryFrame) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  Result<io::SeedRig> arm = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  ASSERT_TRUE(arm.ok()) << arm.error().message;
+  ASSERT_FALSE(arm->clip.tracks.empty());
+  const Reimport r = ExportAndCompare(arm->rig, arm->clip, {24.0, 0, 144}, "arm.glb");
+  EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);
+  EXPECT_LE(r.worst_vertex, 1e-4 * r.diagonal);
+}
+
+TEST(RigGltfScene, BvhMotionWithRootTranslationComesBackAtEveryFrame) {
+  const std::string path = std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/valid.bvh";
+  Result<io::SeedRig> bvh = io::ReadBvhRig(path);
+  ASSERT_TRUE(bvh.ok()) << bvh.error().message;
+  const Reimport r = ExportAndCompare(bvh->rig, bvh->clip, *bvh->range, "valid.glb");
+  EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);
+}
+
+}  // namespace
+}  // namespace marionette::gltf
