@@ -9,6 +9,7 @@ enum class Action {
   kOpen,
   kSave,
   kSaveAs,
+  kExport,
   kQuit,
   // Edit
   kUndo,

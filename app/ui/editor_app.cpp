@@ -168,6 +168,8 @@ void EditorApp::DrawMenuBar() {
     if (ImGui::MenuItem("Save", "Ctrl+S")) action = Action::kSave;
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) action = Action::kSaveAs;
     ImGui::Separator();
+    if (ImGui::MenuItem("Export glTF...")) action = Action::kExport;
+    ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) action = Action::kQuit;
     ImGui::EndMenu();
   }
@@ -227,6 +229,13 @@ void EditorApp::Dispatch(Action action) {
           std::filesystem::path(SuggestedKeyframePath(editor_->document())).parent_path().string(),
           BaseName(SuggestedKeyframePath(editor_->document())));
       return;
+    case Action::kExport: {
+      const std::filesystem::path suggested = SuggestedKeyframePath(editor_->document());
+      const std::string stem = suggested.filename().string();
+      browser_.Open(FileBrowser::Mode::kExport, suggested.parent_path().string(),
+                    stem.substr(0, stem.find('.')) + ".glb");
+      return;
+    }
     case Action::kQuit:
       RequestQuit();
       return;
@@ -415,6 +424,13 @@ bool EditorApp::SaveTo(const std::string& path) {
   return true;
 }
 
+void EditorApp::Export(const std::string& path) {
+  std::string target = path;
+  if (!target.ends_with(".glb") && !target.ends_with(".gltf")) target += ".glb";
+  const Status exported = edit::ExportDocument(editor_->document(), target);
+  if (!exported.ok()) ShowError(exported.error().message);
+}
+
 void EditorApp::ShowError(const std::string& message) {
   error_ = message;
   error_open_ = true;
@@ -424,6 +440,8 @@ void EditorApp::DrawModals() {
   if (std::optional<std::string> chosen = browser_.Draw(); chosen.has_value()) {
     if (browser_.mode() == FileBrowser::Mode::kOpen) {
       OpenFile(*chosen);
+    } else if (browser_.mode() == FileBrowser::Mode::kExport) {
+      Export(*chosen);
     } else if (SaveTo(*chosen) && pending_ != Pending::kNone) {
       // Save As asked for by the unsaved-changes prompt: go on with what was asked.
       const Pending pending = pending_;

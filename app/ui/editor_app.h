@@ -55,6 +55,9 @@ class EditorApp {
   void ProceedToOpen(const std::string& path);  // after the unsaved-changes prompt
   void OpenFile(const std::string& path);
   bool Save();  // false when cancelled into Save As or failed
+  // The document as glTF at `path` (".glb" added unless it ends in .glb or .gltf); errors in the
+  // error modal.
+  void Export(const std::string& path);
   bool SaveTo(const std::string& path);
   void UpdateTitle();
   void ShowError(const std::string& message);

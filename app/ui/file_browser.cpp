@@ -88,8 +88,9 @@ std::optional<std::string> FileBrowser::Draw() {
     open_ = false;
     return result;
   }
-  ImGui::TextUnformatted(mode_ == Mode::kOpen ? "Open a rig or keyframe file"
-                                              : "Save the keyframe file as");
+  ImGui::TextUnformatted(mode_ == Mode::kOpen     ? "Open a rig or keyframe file"
+                         : mode_ == Mode::kSaveAs ? "Save the keyframe file as"
+                                                  : "Export as glTF 2.0 (.glb or .gltf)");
   ImGui::TextDisabled("%s", folder_.c_str());
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4F, 0.3F, 1), "%s", error_.c_str());
   std::string accepted;
@@ -104,7 +105,8 @@ std::optional<std::string> FileBrowser::Draw() {
     accept = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button(mode_ == Mode::kOpen ? "Open" : "Save")) accept = true;
+  const char* verb = mode_ == Mode::kOpen ? "Open" : mode_ == Mode::kSaveAs ? "Save" : "Export";
+  if (ImGui::Button(verb)) accept = true;
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel") || PressedThisFrame(GLFW_KEY_ESCAPE);
   if (accept && name_[0] != '\0') {

@@ -11,7 +11,7 @@ namespace marionette::app {
 
 class FileBrowser {
  public:
-  enum class Mode { kOpen, kSaveAs };
+  enum class Mode { kOpen, kSaveAs, kExport };
 
   // Opens the modal in `folder` (the current folder when empty), `file_name` pre-filled.
   void Open(Mode mode, const std::string& folder, const std::string& file_name = "");

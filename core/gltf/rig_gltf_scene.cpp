@@ -66,6 +66,19 @@ io::GltfPrimitive MeshPrimitive(const rig::Rig& rig) {
   return primitive;
 }
 
+// Skin 0: every bone, so that importers see the bones as a skeleton even without a mesh.
+void AddSkin(const rig::Rig& rig, io::GltfScene* scene) {
+  io::GltfSkin skin;
+  skin.name = rig.name;
+  for (int i = 0; i < rig.skeleton.size(); ++i) {
+    skin.joints.push_back(i);
+    skin.inverse_bind_matrices.push_back(
+        rig.skeleton.bone(i).rest_T.inverse(Eigen::Isometry).matrix());
+  }
+  skin.skeleton = scene->scene_roots.empty() ? -1 : scene->scene_roots.front();
+  scene->skins.push_back(std::move(skin));
+}
+
 void AddMesh(const rig::Rig& rig, io::GltfScene* scene) {
   io::GltfMesh mesh;
   mesh.name = rig.name;
@@ -74,18 +87,7 @@ void AddMesh(const rig::Rig& rig, io::GltfScene* scene) {
   io::GltfNode node;
   node.name = rig.name;
   node.mesh = 0;
-  if (rig.has_weights()) {
-    io::GltfSkin skin;
-    skin.name = rig.name;
-    for (int i = 0; i < rig.skeleton.size(); ++i) {
-      skin.joints.push_back(i);
-      skin.inverse_bind_matrices.push_back(
-          rig.skeleton.bone(i).rest_T.inverse(Eigen::Isometry).matrix());
-    }
-    skin.skeleton = scene->scene_roots.empty() ? -1 : scene->scene_roots.front();
-    scene->skins.push_back(std::move(skin));
-    node.skin = 0;
-  }
+  if (rig.has_weights()) node.skin = 0;
   scene->scene_roots.push_back(static_cast<int>(scene->nodes.size()));
   scene->nodes.push_back(node);
 }
@@ -160,6 +162,7 @@ io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
                            const animation::TimeRange& range) {
   io::GltfScene scene;
   AddBoneNodes(rig.skeleton, &scene);
+  AddSkin(rig, &scene);
   if (rig.has_mesh()) AddMesh(rig, &scene);
   AddAnimation(rig, clip, range, &scene);
   return scene;

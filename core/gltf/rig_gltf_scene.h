@@ -7,7 +7,8 @@
 // inverseBindMatrix is rest_T⁻¹ (joint matrices are the identity at rest). A pose with local
 // rotations R_i (kinematics::Pose) gives global(node) = T_i · rest_T, i.e. the local rotation
 // L_i · R_i, and a root translation τ adds τ to every root's translation.
-// Skin: joints = every bone node in skeleton order, skeleton = the first root; JOINTS_0/1 and
+// Skin: joints = every bone node in skeleton order, skeleton = the first root, written even
+// without a mesh (importers then still see a skeleton); JOINTS_0/1 and
 // WEIGHTS_0/1 from the rig's weights (bone index = joint index), renormalised, unused slots
 // joint 0 weight 0. A vertex without influences cannot be written (glTF weights sum to 1): it
 // gets weight 1 on the first bone. Zero normals (vertices on no triangle) become +y.

@@ -35,8 +35,12 @@ TEST(RigGltfScene, BoneNodesAreTheCanonicalFramesAndKeysAreBakedPerFrame) {
   clip.tracks.push_back(
       {1, {{0.0, Vec3::Zero(), animation::Interpolation::kLinear}, {1.0, Vec3(0, 90, 0)}}});
   const io::GltfScene scene = RigGltfScene(ChainRig(), clip, {2.0, -1, 2});
-  ASSERT_EQ(scene.nodes.size(), 2u);  // no mesh: no mesh node, no skin
-  EXPECT_TRUE(scene.skins.empty());
+  ASSERT_EQ(scene.nodes.size(), 2u);  // no mesh: no mesh node, but the skin of the bones
+  ASSERT_EQ(scene.skins.size(), 1u);
+  EXPECT_EQ(scene.skins[0].joints, (std::vector<int>{0, 1}));
+  EXPECT_EQ(scene.skins[0].skeleton, 0);
+  // inverseBindMatrix = rest_T⁻¹: bone 1's tail is at (1, 0, 0).
+  EXPECT_EQ(scene.skins[0].inverse_bind_matrices[1].col(3), Eigen::Vector4d(-1, 0, 0, 1));
   EXPECT_EQ(scene.nodes[1].parent, 0);
   EXPECT_EQ(scene.nodes[0].children, std::vector<int>{1});
   EXPECT_EQ(scene.scene_roots, std::vector<int>{0});
