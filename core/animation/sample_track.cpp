@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/animation/catmull_rom.h"
+#include "core/kinematics/rotation_to_euler_angles.h"
 
 namespace marionette::animation {
 namespace {
@@ -18,9 +19,36 @@ Vec3 SegmentValue(const std::vector<Key>& keys, size_t k, double t) {
       return left.xzx + s * (keys[k + 1].xzx - left.xzx);
     }
     case Interpolation::kCatmullRom:
+    case Interpolation::kCubicSpline:
       break;
   }
   return CatmullRomSegment(keys, k, t);
+}
+
+Quat ToQuat(const Eigen::Vector4d& xyzw) { return Quat(xyzw[3], xyzw[0], xyzw[1], xyzw[2]); }
+
+// Rotation inside segment k of a quaternion track (glTF Appendix C for the cubic spline).
+Quat QuaternionSegment(const std::vector<Key>& keys, size_t k, double t) {
+  const Key &a = keys[k], &b = keys[k + 1];
+  const double dt = b.time - a.time, s = (t - a.time) / dt;
+  switch (a.interpolation) {
+    case Interpolation::kStep:
+      return ToQuat(a.rotation).normalized();
+    case Interpolation::kCubicSpline: {
+      const double s2 = s * s, s3 = s2 * s;
+      const Eigen::Vector4d v = (2 * s3 - 3 * s2 + 1) * a.rotation +
+                                (s3 - 2 * s2 + s) * dt * a.out_tangent +
+                                (-2 * s3 + 3 * s2) * b.rotation + (s3 - s2) * dt * b.in_tangent;
+      return ToQuat(v).normalized();
+    }
+    case Interpolation::kLinear:
+    case Interpolation::kCatmullRom:
+      break;
+  }
+  const Quat qa = ToQuat(a.rotation).normalized();
+  Quat qb = ToQuat(b.rotation).normalized();
+  if (qa.dot(qb) < 0) qb.coeffs() = -qb.coeffs();  // the shortest path
+  return qa.slerp(s, qb).normalized();
 }
 
 // The last key with time <= t, for keys[0].time <= t: std::upper_bound − 1, as a branch-free
@@ -47,9 +75,20 @@ Vec3 SampleTrack(const Track& track, double t) {
   return SampleTrack(track, t, &hint);
 }
 
+Quat SampleTrackRotation(const Track& track, double t) {
+  const std::vector<Key>& keys = track.keys;
+  if (keys.empty()) return Quat::Identity();
+  if (!(t > keys.front().time)) return ToQuat(keys.front().rotation).normalized();
+  if (t >= keys.back().time) return ToQuat(keys.back().rotation).normalized();
+  return QuaternionSegment(keys, LastKeyAtOrBefore(keys, t), t);
+}
+
 Vec3 SampleTrack(const Track& track, double t, size_t* segment_hint) {
   const std::vector<Key>& keys = track.keys;
   if (keys.empty()) return Vec3::Zero();
+  if (track.quaternion) {
+    return kinematics::RotationToEulerAngles(SampleTrackRotation(track, t).toRotationMatrix());
+  }
   if (!(t > keys.front().time)) return keys.front().xzx;  // also catches NaN t
   if (t >= keys.back().time) return keys.back().xzx;
   size_t k = *segment_hint;

@@ -10,8 +10,13 @@
 
 namespace marionette::animation {
 
-// The value of `track` at time t.
+// The value of `track` at time t. A quaternion track's rotation at t (glTF's rules on its keys:
+// step, shortest-path slerp, or cubic spline then normalised; clamped outside the keys) is
+// returned as the twist-bend-twist angles of that rotation (R(xzx) equals it).
 Vec3 SampleTrack(const Track& track, double t);
+
+// A quaternion track's rotation at time t (unit); the identity for a track without keys.
+Quat SampleTrackRotation(const Track& track, double t);
 
 // As SampleTrack, with *segment_hint a segment index from a previous call (or 0): sequential
 // playback then finds its segment in O(1). The hint is updated.

@@ -14,13 +14,15 @@ std::string_view InterpolationName(Interpolation interpolation) {
       return "linear";
     case Interpolation::kStep:
       return "step";
+    case Interpolation::kCubicSpline:
+      return "cubic-spline";
   }
   return "catmull-rom";
 }
 
 bool ParseInterpolation(std::string_view name, Interpolation* interpolation) {
-  for (Interpolation candidate :
-       {Interpolation::kCatmullRom, Interpolation::kLinear, Interpolation::kStep}) {
+  for (Interpolation candidate : {Interpolation::kCatmullRom, Interpolation::kLinear,
+                                  Interpolation::kStep, Interpolation::kCubicSpline}) {
     if (InterpolationName(candidate) == name) {
       *interpolation = candidate;
       return true;

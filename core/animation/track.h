@@ -1,4 +1,5 @@
-// Editable keyframe tracks: per bone, keys of twist-bend-twist angles (degrees) at times (seconds).
+// Editable keyframe tracks: per bone, keys of twist-bend-twist angles (degrees) at times
+// (seconds); tracks imported from glTF keep their quaternions instead (Track::quaternion).
 #pragma once
 
 #include <optional>
@@ -11,17 +12,26 @@
 namespace marionette::animation {
 
 // How the segment that starts at a key is interpolated (as in Blender: the left key decides).
-enum class Interpolation { kCatmullRom, kLinear, kStep };
+// On quaternion tracks kLinear is shortest-path slerp, kCubicSpline glTF's CUBICSPLINE (the
+// keys' tangents), and kCatmullRom samples as kLinear; kCubicSpline is for quaternion tracks
+// only (on an angle track it samples as kCatmullRom).
+enum class Interpolation { kCatmullRom, kLinear, kStep, kCubicSpline };
 
-// "catmull-rom", "linear", "step".
+// "catmull-rom", "linear", "step", "cubic-spline".
 std::string_view InterpolationName(Interpolation interpolation);
 // Inverse of InterpolationName; false for an unknown name.
 bool ParseInterpolation(std::string_view name, Interpolation* interpolation);
 
 struct Key {
   double time = 0.0;        // seconds
-  Vec3 xzx = Vec3::Zero();  // twist-bend-twist angles, degrees, never wrapped
+  Vec3 xzx = Vec3::Zero();  // twist-bend-twist angles, degrees, never wrapped (angle tracks)
   Interpolation interpolation = Interpolation::kCatmullRom;
+  // Quaternion tracks: the rotation relative to rest in the bone's canonical frame as
+  // (x, y, z, w), normalised when sampled, and for kCubicSpline its in- and out-tangents
+  // (per second, as glTF stores them).
+  Eigen::Vector4d rotation = Eigen::Vector4d(0, 0, 0, 1);
+  Eigen::Vector4d in_tangent = Eigen::Vector4d::Zero();
+  Eigen::Vector4d out_tangent = Eigen::Vector4d::Zero();
 
   bool operator==(const Key&) const = default;
 };
@@ -29,6 +39,7 @@ struct Key {
 struct Track {
   int bone = -1;          // index into the skeleton
   std::vector<Key> keys;  // strictly increasing times
+  bool quaternion = false;  // keys hold `rotation` (imported, lossless) instead of `xzx`
 
   bool operator==(const Track&) const = default;
 };

@@ -1,0 +1,137 @@
+#include "core/gltf/gltf_rig.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/animation/sample_track.h"
+#include "core/gltf/gltf_evaluation.h"
+#include "core/io/gltf_reader.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/skinning/linear_blend_skinning.h"
+#include "tests/support/test_data.h"
+
+namespace marionette::gltf {
+namespace {
+
+struct Sample {
+  std::string file;
+  int animation;
+  bool rotations_only = false;  // keep only the rotation channels (the rest cannot be held)
+  size_t warnings = 0;          // how many things the mapping says it leaves out
+};
+
+std::ostream& operator<<(std::ostream& out, const Sample& s) {
+  return out << s.file << " animation " << s.animation;
+}
+
+class GltfRigSamples : public ::testing::TestWithParam<Sample> {};
+
+// Key times of the animation, the middles between them, and beyond both ends.
+std::vector<double> TimesOf(const io::GltfScene& scene, int animation) {
+  std::vector<double> times = {0.0};
+  if (animation < 0) return times;
+  for (const io::GltfChannel& c : scene.animations[static_cast<size_t>(animation)].channels) {
+    for (size_t k = 0; k < c.times.size(); ++k) {
+      times.push_back(c.times[k]);
+      if (k + 1 < c.times.size()) times.push_back(0.4 * c.times[k] + 0.6 * c.times[k + 1]);
+    }
+    if (!c.times.empty()) times.push_back(c.times.back() + 1);
+  }
+  return times;
+}
+
+// The mapped rig, posed by its clip and skinned by Marionette, against the specification's
+// evaluation of the file: every skinned vertex of skin 0 at every time.
+TEST_P(GltfRigSamples, SkinsAsTheSpecificationSaysAtEveryTime) {
+  const std::string path = "gltf/" + GetParam().file;
+  MARIONETTE_REQUIRE_SHARED_DATA(path);
+  Result<io::GltfScene> scene = io::ReadGltf(testing::SharedDataPath(path));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const int animation = GetParam().animation;
+  if (GetParam().rotations_only) {
+    std::erase_if(scene->animations[static_cast<size_t>(animation)].channels,
+                  [](const io::GltfChannel& c) { return c.path != io::GltfPath::kRotation; });
+  }
+  const Result<io::SeedRig> rig = GltfRig(*scene, animation, GetParam().file);
+  ASSERT_TRUE(rig.ok()) << rig.error().message;
+  for (const std::string& warning : rig->warnings) std::printf("  warning: %s\n", warning.c_str());
+  EXPECT_EQ(rig->warnings.size(), GetParam().warnings);
+  ASSERT_TRUE(rig->rig.has_mesh());
+  const MatX3d& rest = rig->rig.mesh.vertices;
+  const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+  double worst = 0;
+  std::vector<Vec3> xzx;
+  for (double t : TimesOf(*scene, animation)) {
+    animation::SampleClip(rig->clip, t, rig->rig.skeleton.size(), &xzx);
+    const AffineList transforms = kinematics::PosedTransforms(
+        rig->rig.skeleton, xzx, animation::SampleRootTranslation(rig->clip, t));
+    MatX3d posed, unused;
+    skinning::LinearBlendSkinning(rest, MatX3d(), rig->rig.weights, transforms, &posed, &unused);
+    const AffineList globals = GlobalTransforms(*scene, LocalTransforms(*scene, animation, t));
+    Eigen::Index row = 0;
+    for (int n = 0; n < static_cast<int>(scene->nodes.size()); ++n) {
+      const io::GltfNode& node = scene->nodes[static_cast<size_t>(n)];
+      if (node.mesh < 0 || node.skin != 0) continue;
+      for (size_t p = 0; p < scene->meshes[static_cast<size_t>(node.mesh)].primitives.size(); ++p) {
+        const MatX3d expected = PrimitivePositions(*scene, n, static_cast<int>(p), globals);
+        worst = std::max(
+            worst, (posed.middleRows(row, expected.rows()) - expected).rowwise().norm().maxCoeff());
+        row += expected.rows();
+      }
+    }
+    ASSERT_EQ(row, rest.rows());
+  }
+  std::printf("%s animation %d: %d bones, %d vertices, worst %.3g (%.3g x diagonal %.4g)\n",
+              GetParam().file.c_str(), animation, rig->rig.skeleton.size(),
+              rig->rig.mesh.vertex_count(), worst, worst / diagonal, diagonal);
+  EXPECT_LE(worst, 1e-5 * diagonal);
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, GltfRigSamples,
+                         ::testing::Values(Sample{"SimpleSkin/SimpleSkin.gltf", 0},
+                                           Sample{"SimpleSkin/SimpleSkin.gltf", -1},
+                                           Sample{"RiggedSimple/RiggedSimple.gltf", 0},
+                                           Sample{"RiggedSimple/RiggedSimple-current.glb", 0},
+                                           Sample{"RiggedFigure/RiggedFigure.glb", 0},
+                                           Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 0, true},
+                                           Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 1, true},
+                                           Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 2, true},
+                                           Sample{"RecursiveSkeletons/RecursiveSkeletons.glb", 0,
+                                                  false, 2}));
+
+// SkinSamplerTest animates J0's scale and J2's translation too, which a Marionette rig cannot
+// hold: each is named in a warning (the rotations, above, stay exact).
+TEST(GltfRig, ScaleAndChildTranslationChannelsAreNamedInWarnings) {
+  const std::string path = "gltf/SkinSamplerTest/SkinSamplerTest.gltf";
+  MARIONETTE_REQUIRE_SHARED_DATA(path);
+  const Result<io::SeedRig> rig = ReadGltfRig(testing::SharedDataPath(path));
+  ASSERT_TRUE(rig.ok()) << rig.error().message;
+  EXPECT_EQ(rig->warnings,
+            (std::vector<std::string>{
+                "SkinSamplerTest.gltf: the animation of node 4 \"J2\" (translation) is left out: "
+                "only the root joint's translation is kept",
+                "SkinSamplerTest.gltf: the animation of node 2 \"J0\" (scale) is left out: joints "
+                "cannot scale"}));
+  EXPECT_EQ(rig->clip.name, "linear");
+  EXPECT_EQ(rig->rig.skeleton.bone(1).name, "J1");
+  const animation::Track* j1 = rig->clip.FindTrack(1);
+  ASSERT_NE(j1, nullptr);
+  EXPECT_TRUE(j1->quaternion);
+  EXPECT_EQ(j1->keys.size(), 4u) << "the LINEAR clip's rotation keys";
+  EXPECT_EQ(rig->rig.skeleton.bone(1).parent, 0);
+  EXPECT_NEAR(rig->rig.skeleton.bone(0).length, 1.0, 1e-6);  // J0 → J1 is 1 apart
+}
+
+TEST(GltfRig, AFileWithoutASkinIsAnError) {
+  const std::string path = "gltf/InterpolationTest/InterpolationTest.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(path);
+  const Result<io::SeedRig> rig = ReadGltfRig(testing::SharedDataPath(path));
+  ASSERT_FALSE(rig.ok());
+  EXPECT_EQ(rig.error().message, "InterpolationTest.glb: no skin: there is no skeleton to pose");
+}
+
+}  // namespace
+}  // namespace marionette::gltf
