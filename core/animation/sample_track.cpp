@@ -25,7 +25,7 @@ Vec3 SegmentValue(const std::vector<Key>& keys, size_t k, double t) {
   return CatmullRomSegment(keys, k, t);
 }
 
-Quat ToQuat(const Eigen::Vector4d& xyzw) { return Quat(xyzw[3], xyzw[0], xyzw[1], xyzw[2]); }
+Quat ToQuat(const Vec4& xyzw) { return Quat(xyzw[3], xyzw[0], xyzw[1], xyzw[2]); }
 
 // Rotation inside segment k of a quaternion track (glTF Appendix C for the cubic spline).
 Quat QuaternionSegment(const std::vector<Key>& keys, size_t k, double t) {
@@ -36,9 +36,8 @@ Quat QuaternionSegment(const std::vector<Key>& keys, size_t k, double t) {
       return ToQuat(a.rotation).normalized();
     case Interpolation::kCubicSpline: {
       const double s2 = s * s, s3 = s2 * s;
-      const Eigen::Vector4d v = (2 * s3 - 3 * s2 + 1) * a.rotation +
-                                (s3 - 2 * s2 + s) * dt * a.out_tangent +
-                                (-2 * s3 + 3 * s2) * b.rotation + (s3 - s2) * dt * b.in_tangent;
+      const Vec4 v = (2 * s3 - 3 * s2 + 1) * a.rotation + (s3 - 2 * s2 + s) * dt * a.out_tangent +
+                     (-2 * s3 + 3 * s2) * b.rotation + (s3 - s2) * dt * b.in_tangent;
       return ToQuat(v).normalized();
     }
     case Interpolation::kLinear:

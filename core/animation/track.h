@@ -29,9 +29,9 @@ struct Key {
   // Quaternion tracks: the rotation relative to rest in the bone's canonical frame as
   // (x, y, z, w), normalised when sampled, and for kCubicSpline its in- and out-tangents
   // (per second, as glTF stores them).
-  Eigen::Vector4d rotation = Eigen::Vector4d(0, 0, 0, 1);
-  Eigen::Vector4d in_tangent = Eigen::Vector4d::Zero();
-  Eigen::Vector4d out_tangent = Eigen::Vector4d::Zero();
+  Vec4 rotation = Vec4(0, 0, 0, 1);
+  Vec4 in_tangent = Vec4::Zero();
+  Vec4 out_tangent = Vec4::Zero();
 
   bool operator==(const Key&) const = default;
 };

@@ -13,6 +13,10 @@ using Affine = Eigen::Affine3d;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
+// Four numbers without Eigen's 16/32-byte alignment, so that structs holding them can live in
+// plain std::vector and be sorted (std::stable_sort's buffer is not over-aligned): a
+// quaternion's (x, y, z, w) as stored.
+using Vec4 = Eigen::Matrix<double, 4, 1, Eigen::DontAlign>;
 
 // #rows by 3 arrays (vertex positions, normals, triangle indices), row-major like a vertex buffer.
 using MatX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;

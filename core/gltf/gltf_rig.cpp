@@ -181,7 +181,7 @@ animation::Interpolation KeyInterpolation(GltfInterpolation interpolation) {
 }
 
 // a ⊗ (x, y, z, w) ⊗ b as a 4-vector (x, y, z, w): linear in the middle factor.
-Eigen::Vector4d Sandwich(const Quat& a, const Eigen::Vector4d& xyzw, const Quat& b) {
+Vec4 Sandwich(const Quat& a, const Vec4& xyzw, const Quat& b) {
   const Quat k(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
   return (a * k * b).coeffs();
 }

@@ -51,15 +51,31 @@ std::string FingerprintBytes(const rig::Bone& bone) {
   return bytes;
 }
 
-void AppendKey(const animation::Key& key, std::string* out) {
+void AppendVector4(const char* name, const Vec4& v, std::string* out) {
+  *out += std::string(", \"") + name + "\": [";
+  for (int k = 0; k < 4; ++k) {
+    if (k > 0) *out += ", ";
+    AppendNumber(v[k], out);
+  }
+  *out += "]";
+}
+
+// {"t": ..., "xzx": [...] (angle tracks) or "q": [x, y, z, w] (quaternion tracks, with "in" and
+// "out" tangents for cubic-spline keys), "interpolation": ...}
+void AppendKey(const animation::Key& key, bool quaternion, std::string* out) {
   *out += "{\"t\": ";
   AppendNumber(key.time, out);
-  *out += ", \"xzx\": [";
-  for (int k = 0; k < 3; ++k) {
-    if (k > 0) *out += ", ";
-    AppendNumber(key.xzx[k], out);
+  if (quaternion) {
+    AppendVector4("q", key.rotation, out);
+    if (key.interpolation == animation::Interpolation::kCubicSpline) {
+      AppendVector4("in", key.in_tangent, out);
+      AppendVector4("out", key.out_tangent, out);
+    }
+  } else {
+    *out += ", \"xzx\": ";
+    AppendJsonVec3(key.xzx, out);
   }
-  *out += "], \"interpolation\": \"";
+  *out += ", \"interpolation\": \"";
   *out += animation::InterpolationName(key.interpolation);
   *out += "\"}";
 }
@@ -77,11 +93,12 @@ std::vector<animation::Key> SortedKeys(const animation::Track& track) {
 }
 
 void AppendTrack(const animation::Track& track, const rig::Skeleton& skeleton, std::string* out) {
-  *out += "  {\"bone\": " + JsonString(skeleton.bone(track.bone).name) + ", \"keys\": [";
+  *out += "  {\"bone\": " + JsonString(skeleton.bone(track.bone).name) +
+          (track.quaternion ? ", \"rotation\": \"quaternion\"" : "") + ", \"keys\": [";
   const std::vector<animation::Key> keys = SortedKeys(track);
   for (size_t k = 0; k < keys.size(); ++k) {
     *out += k == 0 ? "\n    " : ",\n    ";
-    AppendKey(keys[k], out);
+    AppendKey(keys[k], track.quaternion, out);
   }
   *out += "]}";
 }

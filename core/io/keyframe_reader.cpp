@@ -114,7 +114,38 @@ Result<animation::TimeRange> ReadTimeRange(const JsonValue& root) {
   return range;
 }
 
-Result<animation::Key> ReadKey(const JsonValue& value) {
+// Member `name` of `value`: an array of 4 numbers.
+Result<Vec4> ReadVector4(const JsonValue& value, std::string_view name) {
+  Result<JsonValue> member = value.Get(name);
+  if (!member.ok()) return member.error();
+  Result<std::vector<JsonValue>> elements = member->Elements(4);
+  if (!elements.ok()) return elements.error();
+  Vec4 v;
+  for (int k = 0; k < 4; ++k) {
+    Result<double> x = (*elements)[static_cast<size_t>(k)].Number();
+    if (!x.ok()) return x.error();
+    v[k] = *x;
+  }
+  return v;
+}
+
+// A quaternion key's "q" (not zero) and, for cubic-spline keys, its "in" and "out" tangents.
+Status ReadRotation(const JsonValue& value, animation::Key* key) {
+  Result<Vec4> q = ReadVector4(value, "q");
+  if (!q.ok()) return q.error();
+  if (q->norm() == 0) return value.Get("q")->ErrorAt("a zero quaternion is not a rotation");
+  key->rotation = *q;
+  if (key->interpolation != animation::Interpolation::kCubicSpline) return Status::Ok();
+  Result<Vec4> in = ReadVector4(value, "in");
+  if (!in.ok()) return in.error();
+  Result<Vec4> out = ReadVector4(value, "out");
+  if (!out.ok()) return out.error();
+  key->in_tangent = *in;
+  key->out_tangent = *out;
+  return Status::Ok();
+}
+
+Result<animation::Key> ReadKey(const JsonValue& value, bool quaternion) {
   animation::Key key;
   Result<double> t = ReadMember(value, "t", &JsonValue::Number);
   if (!t.ok()) return t.error();
@@ -123,16 +154,24 @@ Result<animation::Key> ReadKey(const JsonValue& value) {
                                    " (key times are seconds ≥ 0)");
   }
   key.time = *t;
+  Result<std::string> name = ReadMember(value, "interpolation", &JsonValue::String);
+  if (!name.ok()) return name.error();
+  const bool known = animation::ParseInterpolation(*name, &key.interpolation);
+  if (!known || (!quaternion && key.interpolation == animation::Interpolation::kCubicSpline)) {
+    return value.Get("interpolation")
+        ->ErrorAt("unknown interpolation " + Quoted(*name) +
+                  (quaternion
+                       ? " (expected \"catmull-rom\", \"linear\", \"step\" or \"cubic-spline\")"
+                       : " (expected \"catmull-rom\", \"linear\" or \"step\")"));
+  }
+  if (quaternion) {
+    const Status rotation = ReadRotation(value, &key);
+    if (!rotation.ok()) return rotation.error();
+    return key;
+  }
   Result<Vec3> xzx = ReadMember(value, "xzx", &JsonValue::Vector3);
   if (!xzx.ok()) return xzx.error();
   key.xzx = *xzx;
-  Result<std::string> name = ReadMember(value, "interpolation", &JsonValue::String);
-  if (!name.ok()) return name.error();
-  if (!animation::ParseInterpolation(*name, &key.interpolation)) {
-    return value.Get("interpolation")
-        ->ErrorAt("unknown interpolation " + Quoted(*name) +
-                  " (expected \"catmull-rom\", \"linear\" or \"step\")");
-  }
   return key;
 }
 
@@ -149,7 +188,7 @@ Status CheckKeyOrder(const JsonValue& value, std::string_view array, size_t k, d
                                  " after " + FormatNumber(previous) + " at " + before + ")");
 }
 
-Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track) {
+Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track, bool quaternion) {
   Result<JsonValue> keys_value = track.Get("keys");
   if (!keys_value.ok()) return keys_value.error();
   Result<std::vector<JsonValue>> elements = keys_value->Elements();
@@ -157,7 +196,7 @@ Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track) {
   std::vector<animation::Key> keys;
   for (size_t k = 0; k < elements->size(); ++k) {
     const JsonValue& element = (*elements)[k];
-    Result<animation::Key> key = ReadKey(element);
+    Result<animation::Key> key = ReadKey(element, quaternion);
     if (!key.ok()) return key.error();
     if (k > 0) {
       const Status order = CheckKeyOrder(element, "keys", k, keys.back().time, key->time);
@@ -211,17 +250,32 @@ Result<BoneField> ReadBoneField(const JsonValue& value, BoneMatcher* matcher,
   return BoneField{*bone_value, std::move(name).value(), *bone};
 }
 
+// A track's optional "rotation": "quaternion" (imported keys) or "xzx" (the default).
+Result<bool> ReadTrackKind(const JsonValue& track) {
+  const std::optional<JsonValue> kind = track.Find("rotation");
+  if (!kind) return false;
+  Result<std::string> name = kind->String();
+  if (!name.ok()) return name.error();
+  if (*name != "quaternion" && *name != "xzx") {
+    return kind->ErrorAt("unknown rotation " + Quoted(*name) +
+                         " (expected \"xzx\" or \"quaternion\")");
+  }
+  return *name == "quaternion";
+}
+
 // One element of "tracks": appended to *clip when its bone is in the rig and it has keys.
 Status ReadTrack(const JsonValue& value, BoneMatcher* matcher,
                  std::map<std::string, std::string>* seen, animation::Clip* clip) {
   Result<BoneField> field = ReadBoneField(value, matcher, seen);
   if (!field.ok()) return field.error();
-  Result<std::vector<animation::Key>> keys = ReadKeys(value);
+  Result<bool> quaternion = ReadTrackKind(value);
+  if (!quaternion.ok()) return quaternion.error();
+  Result<std::vector<animation::Key>> keys = ReadKeys(value, *quaternion);
   if (!keys.ok()) return keys.error();
   if (field->bone < 0) {
     matcher->Drop(field->value, field->name, KeysLeftOut(keys->size()));
   } else if (!keys->empty()) {
-    clip->tracks.push_back(animation::Track{field->bone, std::move(keys).value()});
+    clip->tracks.push_back(animation::Track{field->bone, std::move(keys).value(), *quaternion});
   }
   return Status::Ok();
 }

@@ -190,6 +190,46 @@ TEST(KeyframeFile, RootTranslationIsWrittenOnlyWhenPresentAndReadBackExactly) {
   EXPECT_EQ(WriteKeyframeText(load->document, leg), text);
 }
 
+TEST(KeyframeFile, QuaternionTracksRoundTripExactly) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  Track imported{1, {}, true};
+  Key linear{0.5, Vec3::Zero(), Interpolation::kLinear};
+  linear.rotation = Vec4(0.1, -0.2, 1.0 / 3.0, 0.9);
+  Key cubic{1.5, Vec3::Zero(), Interpolation::kCubicSpline};
+  cubic.rotation = Vec4(0, 0, 0, 2);  // not unit: normalised when sampled
+  cubic.in_tangent = Vec4(1, 2, 3, 4);
+  cubic.out_tangent = Vec4(-1, 0, 1e-17, 0);
+  imported.keys = {linear, cubic};
+  document.clip.tracks.push_back(imported);
+  const std::string text = WriteKeyframeText(document, leg);
+  EXPECT_NE(
+      text.find("{\"bone\": \"thigh\", \"rotation\": \"quaternion\", \"keys\": [\n    "
+                "{\"t\": 0.5, \"q\": [0.10000000000000001, -0.20000000000000001, "
+                "0.33333333333333331, 0.90000000000000002], \"interpolation\": \"linear\"},\n"
+                "    {\"t\": 1.5, \"q\": [0, 0, 0, 2], \"in\": [1, 2, 3, 4], \"out\": [-1, 0, "
+                "1.0000000000000001e-17, 0], \"interpolation\": \"cubic-spline\"}]}"),
+      std::string::npos)
+      << text;
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  ASSERT_EQ(load->document.clip.tracks.size(), 3u);
+  EXPECT_EQ(load->document.clip.tracks[1], imported);
+  EXPECT_EQ(WriteKeyframeText(load->document, leg), text);
+}
+
+TEST(KeyframeFile, CubicSplineKeysBelongToQuaternionTracks) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  std::string text = WriteKeyframeText(document, leg);
+  text.replace(text.find("\"step\""), 6, "\"cubic-spline\"");
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_FALSE(load.ok());
+  EXPECT_EQ(load.error().message,
+            "walk.keys.json: tracks[1].keys[2].interpolation: unknown interpolation "
+            "\"cubic-spline\" (expected \"catmull-rom\", \"linear\" or \"step\")");
+}
+
 TEST(KeyframeFile, RootTranslationTimesMustIncrease) {
   const rig::Skeleton leg = MakeLeg();
   KeyframeDocument document = MakeLegDocument();
