@@ -9,6 +9,7 @@
 #include "core/base/error_location.h"
 #include "core/gltf/gltf_eval_document.h"
 #include "core/io/eval_json_writer.h"
+#include "core/io/file_kind.h"
 #include "core/io/gltf_reader.h"
 #include "core/io/pose_file_reader.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -85,7 +86,7 @@ bool ParseEvalArgs(const std::vector<std::string>& args, EvalOptions* options, s
   if (!options->pose_file.empty() && !options->anim_file.empty() && error->empty()) {
     *error = "use either --pose or --anim, not both";
   }
-  const bool gltf = IsGltfPath(options->input);
+  const bool gltf = io::IsGltfPath(options->input);
   if (gltf && (!options->pose_file.empty() || !options->anim_file.empty()) && error->empty()) {
     *error = "--pose and --anim take Marionette rigs; a glTF input plays its own clips (--clip)";
   }
@@ -210,7 +211,7 @@ int RunEval(const std::vector<std::string>& args) {
     std::cerr << "marionette eval: " << error << " (see marionette eval --help)\n";
     return kExitBadInput;
   }
-  if (IsGltfPath(options.input)) {
+  if (io::IsGltfPath(options.input)) {
     Result<io::EvalDocument> document = EvaluateGltf(options);
     if (!document.ok()) {
       std::cerr << "marionette eval: " << document.error().message << "\n";

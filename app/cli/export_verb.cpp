@@ -3,7 +3,6 @@
 #include <iostream>
 
 #include "app/cli/cli_args.h"
-#include "app/cli/gltf_input.h"
 #include "core/edit/open_document.h"
 
 namespace marionette::cli {
@@ -35,9 +34,6 @@ bool ParseExportArgs(const std::vector<std::string>& args, ExportOptions* option
   if (error->empty() && !options->output.ends_with(".glb") && !options->output.ends_with(".gltf")) {
     *error = "the output must end in .glb or .gltf (got \"" + options->output + "\")";
   }
-  if (error->empty() && IsGltfPath(options->input)) {
-    *error = "INPUT is glTF already; export takes a seed rig, a BVH or a keyframe file";
-  }
   return error->empty();
 }
 
@@ -49,7 +45,8 @@ const char* ExportHelp() {
          "binary, .gltf is text with the buffer embedded. The animation is baked at every frame\n"
          "of the range (LINEAR rotation keys, slerp between frames), so another tool plays what\n"
          "Marionette plays.\n"
-         "  INPUT   a seed rig (.json with bones), BVH motion (.bvh), or a keyframe file\n"
+         "  INPUT   a seed rig (.json with bones), BVH motion (.bvh), glTF (.gltf, .glb: its\n"
+         "          first skin and animation), or a keyframe file\n"
          "Exit codes: 0 success, 1 the file could not be written, 2 bad usage or bad input.\n";
 }
 

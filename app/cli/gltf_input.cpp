@@ -10,12 +10,6 @@
 namespace marionette::cli {
 namespace {
 
-std::string Lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 std::string ClipList(const io::GltfScene& scene) {
   std::string list;
   for (size_t a = 0; a < scene.animations.size(); ++a) {
@@ -49,11 +43,6 @@ void DescribeMeshes(const io::GltfScene& scene, std::ostream& out) {
 }
 
 }  // namespace
-
-bool IsGltfPath(const std::string& path) {
-  const std::string lower = Lower(path);
-  return lower.ends_with(".gltf") || lower.ends_with(".glb");
-}
 
 Result<int> ResolveClip(const io::GltfScene& scene, const std::string& clip,
                         const std::string& file) {

@@ -10,9 +10,6 @@
 
 namespace marionette::cli {
 
-// Whether `path` names a glTF file (".gltf" or ".glb", any letter case).
-bool IsGltfPath(const std::string& path);
-
 // The animation `clip` names in `scene`: "" = the first (−1 when there is none), a whole number
 // = that index, otherwise the animation of that name. Errors name `file` and list the clips.
 Result<int> ResolveClip(const io::GltfScene& scene, const std::string& clip,

@@ -7,6 +7,7 @@
 #include "app/cli/gltf_input.h"
 #include "app/cli/load_input.h"
 #include "core/base/error_location.h"
+#include "core/io/file_kind.h"
 #include "core/io/gltf_reader.h"
 
 namespace marionette::cli {
@@ -113,7 +114,7 @@ int RunInfo(const std::vector<std::string>& args) {
     std::cerr << "marionette info: expected exactly one INPUT (see marionette info --help)\n";
     return kExitBadInput;
   }
-  if (IsGltfPath(args[0])) {
+  if (io::IsGltfPath(args[0])) {
     Result<io::GltfScene> scene = io::ReadGltf(args[0]);
     if (!scene.ok()) {
       std::cerr << "marionette info: " << scene.error().message << "\n";

@@ -4,31 +4,32 @@
 #include <utility>
 
 #include "core/base/error_location.h"
+#include "core/edit/read_rig_file.h"
 #include "core/io/eval_json_writer.h"
+#include "core/io/file_kind.h"
 #include "core/io/keyframe_file.h"
-#include "core/io/read_rig_file.h"
 #include "core/skinning/ensure_skin_weights.h"
 
 namespace marionette::cli {
 namespace {
 
-// A rig file (not a keyframe file): a seed rig `.json` or BVH motion capture.
+// A rig file (not a keyframe file): a seed rig `.json`, BVH motion capture or glTF.
 Result<LoadedInput> LoadRig(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return MakeError(BaseName(path), "", "file not found");
   const std::string extension = std::filesystem::path(path).extension().string();
-  const bool bvh = io::IsBvhPath(path);
-  if (extension != ".json" && !bvh) {
-    return MakeError(
-        BaseName(path), "",
-        "unsupported file type \"" + extension +
-            "\" (expected a seed rig .json, a BVH .bvh or a keyframe file .keys.json)");
+  const bool bvh = io::IsBvhPath(path), gltf = io::IsGltfPath(path);
+  if (extension != ".json" && !bvh && !gltf) {
+    return MakeError(BaseName(path), "",
+                     "unsupported file type \"" + extension +
+                         "\" (expected a seed rig .json, a BVH .bvh, glTF .gltf/.glb or a "
+                         "keyframe file .keys.json)");
   }
-  Result<io::SeedRig> seed = io::ReadRigFile(path);
+  Result<io::SeedRig> seed = edit::ReadRigFile(path);
   if (!seed.ok()) return seed.error();
   LoadedInput input;
   input.path = path;
-  input.kind = bvh ? "BVH motion" : "seed rig";
+  input.kind = bvh ? "BVH motion" : gltf ? "glTF rig" : "seed rig";
   input.range = seed->range;
   input.rig = std::move(seed->rig);
   input.clip = std::move(seed->clip);

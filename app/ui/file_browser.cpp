@@ -10,7 +10,7 @@
 #include <system_error>
 
 #include "app/ui/key_queue.h"
-#include "core/io/read_rig_file.h"
+#include "core/io/file_kind.h"
 
 namespace marionette::app {
 namespace {
@@ -45,7 +45,7 @@ void FileBrowser::ReadFolder() {
     std::error_code kind_error;
     if (entry.is_directory(kind_error)) {
       folders_.push_back(name);
-    } else if (entry.path().extension() == ".json" || io::IsBvhPath(name)) {
+    } else if (entry.path().extension() == ".json" || io::IsBvhPath(name) || io::IsGltfPath(name)) {
       files_.push_back(name);
     }
   }

@@ -1,6 +1,6 @@
 // A modal ImGui file browser for Open and Save As: the folder's entries (folders first, then
-// .json and .bvh files), a path field, and OK/Cancel. Enter accepts, Esc cancels, double-click
-// opens a folder or accepts a file.
+// .json, .bvh, .gltf and .glb files), a path field, and OK/Cancel. Enter accepts, Esc cancels,
+// double-click opens a folder or accepts a file.
 #pragma once
 
 #include <optional>

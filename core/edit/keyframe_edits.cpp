@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/kinematics/euler_angles_to_transform.h"
+
 namespace marionette::edit {
 namespace {
 
@@ -55,6 +57,10 @@ void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
   for (int bone : bones) {
     Track* track = TrackFor(&state->clip, bone);
     Key key{time, pose[static_cast<size_t>(bone)], interpolation};
+    if (track->quaternion) {  // an imported track stays a quaternion track
+      key.rotation = Quat(kinematics::EulerAnglesToRotation(key.xzx)).coeffs();
+      key.interpolation = animation::Interpolation::kLinear;
+    }
     if (const Key* existing = FindKey(track, time)) key.interpolation = existing->interpolation;
     PlaceKey(track, key);
   }

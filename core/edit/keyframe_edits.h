@@ -21,7 +21,8 @@ inline constexpr double kSameKeyTime = 1e-9;
 
 // Keys at `time` for each of `bones`, with the values of `pose` (#bones xzx degrees). An
 // existing key at that time is overwritten but keeps its interpolation; a new key gets
-// `interpolation`.
+// `interpolation`. On a quaternion track (imported) the key holds the rotation R(xzx) as a
+// quaternion and a new key is linear (slerp), so the track stays lossless.
 void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
                 const std::vector<Vec3>& pose,
                 animation::Interpolation interpolation = animation::Interpolation::kCatmullRom);

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/edit/read_rig_file.h"
 #include "core/gltf/rig_gltf_scene.h"
 #include "core/io/gltf_writer.h"
 #include "core/io/keyframe_file.h"
-#include "core/io/read_rig_file.h"
 #include "core/skinning/ensure_skin_weights.h"
 
 namespace marionette::edit {
@@ -29,7 +29,7 @@ namespace {
 Result<OpenedDocument> OpenKeyframeFile(const std::string& path) {
   Result<std::string> rig_path = io::ReadKeyframeRigPath(path);
   if (!rig_path.ok()) return rig_path.error();
-  Result<io::SeedRig> seed = io::ReadRigFile(*rig_path);
+  Result<io::SeedRig> seed = ReadRigFile(*rig_path);
   if (!seed.ok()) return seed.error();
   Result<io::KeyframeLoad> keys = io::ReadKeyframeFile(path, seed->rig.skeleton);
   if (!keys.ok()) return keys.error();
@@ -66,7 +66,7 @@ Status ExportDocument(const Document& document, const std::string& path) {
 
 Result<OpenedDocument> OpenDocument(const std::string& path) {
   if (io::IsKeyframeFile(path)) return OpenKeyframeFile(path);
-  Result<io::SeedRig> seed = io::ReadRigFile(path);
+  Result<io::SeedRig> seed = ReadRigFile(path);
   if (!seed.ok()) return seed.error();
   OpenedDocument opened;
   opened.warnings = seed->warnings;

@@ -68,6 +68,29 @@ TEST(EditorWindowTest, OpensBvhMotionAsARigWithoutAMesh) {
   EXPECT_LT(json["bones"][1]["y"], json["bones"][0]["y"]);  // the spine stands above the hips
 }
 
+// A glTF character opens as its first skin's rig (core/gltf/gltf_rig.h).
+TEST(EditorWindowTest, OpensAGltfCharacter) {
+  if (!HasDisplay()) GTEST_SKIP() << "DISPLAY is not set (scripts/test.sh starts Xvfb)";
+  const std::string file =
+      std::string(MARIONETTE_SHARED_DATA) + "/gltf/RiggedFigure/RiggedFigure.glb";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "shared data not found: " << file;
+  const std::string report =
+      (std::filesystem::temp_directory_path() / "marionette_gltf_report.json").string();
+  std::filesystem::remove(report);
+  const ProcessResult result =
+      RunShell("env MARIONETTE_EXIT_AFTER_FRAMES=5 MARIONETTE_REPORT_FILE='" + report + "' " +
+               Executable() + " '" + file + "'");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream in(report);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json json = nlohmann::json::parse(text.str(), nullptr, false);
+  ASSERT_FALSE(json.is_discarded()) << text.str();
+  EXPECT_EQ(json["modal"], "");  // opened without warnings
+  ASSERT_EQ(json["bones"].size(), 19u);
+  EXPECT_EQ(json["bones"][0]["bone"], "torso_joint_1");
+}
+
 TEST(EditorWindowTest, AFileThatCannotBeOpenedExits2BeforeAnyWindow) {
   const ProcessResult result = RunShell("env -u DISPLAY MARIONETTE_EXIT_AFTER_FRAMES=5 " +
                                         Executable() + " /nonexistent.json");

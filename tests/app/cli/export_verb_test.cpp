@@ -97,13 +97,26 @@ TEST(ExportVerb, BvhMotionPassesTheValidator) {
 TEST(ExportVerb, BadUsageExits2WithOneLine) {
   for (const std::string& args :
        {std::string("export"), std::string("export a.json"), std::string("export a.json -o a.obj"),
-        "export " + testing::SharedDataPath("gltf/SimpleSkin/SimpleSkin.gltf") + " -o b.glb",
+        // A glTF without a skin has no skeleton to export.
+        "export " + testing::SharedDataPath("gltf/InterpolationTest/InterpolationTest.glb") +
+            " -o /nonexistent/b.glb",
         std::string("export /nonexistent.json -o b.glb")}) {
     const testing::CommandResult result = testing::RunMarionette(args);
     EXPECT_EQ(result.exit_code, 2) << args;
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << result.err;
     EXPECT_TRUE(result.err.starts_with("marionette export: ")) << result.err;
   }
+}
+
+TEST(ExportVerb, AGltfCharacterComesOutAsItsRig) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/RiggedFigure/RiggedFigure.glb");
+  const std::string out =
+      Export(testing::SharedDataPath("gltf/RiggedFigure/RiggedFigure.glb"), "figure.glb");
+  ASSERT_FALSE(out.empty());
+  const testing::CommandResult info = testing::RunMarionette("info " + Quoted(out));
+  EXPECT_NE(info.out.find("skins: 1 (19 joints)"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("370 vertices"), std::string::npos) << info.out;
+  ExpectValid(out);
 }
 
 TEST(ExportVerb, AnOutputThatCannotBeWrittenExits1) {

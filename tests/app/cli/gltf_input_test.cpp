@@ -15,13 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-TEST(GltfInput, RecognisesGltfNames) {
-  EXPECT_TRUE(IsGltfPath("a/RiggedSimple.gltf"));
-  EXPECT_TRUE(IsGltfPath("Fox.GLB"));
-  EXPECT_FALSE(IsGltfPath("arm.json"));
-  EXPECT_FALSE(IsGltfPath("gltf"));
-}
-
 json Eval(const std::string& arguments) {
   const testing::CommandResult result = testing::RunMarionette("eval " + arguments + " -o -");
   EXPECT_EQ(result.exit_code, 0) << result.err;

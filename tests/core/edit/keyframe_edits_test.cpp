@@ -28,6 +28,26 @@ TEST(KeyframeEdits, InsertKeepsTracksAndKeysSortedAndOverwritesInPlace) {
   EXPECT_EQ(s.clip.tracks[1].keys[0].interpolation, Interpolation::kLinear);
 }
 
+TEST(KeyframeEdits, KeysOnAQuaternionTrackHoldTheRotationAsAQuaternion) {
+  DocumentState s;
+  animation::Track imported{1, {}, true};
+  imported.keys.push_back({0.0, Vec3::Zero(), Interpolation::kStep});
+  s.clip.tracks.push_back(imported);
+  std::vector<Vec3> pose(3, Vec3::Zero());
+  pose[1] = Vec3(0, 90, 0);  // R(0, 90, 0) = Rz(90°): (0, 0, sin 45°, cos 45°)
+  InsertKeys(&s, std::vector<int>{1}, 1.0, pose);
+  ASSERT_EQ(s.clip.tracks.size(), 1u);
+  const animation::Track& track = s.clip.tracks[0];
+  EXPECT_TRUE(track.quaternion);
+  ASSERT_EQ(track.keys.size(), 2u);
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR((track.keys[1].rotation - Vec4(0, 0, h, h)).norm(), 0, 1e-15);
+  EXPECT_EQ(track.keys[1].interpolation, Interpolation::kLinear);
+  InsertKeys(&s, std::vector<int>{1}, 0.0, pose);  // over the step key: it stays a step key
+  EXPECT_EQ(track.keys[0].interpolation, Interpolation::kStep);
+  EXPECT_NEAR((track.keys[0].rotation - Vec4(0, 0, h, h)).norm(), 0, 1e-15);
+}
+
 TEST(KeyframeEdits, DeleteRemovesEmptyTracks) {
   DocumentState s;
   const std::vector<int> bones = {1};

@@ -61,6 +61,28 @@ TEST(SaveDocument, KeysSavedFromTheEditorReopenWithTheSameStateAndBytes) {
   EXPECT_EQ(slurp(path), slurp(path2));
 }
 
+// glTF and BVH documents save as keyframe files naming their file, with their quaternion tracks
+// and root translation, and reopen as they were.
+TEST(SaveDocument, ImportedRigsSaveAndReopenWithTheirQuaternionsAndRootMotion) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/RiggedSimple/RiggedSimple.gltf");
+  for (const std::string& input :
+       {testing::SharedDataPath("gltf/RiggedSimple/RiggedSimple.gltf"),
+        std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/valid.bvh"}) {
+    Result<OpenedDocument> opened = OpenDocument(input);
+    ASSERT_TRUE(opened.ok()) << opened.error().message;
+    const animation::Clip& clip = opened->document->state().clip;
+    ASSERT_FALSE(clip.tracks.empty()) << input;
+    const std::string path = testing::MakeTempDir("imported") + "/motion.keys.json";
+    ASSERT_TRUE(SaveDocument(*opened->document, path).ok());
+    Result<OpenedDocument> again = OpenDocument(path);
+    ASSERT_TRUE(again.ok()) << again.error().message;
+    EXPECT_TRUE(again->warnings.empty()) << again->warnings.front();
+    EXPECT_EQ(again->document->state().clip.tracks, clip.tracks) << input;
+    EXPECT_EQ(again->document->state().clip.root_translation, clip.root_translation) << input;
+    EXPECT_EQ(again->document->state().range, opened->document->state().range) << input;
+  }
+}
+
 TEST(SaveDocument, AFailedOpenLeavesTheOpenDocumentUntouched) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
   Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("seed-rigs/robot-arm.json"));
