@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "core/animation/sample_track.h"
+#include "core/edit/open_document.h"
+#include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 #include "tests/support/rig_builders.h"
+#include "tests/support/test_data.h"
 
 namespace marionette::edit {
 namespace {
@@ -133,6 +137,47 @@ TEST(Editor, DeleteKeysAtPlayheadTakesTheSelectedBonesKeysWithinHalfAFrame) {
   EXPECT_TRUE(e.document().state().clip.tracks.empty());
   e.Undo();
   EXPECT_EQ(e.document().state().clip.KeyCount(), 3);
+}
+
+// An imported glTF character is posed by IK and keyed like any rig; its keys stay quaternions.
+TEST(Editor, AGltfCharacterIsPosedByIkAndKeyedIntoItsQuaternionTrack) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/RiggedFigure/RiggedFigure.glb");
+  Result<OpenedDocument> opened =
+      OpenDocument(testing::SharedDataPath("gltf/RiggedFigure/RiggedFigure.glb"));
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Editor e(std::move(opened->document));
+  const rig::Skeleton& s = e.document().rig().skeleton;
+  const int hand = s.FindBone("arm_joint_L_3");
+  ASSERT_GE(hand, 0);
+  e.SetPlayhead(0.5);
+  const Vec3 start =
+      kinematics::TransformedTips(s, e.CurrentTransforms())[static_cast<size_t>(hand)];
+  const Vec3 target = start + Vec3(0.05, 0.05, 0.05);
+  e.BeginIkDrag(hand);
+  for (int i = 0; i < 20; ++i) e.UpdateIkDrag(target);
+  ASSERT_TRUE(e.CommitDrag());
+  const Vec3 reached =
+      kinematics::TransformedTips(s, e.CurrentTransforms())[static_cast<size_t>(hand)];
+  EXPECT_LT((reached - target).norm(), 1e-3);
+  const std::vector<Vec3> posed = e.CurrentPose();
+  ASSERT_TRUE(e.InsertKeys());
+  e.SetPlayhead(0.0);
+  e.SetPlayhead(0.5);  // the keys, not the unkeyed edit, now give the pose
+  const std::vector<Vec3> keyed = e.CurrentPose();
+  for (int b = 0; b < s.size(); ++b) {
+    const Mat3 a = kinematics::EulerAnglesToRotation(posed[static_cast<size_t>(b)]);
+    const Mat3 k = kinematics::EulerAnglesToRotation(keyed[static_cast<size_t>(b)]);
+    EXPECT_LT((a - k).norm(), 1e-12) << s.bone(b).name;
+  }
+  int quaternion_tracks = 0;
+  for (const animation::Track& track : e.document().state().clip.tracks) {
+    if (!track.quaternion) continue;
+    ++quaternion_tracks;
+    const bool keyed_at_half = std::any_of(track.keys.begin(), track.keys.end(),
+                                           [](const animation::Key& k) { return k.time == 0.5; });
+    EXPECT_TRUE(keyed_at_half) << s.bone(track.bone).name;
+  }
+  EXPECT_GT(quaternion_tracks, 10);  // the imported tracks took the keys and stayed quaternions
 }
 
 TEST(Editor, CancelledDragLeavesNoStep) {

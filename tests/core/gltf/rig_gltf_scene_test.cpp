@@ -9,6 +9,7 @@
 #include "core/animation/sample_track.h"
 #include "core/character/default_character.h"
 #include "core/gltf/gltf_evaluation.h"
+#include "core/gltf/gltf_rig.h"
 #include "core/io/bvh_rig.h"
 #include "core/io/gltf_reader.h"
 #include "core/io/gltf_writer.h"
@@ -129,6 +130,22 @@ TEST(RigGltfScene, TheRobotArmsClipComesBackAtEveryFrame) {
   const Reimport r = ExportAndCompare(arm->rig, arm->clip, {24.0, 0, 144}, "arm.glb");
   EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);
   EXPECT_LE(r.worst_vertex, 1e-4 * r.diagonal);
+}
+
+// An imported glTF character (quaternion tracks, cubic splines and root translation included)
+// goes back out and comes back at every frame.
+TEST(RigGltfScene, AGltfCharactersQuaternionTracksComeBackAtEveryFrame) {
+  for (const char* file :
+       {"gltf/RiggedFigure/RiggedFigure.glb", "gltf/SkinSamplerTest/SkinSamplerTest.gltf"}) {
+    MARIONETTE_REQUIRE_SHARED_DATA(file);
+    Result<io::SeedRig> rig = ReadGltfRig(testing::SharedDataPath(file));
+    ASSERT_TRUE(rig.ok()) << rig.error().message;
+    ASSERT_TRUE(rig->clip.tracks.at(0).quaternion);
+    const int end = static_cast<int>(std::ceil(rig->clip.EndTime() * 24));
+    const Reimport r = ExportAndCompare(rig->rig, rig->clip, {24.0, 0, end}, "figure.glb");
+    EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal) << file;
+    EXPECT_LE(r.worst_vertex, 1e-4 * r.diagonal) << file;
+  }
 }
 
 TEST(RigGltfScene, BvhMotionWithRootTranslationComesBackAtEveryFrame) {
