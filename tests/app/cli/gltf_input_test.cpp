@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -78,6 +79,31 @@ TEST(GltfInput, InfoAndClipErrors) {
   const testing::CommandResult pose =
       testing::RunMarionette("eval " + path + " --pose p.json -o -");
   EXPECT_EQ(pose.exit_code, 2);
+}
+
+// The bad files the interchange must refuse (tests/data/gltf and tests/data/bvh, their README.md
+// says what is wrong with each), through every verb that reads them: exit 2 and one line that
+// names the file, before anything is written.
+TEST(GltfInput, EveryVerbRefusesTheBadFilesWithOneLineAndExit2) {
+  const std::string data = std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/";
+  const std::string out = testing::MakeTempDir("refused") + "/out.glb";
+  for (const std::string name :
+       {"gltf/truncated.glb", "gltf/accessor_out_of_bounds.gltf", "gltf/joints_out_of_range.gltf",
+        "gltf/node_cycle.gltf", "gltf/nan_animation_key.gltf", "gltf/missing_bin.gltf",
+        "bvh/wrong_channel_count.bvh", "bvh/nan_key.bvh", "bvh/truncated.bvh"}) {
+    const std::string file = "'" + data + name + "'";
+    for (const std::string& command :
+         {"info " + file, "eval " + file + " -o -", "export " + file + " -o '" + out + "'",
+          "ik " + file + " --target a=0,0,0 -o -"}) {
+      const testing::CommandResult result = testing::RunMarionette(command);
+      EXPECT_EQ(result.exit_code, 2) << command << "\n" << result.err;
+      const std::string base = name.substr(name.find('/') + 1);
+      EXPECT_NE(result.err.find(base), std::string::npos) << command << "\n" << result.err;
+      EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << command << "\n" << result.err;
+      EXPECT_EQ(result.out, "") << command;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
