@@ -37,8 +37,8 @@ struct Key {
 };
 
 struct Track {
-  int bone = -1;          // index into the skeleton
-  std::vector<Key> keys;  // strictly increasing times
+  int bone = -1;            // index into the skeleton
+  std::vector<Key> keys;    // strictly increasing times
   bool quaternion = false;  // keys hold `rotation` (imported, lossless) instead of `xzx`
 
   bool operator==(const Track&) const = default;
