@@ -25,6 +25,15 @@ bool WantsHelp(const std::vector<std::string>& args) {
   return false;
 }
 
+int ReportError(const std::string& verb, const std::string& message, int exit_code) {
+  std::cerr << "marionette " << verb << ": " << message << "\n";
+  return exit_code;
+}
+
+int UsageError(const std::string& verb, const std::string& message) {
+  return ReportError(verb, message + " (see marionette " + verb + " --help)");
+}
+
 int WriteOutput(const std::string& verb, const std::string& output, const std::string& text) {
   if (output == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);

@@ -35,6 +35,11 @@ bool WantsHelp(const std::vector<std::string>& args);
 // exit code; a failure is reported on stderr as "marionette <verb>: <message>".
 int WriteOutput(const std::string& verb, const std::string& output, const std::string& text);
 
+// Prints "marionette <verb>: <message>" on stderr and returns `exit_code`.
+int ReportError(const std::string& verb, const std::string& message, int exit_code = kExitBadInput);
+// A usage error: as ReportError with " (see marionette <verb> --help)" added; returns 2.
+int UsageError(const std::string& verb, const std::string& message);
+
 // Parses a whole decimal number (no trailing characters, finite); nullopt otherwise.
 std::optional<double> ParseDouble(const std::string& text);
 std::optional<int> ParseInt(const std::string& text);

@@ -208,27 +208,23 @@ int RunEval(const std::vector<std::string>& args) {
   EvalOptions options;
   std::string error;
   if (!ParseEvalArgs(args, &options, &error)) {
-    std::cerr << "marionette eval: " << error << " (see marionette eval --help)\n";
-    return kExitBadInput;
+    return UsageError("eval", error);
   }
   if (io::IsGltfPath(options.input)) {
     Result<io::EvalDocument> document = EvaluateGltf(options);
     if (!document.ok()) {
-      std::cerr << "marionette eval: " << document.error().message << "\n";
-      return kExitBadInput;
+      return ReportError("eval", document.error().message);
     }
     return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
   }
   Result<LoadedInput> input = LoadEvalInput(options);
   if (!input.ok()) {
-    std::cerr << "marionette eval: " << input.error().message << "\n";
-    return kExitBadInput;
+    return ReportError("eval", input.error().message);
   }
   for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
   Result<io::EvalDocument> document = EvaluateAll(*input, options);
   if (!document.ok()) {
-    std::cerr << "marionette eval: " << document.error().message << "\n";
-    return kExitBadInput;
+    return ReportError("eval", document.error().message);
   }
   return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
 }

@@ -58,19 +58,16 @@ int RunExport(const std::vector<std::string>& args) {
   ExportOptions options;
   std::string error;
   if (!ParseExportArgs(args, &options, &error)) {
-    std::cerr << "marionette export: " << error << " (see marionette export --help)\n";
-    return kExitBadInput;
+    return UsageError("export", error);
   }
   Result<edit::OpenedDocument> opened = edit::OpenDocument(options.input);
   if (!opened.ok()) {
-    std::cerr << "marionette export: " << opened.error().message << "\n";
-    return kExitBadInput;
+    return ReportError("export", opened.error().message);
   }
   for (const std::string& warning : opened->warnings) std::cerr << "warning: " << warning << "\n";
   const Status written = edit::ExportDocument(*opened->document, options.output);
   if (!written.ok()) {
-    std::cerr << "marionette export: " << written.error().message << "\n";
-    return kExitFailure;
+    return ReportError("export", written.error().message, kExitFailure);
   }
   return kExitOk;
 }

@@ -186,8 +186,7 @@ int Draw(const LoadedInput& input, const RenderOptions& options) {
       input.rig.skeleton, xzx, animation::SampleRootTranslation(input.clip, options.time));
   Result<std::unique_ptr<render::HiddenGlContext>> context = render::HiddenGlContext::Create();
   if (!context.ok()) {
-    std::cerr << "marionette render: " << context.error().message << "\n";
-    return kExitFailure;
+    return ReportError("render", context.error().message, kExitFailure);
   }
   Result<std::unique_ptr<render::SceneRenderer>> renderer =
       render::SceneRenderer::Create(input.rig);
@@ -204,8 +203,7 @@ int Draw(const LoadedInput& input, const RenderOptions& options) {
   const Status written =
       render::WritePng(options.output, options.width, options.height, target.ReadRgba());
   if (!written.ok()) {
-    std::cerr << "marionette render: " << written.error().message << "\n";
-    return kExitFailure;
+    return ReportError("render", written.error().message, kExitFailure);
   }
   return kExitOk;
 }
@@ -220,16 +218,14 @@ int RunRender(const std::vector<std::string>& args) {
   RenderOptions options;
   std::string error;
   if (!ParseRenderArgs(args, &options, &error)) {
-    std::cerr << "marionette render: " << error << " (see marionette render --help)\n";
-    return kExitBadInput;
+    return UsageError("render", error);
   }
   Result<LoadedInput> input = LoadInput(options.input);
   if (input.ok() && !options.anim_file.empty()) {
     if (Status s = ApplyKeyframeFile(options.anim_file, &*input); !s.ok()) input = s.error();
   }
   if (!input.ok()) {
-    std::cerr << "marionette render: " << input.error().message << "\n";
-    return kExitBadInput;
+    return ReportError("render", input.error().message);
   }
   for (const std::string& warning : input->warnings) {
     std::cerr << "marionette render: warning: " << warning << "\n";

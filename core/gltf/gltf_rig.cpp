@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/base/error_location.h"
+#include "core/gltf/gltf_evaluation.h"
 #include "core/io/gltf_reader.h"
 #include "core/rig/make_bone.h"
 
@@ -26,17 +27,6 @@ Mat3 Orthonormal(const Mat3& m) {
   return svd.matrixU() * svd.matrixV().transpose();
 }
 
-Affine NodeLocal(const io::GltfNode& node) {
-  Affine local = Affine::Identity();
-  if (node.has_matrix) {
-    local.matrix() = node.matrix;
-  } else {
-    local.translation() = node.translation;
-    local.linear() = node.rotation.normalized().toRotationMatrix() * node.scale.asDiagonal();
-  }
-  return local;
-}
-
 // What the mapping needs of the scene and the first skin.
 struct Joints {
   const GltfScene* scene = nullptr;
@@ -45,7 +35,18 @@ struct Joints {
   std::vector<Affine> binds;    // inverseBindMatrix⁻¹, mesh space
   std::vector<Mat3> bind_axes;  // their orthonormalised rotations
   std::vector<Affine> ibms;     // inverseBindMatrix
+  // The rest transform from joint i's parent joint's node to joint i's node's parent (the
+  // nodes strictly between; for a root joint: the global rest transform of its node's parent).
+  std::vector<Affine> betweens;
 };
+
+// Joint i's `betweens` entry from the nodes' global rest transforms.
+Affine Between(const GltfScene& scene, const AffineList& globals, int node, int parent_node) {
+  const int above = scene.nodes[static_cast<size_t>(node)].parent;
+  const Affine from_above = above < 0 ? Affine::Identity() : globals[static_cast<size_t>(above)];
+  if (parent_node < 0) return from_above;
+  return globals[static_cast<size_t>(parent_node)].inverse() * from_above;
+}
 
 Joints ReadJoints(const GltfScene& scene) {
   Joints j;
@@ -66,22 +67,13 @@ Joints ReadJoints(const GltfScene& scene) {
     }
     j.parents.push_back(parent);
   }
-  return j;
-}
-
-// The product of the rest local transforms of the nodes strictly between joint i's parent
-// joint's node and joint i's node (for a root joint: the global rest transform of its parent).
-Affine BetweenTransform(const Joints& j, int i) {
-  const GltfScene& scene = *j.scene;
-  const int stop = j.parents[static_cast<size_t>(i)] < 0
-                       ? -1
-                       : j.nodes[static_cast<size_t>(j.parents[static_cast<size_t>(i)])];
-  Affine between = Affine::Identity();
-  for (int n = scene.nodes[static_cast<size_t>(j.nodes[static_cast<size_t>(i)])].parent;
-       n >= 0 && n != stop; n = scene.nodes[static_cast<size_t>(n)].parent) {
-    between = NodeLocal(scene.nodes[static_cast<size_t>(n)]) * between;
+  const AffineList globals = GlobalTransforms(scene, LocalTransforms(scene, -1, 0.0));
+  for (size_t i = 0; i < j.nodes.size(); ++i) {
+    const int parent = j.parents[i];
+    j.betweens.push_back(Between(scene, globals, j.nodes[i],
+                                 parent < 0 ? -1 : j.nodes[static_cast<size_t>(parent)]));
   }
-  return between;
+  return j;
 }
 
 std::string BoneName(const std::string& node_name, int i, std::set<std::string>* used) {
@@ -195,8 +187,8 @@ std::optional<animation::Track> RotationTrack(const Joints& j, const rig::Skelet
   const Mat3 frame = skeleton.bone(bone).rest_T.linear();
   const int p = j.parents[static_cast<size_t>(i)];
   const Mat3 parent_axes = p < 0 ? Mat3::Identity() : j.bind_axes[static_cast<size_t>(p)];
-  const Quat a(
-      Mat3(frame.transpose() * parent_axes * Orthonormal(BetweenTransform(j, i).linear())));
+  const Quat a(Mat3(frame.transpose() * parent_axes *
+                    Orthonormal(j.betweens[static_cast<size_t>(i)].linear())));
   const Quat b(Mat3(j.bind_axes[static_cast<size_t>(i)].transpose() * frame));
   animation::Track track;
   track.bone = bone;
@@ -277,7 +269,7 @@ void AddRootTranslation(const Joints& j, int animation, io::SeedRig* out) {
   const int root =
       static_cast<int>(std::find(j.parents.begin(), j.parents.end(), -1) - j.parents.begin());
   if (root >= static_cast<int>(j.nodes.size())) return;
-  const Affine parent = BetweenTransform(j, root);
+  const Affine parent = j.betweens[static_cast<size_t>(root)];
   const Vec3 bind = j.binds[static_cast<size_t>(root)].translation();
   const int node = j.nodes[static_cast<size_t>(root)];
   const GltfChannel* channel = FindChannel(*j.scene, animation, node, GltfPath::kTranslation);
@@ -305,7 +297,8 @@ void AddRootTranslation(const Joints& j, int animation, io::SeedRig* out) {
 Vec3 BindTranslation(const Joints& j, int i) {
   const int p = j.parents[static_cast<size_t>(i)];
   const Vec3 at = j.binds[static_cast<size_t>(i)].translation();
-  return BetweenTransform(j, i).inverse() * (p < 0 ? at : j.ibms[static_cast<size_t>(p)] * at);
+  return j.betweens[static_cast<size_t>(i)].inverse() *
+         (p < 0 ? at : j.ibms[static_cast<size_t>(p)] * at);
 }
 
 std::string NodeName(const GltfScene& scene, int node) {
@@ -358,8 +351,7 @@ void WarnAboutWhatIsLeftOut(const Joints& j, int animation, double size, io::See
     }
     if (!what.empty()) {
       out->warnings.push_back("the animation of " + NodeName(scene, c.node) + " (" +
-                              (c.path == GltfPath::kTranslation ? "translation" : "scale") +
-                              ") is left out: " + what);
+                              io::GltfPathName(c.path) + ") is left out: " + what);
     }
   }
   if (other_nodes.empty()) return;

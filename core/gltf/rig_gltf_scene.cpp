@@ -13,7 +13,7 @@ namespace {
 Affine RestLocal(const rig::Skeleton& skeleton, int i) {
   const rig::Bone& bone = skeleton.bone(i);
   if (bone.parent < 0) return bone.rest_T;
-  return skeleton.bone(bone.parent).rest_T.inverse(Eigen::Isometry) * bone.rest_T;
+  return skeleton.rest_inverse(bone.parent) * bone.rest_T;
 }
 
 void AddBoneNodes(const rig::Skeleton& skeleton, io::GltfScene* scene) {
@@ -72,8 +72,7 @@ void AddSkin(const rig::Rig& rig, io::GltfScene* scene) {
   skin.name = rig.name;
   for (int i = 0; i < rig.skeleton.size(); ++i) {
     skin.joints.push_back(i);
-    skin.inverse_bind_matrices.push_back(
-        rig.skeleton.bone(i).rest_T.inverse(Eigen::Isometry).matrix());
+    skin.inverse_bind_matrices.push_back(rig.skeleton.rest_inverse(i).matrix());
   }
   skin.skeleton = scene->scene_roots.empty() ? -1 : scene->scene_roots.front();
   scene->skins.push_back(std::move(skin));

@@ -13,16 +13,17 @@ namespace marionette::io {
 namespace {
 
 std::optional<GltfPath> ParsePath(const std::string& path) {
-  if (path == "translation") return GltfPath::kTranslation;
-  if (path == "rotation") return GltfPath::kRotation;
-  if (path == "scale") return GltfPath::kScale;
+  for (GltfPath p : {GltfPath::kTranslation, GltfPath::kRotation, GltfPath::kScale}) {
+    if (path == GltfPathName(p)) return p;
+  }
   return std::nullopt;
 }
 
 std::optional<GltfInterpolation> ParseInterpolation(const std::string& interpolation) {
-  if (interpolation == "STEP") return GltfInterpolation::kStep;
-  if (interpolation == "LINEAR") return GltfInterpolation::kLinear;
-  if (interpolation == "CUBICSPLINE") return GltfInterpolation::kCubicSpline;
+  for (GltfInterpolation i :
+       {GltfInterpolation::kStep, GltfInterpolation::kLinear, GltfInterpolation::kCubicSpline}) {
+    if (interpolation == GltfInterpolationName(i)) return i;
+  }
   return std::nullopt;
 }
 

@@ -54,6 +54,16 @@ struct GltfSkin {
 enum class GltfPath { kTranslation, kRotation, kScale };
 enum class GltfInterpolation { kStep, kLinear, kCubicSpline };
 
+// The specification's names, for the reader, the writer and messages.
+inline const char* GltfPathName(GltfPath path) {
+  constexpr const char* kNames[] = {"translation", "rotation", "scale"};
+  return kNames[static_cast<int>(path)];
+}
+inline const char* GltfInterpolationName(GltfInterpolation interpolation) {
+  constexpr const char* kNames[] = {"STEP", "LINEAR", "CUBICSPLINE"};
+  return kNames[static_cast<int>(interpolation)];
+}
+
 struct GltfChannel {
   int node = -1;
   GltfPath path = GltfPath::kTranslation;

@@ -182,30 +182,6 @@ tinygltf::Skin WriteSkin(const GltfSkin& skin, ModelBuilder* b) {
   return out;
 }
 
-const char* PathName(GltfPath path) {
-  switch (path) {
-    case GltfPath::kTranslation:
-      return "translation";
-    case GltfPath::kRotation:
-      return "rotation";
-    case GltfPath::kScale:
-      return "scale";
-  }
-  return "translation";
-}
-
-const char* InterpolationName(GltfInterpolation interpolation) {
-  switch (interpolation) {
-    case GltfInterpolation::kStep:
-      return "STEP";
-    case GltfInterpolation::kLinear:
-      return "LINEAR";
-    case GltfInterpolation::kCubicSpline:
-      return "CUBICSPLINE";
-  }
-  return "LINEAR";
-}
-
 tinygltf::Animation WriteAnimation(const GltfAnimation& animation, ModelBuilder* b) {
   tinygltf::Animation out;
   out.name = animation.name;
@@ -217,12 +193,12 @@ tinygltf::Animation WriteAnimation(const GltfAnimation& animation, ModelBuilder*
     sampler.output =
         b->AddFloats(RowMajorFloats(channel.values),
                      width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, width, 0, false);
-    sampler.interpolation = InterpolationName(channel.interpolation);
+    sampler.interpolation = GltfInterpolationName(channel.interpolation);
     out.samplers.push_back(sampler);
     tinygltf::AnimationChannel target;
     target.sampler = static_cast<int>(out.samplers.size()) - 1;
     target.target_node = channel.node;
-    target.target_path = PathName(channel.path);
+    target.target_path = GltfPathName(channel.path);
     out.channels.push_back(target);
   }
   return out;

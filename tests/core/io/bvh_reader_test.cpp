@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/bad_file.h"
 #include "tests/support/test_data.h"
 
 namespace marionette::io {
@@ -194,20 +195,8 @@ TEST(BvhReader, CorpusFiles) {
 }
 
 // The bad files of the corpus, each with the whole message it must give.
-struct BadFile {
-  std::string file;      // in tests/data/bvh
-  std::string expected;  // the whole message
-};
-
-void PrintTo(const BadFile& bad, std::ostream* out) { *out << bad.file; }
-
-std::string BadFileName(const ::testing::TestParamInfo<BadFile>& info) {
-  std::string name = info.param.file;
-  for (char& c : name) {
-    if (c == '.') c = '_';
-  }
-  return name;
-}
+using testing::BadFile;  // files in tests/data/bvh
+using testing::BadFileName;
 
 std::vector<BadFile> BadFiles() {
   return {

@@ -11,6 +11,7 @@
 #include "core/io/gltf_reader.h"
 #include "core/io/read_file_bytes.h"
 #include "tests/core/io/gltf_test_files.h"
+#include "tests/support/bad_file.h"
 #include "tests/support/test_data.h"
 
 namespace marionette::io {
@@ -18,20 +19,8 @@ namespace {
 
 const std::string kCorpus = std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/gltf";
 
-struct BadFile {
-  std::string file;      // in tests/data/gltf
-  std::string expected;  // the whole message
-};
-
-void PrintTo(const BadFile& bad, std::ostream* out) { *out << bad.file; }
-
-std::string BadFileName(const ::testing::TestParamInfo<BadFile>& info) {
-  std::string name = info.param.file;
-  for (char& c : name) {
-    if (c == '.') c = '_';
-  }
-  return name;
-}
+using testing::BadFile;  // files in tests/data/gltf
+using testing::BadFileName;
 
 std::vector<BadFile> BadFiles() {
   return {
