@@ -48,7 +48,8 @@ using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMaj
 using Vec = Eigen::VectorXd;
 
 // Every glTF file under ../shared/data/gltf (EverySharedSampleIsListed keeps the list complete).
-const std::vector<std::string> kSampleFiles = {"gltf/InterpolationTest/InterpolationTest.glb",
+const std::vector<std::string> kSampleFiles = {"gltf/Fox/Fox.glb",
+                                               "gltf/InterpolationTest/InterpolationTest.glb",
                                                "gltf/RecursiveSkeletons/RecursiveSkeletons.glb",
                                                "gltf/RiggedFigure/RiggedFigure.glb",
                                                "gltf/RiggedSimple/RiggedSimple.gltf",
