@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/cli_args.h"
@@ -24,10 +25,16 @@ struct TargetArg {
   Vec3 position = Vec3::Zero();
 };
 
+struct ChainArg {
+  std::string bone;  // index or name, resolved after loading
+  int length = 0;
+};
+
 struct IkOptions {
   std::string input, output, from_pose, solver = "fast";
   std::vector<TargetArg> targets;
-  std::vector<std::string> pins, locks;
+  std::vector<ChainArg> chains;
+  std::vector<std::string> pins, position_pins, locks;
   int max_iterations = -1;  // -1: the solver's default
   double tolerance = -1;    // -1: 1e-6 × rig size
 };
@@ -55,6 +62,20 @@ bool ParseTarget(const std::string& text, TargetArg* target, std::string* error)
   return true;
 }
 
+// "BONE=N" with N a whole number ≥ 0.
+bool ParseChain(const std::string& text, ChainArg* chain, std::string* error) {
+  const size_t eq = text.rfind('=');
+  const std::optional<int> n =
+      eq == std::string::npos ? std::nullopt : ParseInt(text.substr(eq + 1));
+  if (eq == std::string::npos || eq == 0 || !n || *n < 0) {
+    *error = "--chain " + text + ": expected BONE=N with N a whole number ≥ 0 (0: to the root)";
+    return false;
+  }
+  chain->bone = text.substr(0, eq);
+  chain->length = *n;
+  return true;
+}
+
 bool ParseNumberOption(const std::string& arg, const std::string& value, IkOptions* options,
                        std::string* error) {
   if (arg == "--max-iters") {
@@ -72,7 +93,8 @@ bool ParseNumberOption(const std::string& arg, const std::string& value, IkOptio
 bool ParseOption(const std::string& arg, ArgCursor* cursor, IkOptions* options,
                  std::string* error) {
   static const std::vector<std::string> kValued = {
-      "--target", "--pin", "--lock", "--solver", "--from-pose", "--max-iters", "--tolerance", "-o"};
+      "--target", "--pin",       "--pin-position", "--chain",     "--lock",
+      "--solver", "--from-pose", "--max-iters",    "--tolerance", "-o"};
   if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
     *error = "unknown option " + arg;
     return false;
@@ -86,7 +108,12 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, IkOptions* options,
   if (arg == "--max-iters" || arg == "--tolerance") {
     return ParseNumberOption(arg, value, options, error);
   }
+  if (arg == "--chain") {
+    options->chains.emplace_back();
+    return ParseChain(value, &options->chains.back(), error);
+  }
   if (arg == "--pin") options->pins.push_back(value);
+  if (arg == "--pin-position") options->position_pins.push_back(value);
   if (arg == "--lock") options->locks.push_back(value);
   if (arg == "--from-pose") options->from_pose = value;
   if (arg == "-o") options->output = value;
@@ -124,22 +151,41 @@ int ResolveBone(const rig::Skeleton& skeleton, const std::string& text) {
   return skeleton.FindBone(text);
 }
 
-Result<ik::IkProblem> BuildProblem(const rig::Skeleton& skeleton, const IkOptions& options) {
+// The chain length of `bone`: the last --chain for it, else the input's handle set-up on it,
+// else 0 (up to the root).
+int ChainOf(const rig::Skeleton& skeleton, const LoadedInput& input, const IkOptions& options,
+            int bone) {
+  int length = 0;
+  if (const rig::IkHandleSetup* h = rig::FindHandle(input.ik_handles, bone)) length = h->chain;
+  for (const ChainArg& chain : options.chains) {
+    if (ResolveBone(skeleton, chain.bone) == bone) length = chain.length;
+  }
+  return length;
+}
+
+Result<ik::IkProblem> BuildProblem(const LoadedInput& input, const IkOptions& options) {
+  const rig::Skeleton& skeleton = input.rig.skeleton;
   ik::IkProblem problem;
   auto resolve = [&](const std::string& text, const char* what) -> Result<int> {
     const int bone = ResolveBone(skeleton, text);
     if (bone < 0) return Error{std::string(what) + " " + text + ": no such bone"};
     return bone;
   };
+  for (const ChainArg& chain : options.chains) {
+    if (Result<int> bone = resolve(chain.bone, "--chain"); !bone.ok()) return bone.error();
+  }
   for (const TargetArg& target : options.targets) {
     Result<int> bone = resolve(target.bone, "--target");
     if (!bone.ok()) return bone.error();
-    problem.handles.push_back({*bone, target.position, 1.0});
+    problem.handles.push_back(
+        {*bone, target.position, 1.0, ChainOf(skeleton, input, options, *bone)});
   }
-  for (const std::string& pin : options.pins) {
-    Result<int> bone = resolve(pin, "--pin");
-    if (!bone.ok()) return bone.error();
-    problem.pins.push_back(*bone);
+  for (const bool position_only : {false, true}) {
+    for (const std::string& pin : position_only ? options.position_pins : options.pins) {
+      Result<int> bone = resolve(pin, position_only ? "--pin-position" : "--pin");
+      if (!bone.ok()) return bone.error();
+      problem.pins.push_back({*bone, !position_only, ChainOf(skeleton, input, options, *bone)});
+    }
   }
   for (const std::string& lock : options.locks) {
     Result<int> bone = resolve(lock, "--lock");
@@ -204,13 +250,19 @@ int Fail(int code, const std::string& message) {
 
 const char* IkHelp() {
   return "usage: marionette ik INPUT --target BONE=x,y,z [--target ...] [--pin BONE]...\n"
-         "                     [--lock BONE]... [--solver seed|fast] [--from-pose FILE]\n"
+         "                     [--pin-position BONE]... [--chain BONE=N]... [--lock BONE]...\n"
+         "                     [--solver seed|fast] [--from-pose FILE]\n"
          "                     [--max-iters N] [--tolerance T] -o OUT|-\n"
          "Solves inverse kinematics: moves the bones so each target bone's tip reaches its\n"
          "target (posed space, rig units), within the rig's joint limits, and writes the pose\n"
          "as JSON (format marionette-ik, version 1; its \"pose\" is what eval --pose reads).\n"
          "  --target BONE=x,y,z  pull BONE's tip (index or name) to x,y,z (repeatable)\n"
-         "  --pin BONE           hold BONE's tip where it is in the start pose (repeatable)\n"
+         "  --pin BONE           hold BONE's tip and orientation as in the start pose (planted;\n"
+         "                       the seed solver holds the tip only) (repeatable)\n"
+         "  --pin-position BONE  hold BONE's tip only; the bone may turn about it (repeatable)\n"
+         "  --chain BONE=N       a target or pin on BONE moves it and at most N ancestors\n"
+         "                       (0: up to the root; default: the file's IK handle set-up, else "
+         "0)\n"
          "  --lock BONE          keep BONE's angles (repeatable)\n"
          "  --solver seed|fast   the lecture's gradient descent, or the fast solver (default)\n"
          "  --from-pose FILE     start pose (a pose file; default: the rest pose)\n"
@@ -234,7 +286,7 @@ int RunIk(const std::vector<std::string>& args) {
   if (!input.ok()) return Fail(kExitBadInput, input.error().message);
   for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
   const rig::Skeleton& skeleton = input->rig.skeleton;
-  Result<ik::IkProblem> problem = BuildProblem(skeleton, options);
+  Result<ik::IkProblem> problem = BuildProblem(*input, options);
   if (!problem.ok()) {
     return Fail(kExitBadInput, BaseName(options.input) + ": " + problem.error().message);
   }

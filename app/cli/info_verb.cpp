@@ -2,6 +2,8 @@
 
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
@@ -63,6 +65,16 @@ void DescribeBones(const LoadedInput& input, std::ostream& out) {
   }
 }
 
+// "hand.L (chain 3)", "foot.L (planted, chain 2)", "bone_4 (pinned, position only)".
+std::string HandleText(const rig::Skeleton& s, const rig::IkHandleSetup& h) {
+  std::vector<std::string> notes;
+  if (h.pinned) notes.push_back(h.position_only ? "pinned, position only" : "planted");
+  if (h.chain > 0) notes.push_back("chain " + std::to_string(h.chain));
+  std::string text = s.bone(h.bone).name;
+  for (size_t i = 0; i < notes.size(); ++i) text += (i == 0 ? " (" : ", ") + notes[i];
+  return notes.empty() ? text : text + ")";
+}
+
 void Describe(const LoadedInput& input, std::ostream& out) {
   const rig::Rig& rig = input.rig;
   const rig::Skeleton& s = rig.skeleton;
@@ -90,8 +102,8 @@ void Describe(const LoadedInput& input, std::ostream& out) {
         << input.range->fps << " fps";
   }
   out << "\n  IK handles:";
-  if (input.ik_handle_bones.empty()) out << " none";
-  for (int b : input.ik_handle_bones) out << " " << s.bone(b).name;
+  if (input.ik_handles.empty()) out << " none";
+  for (const rig::IkHandleSetup& h : input.ik_handles) out << " " << HandleText(s, h);
   out << "\n";
   DescribeBones(input, out);
 }

@@ -33,7 +33,7 @@ Result<LoadedInput> LoadRig(const std::string& path) {
   input.range = seed->range;
   input.rig = std::move(seed->rig);
   input.clip = std::move(seed->clip);
-  input.ik_handle_bones = std::move(seed->ik_handle_bones);
+  for (int bone : seed->ik_handle_bones) input.ik_handles.push_back({bone, false});
   input.warnings = std::move(seed->warnings);
   skinning::EnsureSkinWeights(&input.rig, &input.warnings);
   return input;
@@ -70,10 +70,7 @@ Status ApplyKeyframeFile(const std::string& path, LoadedInput* input) {
   Result<io::KeyframeLoad> load = io::ReadKeyframeFile(path, input->rig.skeleton);
   if (!load.ok()) return load.error();
   input->clip = std::move(load->document.clip);
-  input->ik_handle_bones.clear();
-  for (const rig::IkHandleSetup& handle : load->document.handles) {
-    input->ik_handle_bones.push_back(handle.bone);
-  }
+  input->ik_handles = std::move(load->document.handles);
   for (std::string& warning : load->warnings) input->warnings.push_back(std::move(warning));
   return Status::Ok();
 }

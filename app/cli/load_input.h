@@ -8,6 +8,7 @@
 #include "core/animation/time_range.h"
 #include "core/animation/track.h"
 #include "core/base/result.h"
+#include "core/rig/ik_handle_setup.h"
 #include "core/rig/rig.h"
 
 namespace marionette::cli {
@@ -16,10 +17,11 @@ struct LoadedInput {
   std::string path;
   std::string kind;  // "seed rig", "BVH motion" or "keyframe file"
   rig::Rig rig;
-  animation::Clip clip;                       // the file's animation (may have no tracks)
-  std::vector<int> ik_handle_bones;           // default IK handles
-  std::vector<std::string> warnings;          // printed to stderr by the verbs
-  std::optional<animation::TimeRange> range;  // the file's frame rate and range (BVH), if any
+  animation::Clip clip;                        // the file's animation (may have no tracks)
+  std::vector<rig::IkHandleSetup> ik_handles;  // the IK handle set-up (seed rigs: chains to
+                                               // the root, not pinned)
+  std::vector<std::string> warnings;           // printed to stderr by the verbs
+  std::optional<animation::TimeRange> range;   // the file's frame rate and range (BVH), if any
 };
 
 // Reads `path` by its kind: a keyframe file (a name ending in ".keys.json", or a ".json" whose
@@ -35,7 +37,7 @@ Result<LoadedInput> LoadKeyframeInput(const std::string& path);
 
 // Reads the keyframe file at `path` against input->rig's skeleton (bones matched by name; a
 // fingerprint that differs gives warnings): its keys replace input->clip, its IK handles
-// input->ik_handle_bones, its warnings are appended. On error *input is unchanged.
+// input->ik_handles, its warnings are appended. On error *input is unchanged.
 Status ApplyKeyframeFile(const std::string& path, LoadedInput* input);
 
 }  // namespace marionette::cli

@@ -20,10 +20,11 @@ Result<DefaultCharacter> MakeDefaultCharacter(double cell_size) {
   character.rig.weights = std::move(weights).value();
   character.clip = WaveClip(character.rig.skeleton);
   const rig::Skeleton& skeleton = character.rig.skeleton;
-  character.handles = {{skeleton.FindBone("hand.L"), false},
-                       {skeleton.FindBone("hand.R"), false},
-                       {skeleton.FindBone("foot.L"), true},
-                       {skeleton.FindBone("foot.R"), true}};
+  // Hands reach up to the clavicle, feet up to the thigh; the feet are planted.
+  character.handles = {{skeleton.FindBone("hand.L"), false, kHandChain},
+                       {skeleton.FindBone("hand.R"), false, kHandChain},
+                       {skeleton.FindBone("foot.L"), true, kFootChain},
+                       {skeleton.FindBone("foot.R"), true, kFootChain}};
   return character;
 }
 

@@ -13,10 +13,15 @@ namespace marionette::character {
 // Grid cell of the skin's marching tetrahedra, metres: about 22k vertices.
 inline constexpr double kDefaultCellSize = 0.02;
 
+// IK chain lengths of the handles (rig::IkHandleSetup::chain): hand, forearm, upper arm and
+// clavicle; foot, shin and thigh.
+inline constexpr int kHandChain = 3;
+inline constexpr int kFootChain = 2;
+
 struct DefaultCharacter {
   rig::Rig rig;          // HumanoidSkeleton, BodyMesh skin (closed, manifold), bone heat weights
   animation::Clip clip;  // WaveClip
-  std::vector<rig::IkHandleSetup> handles;  // hand.L, hand.R (free), foot.L, foot.R (pinned)
+  std::vector<rig::IkHandleSetup> handles;  // hand.L, hand.R (free), foot.L, foot.R (planted)
 };
 
 // Builds the character; fails only if the weights cannot be computed.

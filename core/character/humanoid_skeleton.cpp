@@ -1,6 +1,7 @@
 #include "core/character/humanoid_skeleton.h"
 
 #include <cassert>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,35 @@ rig::Bone MakeBone(const BoneSpec& spec, int parent, int index) {
   return bone;
 }
 
+// How the fast IK solver treats the body (rig::Bone::stiffness, preferred_xzx): the hips and
+// the spine move only when the limbs cannot reach, the clavicles a little more readily; elbows
+// and knees fold forward and backward from straight.
+struct IkTuning {
+  std::string prefix;  // bones whose name starts with it
+  Vec3 stiffness;
+  std::optional<Vec3> preferred_xzx;
+};
+
+const std::vector<IkTuning>& IkTunings() {
+  static const std::vector<IkTuning> tunings = {
+      {"hips", Vec3::Constant(0.95), std::nullopt},
+      {"spine.", Vec3::Constant(0.85), std::nullopt},
+      {"neck", Vec3::Constant(0.7), std::nullopt},
+      {"clavicle.", Vec3::Constant(0.5), std::nullopt},
+      {"forearm.", Vec3(0, 0, 0.8), Vec3(0, 90, 0)},
+      {"shin.", Vec3(0, 0, 0.8), Vec3(0, 90, 0)},
+  };
+  return tunings;
+}
+
+void Tune(rig::Bone* bone) {
+  for (const IkTuning& tuning : IkTunings()) {
+    if (!bone->name.starts_with(tuning.prefix)) continue;
+    bone->stiffness = tuning.stiffness;
+    bone->preferred_xzx = tuning.preferred_xzx;
+  }
+}
+
 }  // namespace
 
 rig::Skeleton HumanoidSkeleton() {
@@ -110,6 +140,7 @@ rig::Skeleton HumanoidSkeleton() {
       if (specs[p].name == specs[b].parent) parent = static_cast<int>(p);
     }
     bones.push_back(MakeBone(specs[b], parent, static_cast<int>(b)));
+    Tune(&bones.back());
   }
   auto skeleton = rig::Skeleton::Create(std::move(bones), "humanoid");
   assert(skeleton.ok());

@@ -11,6 +11,10 @@
 // thumbs. So elbows, knees and fingers bend one way: their θ2 range is [0, max]. A .R bone's frame
 // is the mirror of its .L bone's with z negated (right-handed), so a mirrored pose has equal bends
 // and negated twists, and the .R twist limits are the .L ones negated.
+//
+// IK (rig::Bone::stiffness, preferred_xzx): hips 0.95, spine 0.85, neck 0.7 and clavicles 0.5
+// stiff on every channel, the rest 0; forearms and shins prefer (0°, 90°, 0°), so a straight
+// elbow folds forward and a straight knee backward.
 #pragma once
 
 #include "core/rig/skeleton.h"

@@ -8,6 +8,7 @@
 #include "core/ik/fast_solver.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
+#include "core/rig/ik_chain.h"
 
 namespace marionette::edit {
 namespace {
@@ -77,31 +78,42 @@ void Editor::UpdateRotate(const Vec3& xzx) {
 
 void Editor::BeginIkDrag(int bone) {
   BeginDrag(DragKind::kIk, bone, "Drag " + document_->rig().skeleton.bone(bone).name);
-  // Pinned handles hold the tips they had when the drag began, for the whole drag.
-  const rig::Skeleton& skeleton = document_->rig().skeleton;
-  const std::vector<Vec3> tips =
-      kinematics::TransformedTips(skeleton, kinematics::PosedTransforms(skeleton, drag_->pose));
+}
+
+ik::IkProblem Editor::IkDragProblem(const Vec3& target) const {
+  ik::IkProblem problem;
+  const rig::IkHandleSetup* dragged = rig::FindHandle(document_->state().handles, drag_->bone);
+  // The solver poses without the root translation, which moves every tip by the same offset.
+  problem.handles.push_back(
+      {drag_->bone, target - CurrentRootTranslation(), 1.0, dragged ? dragged->chain : 0});
+  // Pinned handles hold their bones as they were when the drag began, for the whole drag.
   for (const rig::IkHandleSetup& h : document_->state().handles) {
-    if (h.pinned && h.bone != bone) {
-      drag_->pins.push_back({h.bone, tips[static_cast<size_t>(h.bone)], 1.0});
+    if (h.pinned && h.bone != drag_->bone) {
+      problem.pins.push_back({h.bone, !h.position_only, h.chain});
     }
   }
+  problem.reference = drag_->pose;
+  return problem;
 }
 
 ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds) {
   assert(dragging() && drag_->kind == DragKind::kIk);
-  ik::IkProblem problem;
-  problem.handles = drag_->pins;
-  // The solver poses without the root translation, which moves every tip by the same offset.
-  problem.handles.push_back({drag_->bone, target - CurrentRootTranslation(), 1.0});
   ik::FastSolverOptions options;
   options.max_microseconds = budget_microseconds;
   options.max_restarts = 0;  // successive frames stay continuous
-  // Warm start from the current preview (the previous frame's answer).
+  options.max_change_degrees = kIkDragMaxChangeDegrees;
+  // Warm start from the current preview (the previous frame's answer): called again with the
+  // same target, the solve goes on from where the last frame stopped.
   const ik::IkResult result =
-      ik::SolveFast(document_->rig().skeleton, problem, CurrentPose(), options);
+      ik::SolveFast(document_->rig().skeleton, IkDragProblem(target), CurrentPose(), options);
   drag_->interaction->Update([&](DocumentState* s) { s->pose_override = result.xzx; });
   return result;
+}
+
+std::vector<int> Editor::IkDragChain() const {
+  if (!dragging() || drag_->kind != DragKind::kIk) return {};
+  const rig::IkHandleSetup* dragged = rig::FindHandle(document_->state().handles, drag_->bone);
+  return rig::ChainBones(document_->rig().skeleton, drag_->bone, dragged ? dragged->chain : 0);
 }
 
 void Editor::BeginMoveKeys() {

@@ -61,10 +61,17 @@ class Editor {
   // Rotating one bone: xzx degrees, clamped to its limits.
   void BeginRotate(int bone);
   void UpdateRotate(const Vec3& xzx);
-  // Dragging the IK handle of `bone` to a target (posed space); the fast solver runs from the
-  // drag's current pose, warm-started, with the other pinned handles held. Returns the solve.
+  // Dragging the IK handle of `bone` to a target (posed space): the fast solver moves the
+  // handle's chain from the drag's current pose (warm start), with the other pinned handles held
+  // as they were when the drag began (planted, or position only) and least change from that pose.
+  // One call changes no channel by more than kIkDragMaxChangeDegrees, so a limb never jumps;
+  // calling again with the same target (the mouse held still) goes on toward it. Returns the
+  // solve.
+  static constexpr double kIkDragMaxChangeDegrees = 10.0;
   void BeginIkDrag(int bone);
   ik::IkResult UpdateIkDrag(const Vec3& target, double budget_microseconds = 2000);
+  // The bones the open IK drag may move (its handle's chain, nearest first); empty otherwise.
+  std::vector<int> IkDragChain() const;
   // Moving the selected keys by dt seconds (snapped to frames when snap is on).
   void BeginMoveKeys();
   void UpdateMoveKeys(double dt, bool snap);
@@ -99,13 +106,13 @@ class Editor {
     DragKind kind;
     int bone = -1;
     std::unique_ptr<Interaction> interaction;
-    std::vector<KeyRef> keys;        // kMoveKeys: the keys as they were
-    std::vector<Vec3> pose;          // the pose when the drag began
-    std::vector<ik::IkHandle> pins;  // kIk: pinned tips held where they began
+    std::vector<KeyRef> keys;  // kMoveKeys: the keys as they were
+    std::vector<Vec3> pose;    // the pose when the drag began
   };
   bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
   void BeginDrag(DragKind kind, int bone, const std::string& label);
   std::vector<int> AllBones() const;
+  ik::IkProblem IkDragProblem(const Vec3& target) const;
   std::vector<int> SelectedOrAllBones() const;
   // Bones whose angles in the unkeyed pose edit differ from the clip at the playhead.
   std::vector<int> EditedBones() const;

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/ik/held_rotations.h"
 #include "core/ik/ik_objective.h"
-#include "core/kinematics/forward_kinematics.h"
+#include "core/ik/straight_hinges.h"
 #include "core/kinematics/tip_jacobian.h"
 
 namespace marionette::ik {
@@ -17,11 +18,13 @@ constexpr double kSingularBendDegrees = 1e-6;  // |θ2| below this counts as a s
 constexpr int kMaxRetries = 12;                // damping increases per iteration before stalling
 constexpr double kStationary = 1e-12;          // relative decrease of E that counts as none
 constexpr size_t kCrawlWindow = 3;             // steps over which progress is judged
-constexpr double kCrawl = 1e-2;  // relative decrease over that window that is too slow
+constexpr double kCrawl = 1e-2;                // relative decrease over that window: too slow
+constexpr double kSettledDegrees = 1e-3;       // a settle step this small ends the solve
 
 struct Channels {
-  std::vector<bool> free;  // 3·#bones: not locked and affecting some residual tip
-  Eigen::VectorXd lower, upper;
+  std::vector<bool> free;        // 3·#bones: can move and affects some residual
+  Eigen::VectorXd lower, upper;  // the setup's bounds within max_change_degrees of the start
+  Eigen::VectorXd mobility;      // 1 − stiffness
 };
 
 bool IsAncestorOrSelf(const rig::Skeleton& s, int ancestor, int bone) {
@@ -31,26 +34,32 @@ bool IsAncestorOrSelf(const rig::Skeleton& s, int ancestor, int bone) {
   return false;
 }
 
-Channels FreeChannels(const rig::Skeleton& s, const IkSetup& setup) {
-  Channels channels{std::vector<bool>(static_cast<size_t>(3 * s.size()), false), setup.lower,
-                    setup.upper};
-  for (int i = 0; i < s.size(); ++i) {
-    bool affects = false;
-    for (int b : setup.bones) affects = affects || IsAncestorOrSelf(s, i, b);
-    for (int c = 0; c < 3; ++c) {
-      channels.free[static_cast<size_t>(3 * i + c)] =
-          affects && setup.lower[3 * i + c] < setup.upper[3 * i + c];
-    }
+bool AffectsResidual(const rig::Skeleton& s, const IkSetup& setup, int i) {
+  for (int b : setup.bones) {
+    if (IsAncestorOrSelf(s, i, b)) return true;
   }
-  return channels;
+  for (int b : setup.oriented) {
+    if (IsAncestorOrSelf(s, i, b)) return true;
+  }
+  return false;
 }
 
-double WorstDistance(const std::vector<Vec3>& tips, const IkSetup& setup) {
-  double worst = 0;
-  for (size_t k = 0; k < tips.size(); ++k) {
-    worst = std::max(worst, (tips[k] - setup.targets[k]).norm());
+Channels FreeChannels(const rig::Skeleton& s, const IkSetup& setup, const Eigen::VectorXd& start,
+                      double max_change) {
+  Channels ch{std::vector<bool>(static_cast<size_t>(3 * s.size()), false), setup.lower, setup.upper,
+              setup.mobility};
+  if (max_change > 0) {
+    ch.lower = ch.lower.cwiseMax((start.array() - max_change).matrix()).cwiseMin(start);
+    ch.upper = ch.upper.cwiseMin((start.array() + max_change).matrix()).cwiseMax(start);
   }
-  return worst;
+  for (int i = 0; i < s.size(); ++i) {
+    const bool affects = AffectsResidual(s, setup, i);
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Index j = 3 * i + c;
+      ch.free[static_cast<size_t>(j)] = affects && ch.lower[j] < ch.upper[j] && ch.mobility[j] > 0;
+    }
+  }
+  return ch;
 }
 
 // The split φ of a straight joint's twist (θ3 = φ) whose bend plane lets θ2 reduce E fastest,
@@ -128,7 +137,7 @@ std::vector<Eigen::Index> MovableChannels(const Channels& ch, const Eigen::Vecto
   return movable;
 }
 
-// J Jᵀ over the given columns of J: a (3·#tips)² matrix.
+// J Jᵀ over the given columns of J: a (#rows)² matrix.
 Eigen::MatrixXd Gram(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& columns) {
   Eigen::MatrixXd selected(j.rows(), static_cast<Eigen::Index>(columns.size()));
   for (size_t k = 0; k < columns.size(); ++k) {
@@ -138,12 +147,12 @@ Eigen::MatrixXd Gram(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& 
 }
 
 // The bound-respecting damped step (degrees, full length) for the `movable` channels, with
-// gram = J Jᵀ over them: δ = −Jᵀ (J Jᵀ + λ² I)⁻¹ r. Channels the step would carry past a limit
-// are moved exactly to it and taken out; the others are solved again for what is left of the
-// residual (r + J δ_fixed), up to a few passes. The largest change is capped at max_step.
+// j = J̃ = J M (per radian) and gram = J̃ J̃ᵀ over them: δ = −M J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ r. Channels the
+// step would carry past a limit are moved exactly to it and taken out; the others are solved
+// again for what is left of the residual (r + J δ_fixed), up to a few passes.
 Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
                            std::vector<Eigen::Index> movable, Eigen::MatrixXd gram, double lambda2,
-                           const Eigen::VectorXd& theta, const Channels& ch, double max_step) {
+                           const Eigen::VectorXd& theta, const Channels& ch) {
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(theta.size());
   Eigen::VectorXd residual = r;
   for (int pass = 0; pass < 4 && !movable.empty(); ++pass) {
@@ -152,13 +161,14 @@ Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
     const Eigen::VectorXd y = a.llt().solve(residual);  // SPD: λ² > 0
     std::vector<Eigen::Index> still;
     for (Eigen::Index c : movable) {
-      const double moved = theta[c] - j.col(c).dot(y) * kDegreesPerRadian;
+      const double m = ch.mobility[c];
+      const double moved = theta[c] - m * j.col(c).dot(y) * kDegreesPerRadian;
       const double bounded = std::clamp(moved, ch.lower[c], ch.upper[c]);
       delta[c] = bounded - theta[c];
       if (bounded == moved) {
         still.push_back(c);
       } else {  // fixed at its limit from now on
-        residual += j.col(c) * (delta[c] / kDegreesPerRadian);
+        residual += j.col(c) * (delta[c] / (m * kDegreesPerRadian));
         gram.noalias() -= j.col(c) * j.col(c).transpose();
       }
     }
@@ -166,21 +176,37 @@ Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
     for (Eigen::Index c : still) delta[c] = 0;
     movable = std::move(still);
   }
-  const double largest = delta.cwiseAbs().maxCoeff();
-  if (largest > max_step) delta *= max_step / largest;
   return delta;
 }
 
-// Weighted residual r = W^½ (x − q) (3·#residuals) and the matching rows of J in radians.
-void WeightedSystem(const IkSetup& setup, const std::vector<Vec3>& tips, Eigen::MatrixXd* j,
-                    Eigen::VectorXd* r) {
-  r->resize(3 * static_cast<Eigen::Index>(tips.size()));
-  for (size_t k = 0; k < tips.size(); ++k) {
-    const double w = std::sqrt(setup.weights[k]);
-    const Eigen::Index row = 3 * static_cast<Eigen::Index>(k);
-    r->segment<3>(row) = w * (tips[k] - setup.targets[k]);
-    j->middleRows<3>(row) *= w * kDegreesPerRadian;
+// The least-change step (degrees): β of the way from θ back to the reference in the stiffness
+// metric, projected onto what leaves the residual unchanged to first order: M P z̃ with
+// z̃ = −β M⁻¹ (θ − θ_ref) (radians) over the movable channels.
+Eigen::VectorXd NullStep(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& movable,
+                         const Eigen::LLT<Eigen::MatrixXd>& damped_gram,
+                         const Eigen::VectorXd& theta, const Eigen::VectorXd& reference,
+                         const Channels& ch, double rate) {
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(theta.size());
+  if (rate <= 0 || movable.empty()) return delta;
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(theta.size());
+  Eigen::VectorXd jz = Eigen::VectorXd::Zero(j.rows());
+  for (Eigen::Index c : movable) {
+    z[c] = -rate * (theta[c] - reference[c]) / (ch.mobility[c] * kDegreesPerRadian);
+    jz += j.col(c) * z[c];
   }
+  if (z.cwiseAbs().maxCoeff() == 0) return delta;
+  const Eigen::VectorXd u = damped_gram.solve(jz);
+  for (Eigen::Index c : movable) {
+    delta[c] = ch.mobility[c] * (z[c] - j.col(c).dot(u)) * kDegreesPerRadian;
+  }
+  return delta;
+}
+
+// Scales δ so that no channel moves more than max_step degrees.
+Eigen::VectorXd Capped(Eigen::VectorXd delta, double max_step) {
+  const double largest = delta.size() == 0 ? 0.0 : delta.cwiseAbs().maxCoeff();
+  if (largest > max_step) delta *= max_step / largest;
+  return delta;
 }
 
 class Budget {
@@ -208,47 +234,173 @@ struct Context {
   double size;  // the skeleton's rest size
 };
 
-struct Descent {
+// A pose and what the solve needs of it.
+struct State {
   Eigen::VectorXd theta;
   AffineList transforms;  // bone transforms at theta
   std::vector<Vec3> tips;
+  Eigen::VectorXd held;  // held rotations' residual
   double energy = 0;
-  int iterations = 0;
-  StopReason reason = StopReason::kBudget;
 };
 
-// One damped step from d->theta; false when no step decreases E. *stationary: the decrease was
-// negligible. *blocked: some channel is held at a limit.
-bool TryStep(const Context& c, double* lambda2, Descent* d, bool* stationary, bool* blocked) {
-  ResplitStraightJoints(c.skeleton, c.setup, c.channels, d->tips, d->transforms, &d->theta);
-  Eigen::MatrixXd j = c.objective.JacobianFrom(d->theta, d->transforms);
+State Evaluate(const Context& c, const Eigen::VectorXd& theta) {
+  State s;
+  s.theta = theta;
+  s.tips = c.objective.ResidualTips(theta);
+  s.transforms = c.objective.last_transforms();
+  s.held = HeldRotationResiduals(c.skeleton, c.setup, s.transforms);
+  s.energy = c.objective.EnergyOfTips(s.tips) + s.held.squaredNorm();
+  return s;
+}
+
+// The largest tip distance or held-rotation residual (rig units).
+double WorstDistance(const Context& c, const State& s) {
+  double worst = 0;
+  for (size_t k = 0; k < s.tips.size(); ++k) {
+    worst = std::max(worst, (s.tips[k] - c.setup.targets[k]).norm());
+  }
+  for (Eigen::Index k = 0; k < s.held.size() / 3; ++k) {
+    worst = std::max(worst, s.held.segment<3>(3 * k).norm());
+  }
+  return worst;
+}
+
+// Σ ((θ − θ_ref) / m)² over the free channels: the change that least change minimises.
+double ChangeFromReference(const Context& c, const Eigen::VectorXd& theta) {
+  double sum = 0;
+  for (Eigen::Index j = 0; j < theta.size(); ++j) {
+    if (!c.channels.free[static_cast<size_t>(j)]) continue;
+    sum += std::pow((theta[j] - c.setup.reference[j]) / c.channels.mobility[j], 2);
+  }
+  return sum;
+}
+
+// The residual r (tips W^½ (x − q), then held rotations) and J̃ = J M per radian.
+void WeightedSystem(const Context& c, const State& s, Eigen::MatrixXd* j, Eigen::VectorXd* r) {
+  const Eigen::Index tip_rows = 3 * static_cast<Eigen::Index>(s.tips.size());
+  const Eigen::MatrixXd tips = c.objective.JacobianFrom(s.theta, s.transforms);
+  j->resize(tip_rows + s.held.size(), s.theta.size());
+  r->resize(tip_rows + s.held.size());
+  j->topRows(tip_rows) = tips;
+  for (size_t k = 0; k < s.tips.size(); ++k) {
+    const double w = std::sqrt(c.setup.weights[k]);
+    const Eigen::Index row = 3 * static_cast<Eigen::Index>(k);
+    r->segment<3>(row) = w * (s.tips[k] - c.setup.targets[k]);
+    j->middleRows<3>(row) *= w;
+  }
+  if (s.held.size() > 0) {
+    j->bottomRows(s.held.size()) =
+        HeldRotationJacobian(c.skeleton, c.setup, UnflattenAngles(s.theta), s.transforms);
+    r->tail(s.held.size()) = s.held;
+  }
+  *j *= kDegreesPerRadian;
+  for (Eigen::Index col = 0; col < j->cols(); ++col) j->col(col) *= c.channels.mobility[col];
+}
+
+// The task and least-change steps at s with damping λ² (degrees each).
+struct Steps {
+  Eigen::VectorXd task, null;
+};
+
+struct Linearised {
+  Eigen::MatrixXd j;
   Eigen::VectorXd r;
-  WeightedSystem(c.setup, d->tips, &j, &r);
-  const Eigen::VectorXd gradient = j.transpose() * r;
-  const std::vector<Eigen::Index> movable =
-      MovableChannels(c.channels, d->theta, gradient, blocked);
-  const double size2 = c.size * c.size;
-  const Eigen::MatrixXd gram = Gram(j, movable);
-  for (int retry = 0; retry < kMaxRetries && !movable.empty(); ++retry) {
-    const Eigen::VectorXd candidate =
-        (d->theta + DampedStep(j, r, movable, gram, *lambda2, d->theta, c.channels,
-                               c.options.max_step_degrees))
-            .cwiseMax(c.setup.lower)
-            .cwiseMin(c.setup.upper);
-    std::vector<Vec3> tips = c.objective.ResidualTips(candidate);
-    const double energy = c.objective.EnergyOfTips(tips);
-    if (energy < d->energy) {  // false for NaN too
-      *stationary = d->energy - energy <= kStationary * d->energy;
-      d->theta = candidate;
-      d->transforms = c.objective.last_transforms();
-      d->tips = std::move(tips);
-      d->energy = energy;
-      *lambda2 = std::max(*lambda2 / 9.0, 1e-12 * size2);
-      return true;
+  std::vector<Eigen::Index> movable;
+  Eigen::MatrixXd gram;
+  bool blocked = false;
+};
+
+Linearised Linearise(const Context& c, const State& s) {
+  Linearised l;
+  WeightedSystem(c, s, &l.j, &l.r);
+  const Eigen::VectorXd gradient = l.j.transpose() * l.r;
+  l.movable = MovableChannels(c.channels, s.theta, gradient, &l.blocked);
+  l.gram = Gram(l.j, l.movable);
+  return l;
+}
+
+Steps StepsAt(const Context& c, const Linearised& l, const State& s, double lambda2) {
+  Eigen::MatrixXd a = l.gram;
+  a.diagonal().array() += lambda2;
+  const Eigen::LLT<Eigen::MatrixXd> llt(a);
+  return {DampedStep(l.j, l.r, l.movable, l.gram, lambda2, s.theta, c.channels),
+          NullStep(l.j, l.movable, llt, s.theta, c.setup.reference, c.channels,
+                   c.options.least_change_rate)};
+}
+
+Eigen::VectorXd Clamped(const Context& c, const Eigen::VectorXd& theta) {
+  return theta.cwiseMax(c.channels.lower).cwiseMin(c.channels.upper);
+}
+
+// A damped step from `from` whose energy is below `to_beat` (retrying with more damping); false
+// when there is none. *stationary: the decrease from `to_beat` was negligible.
+bool StepFrom(const Context& c, const State& from, double to_beat, double* lambda2, State* out,
+              bool* stationary, bool* blocked) {
+  const Linearised l = Linearise(c, from);
+  *blocked = l.blocked;
+  for (int retry = 0; retry < kMaxRetries && !l.movable.empty(); ++retry) {
+    const Steps steps = StepsAt(c, l, from, *lambda2);
+    for (const Eigen::VectorXd& delta : {Eigen::VectorXd(steps.task + steps.null), steps.task}) {
+      State next = Evaluate(c, Clamped(c, from.theta + Capped(delta, c.options.max_step_degrees)));
+      if (next.energy < to_beat) {  // false for NaN too
+        *stationary = to_beat - next.energy <= kStationary * to_beat;
+        *out = std::move(next);
+        *lambda2 = std::max(*lambda2 / 9.0, 1e-12 * c.size * c.size);
+        return true;
+      }
+      if (steps.null.cwiseAbs().maxCoeff() == 0) break;  // the second candidate is the same
     }
     *lambda2 *= 16.0;
   }
   return false;
+}
+
+// *s with the straight hinges of the residual tips bent toward their targets; false when none.
+bool BentHinges(const Context& c, const State& s, State* bent) {
+  const Eigen::VectorXd theta = BendStraightHinges(
+      c.skeleton, c.setup, c.channels.lower, c.channels.upper, s.theta, s.transforms,
+      [&c](const Eigen::VectorXd& t) { return Evaluate(c, t).energy; });
+  if (theta == s.theta) return false;
+  *bent = Evaluate(c, theta);
+  return true;
+}
+
+// One damped step from *s; false when no step decreases E. A straight hinge at its stop is first
+// tried bent (a knee under a planted foot as the hips lower), kept only if the step from there
+// ends lower than a step without it could start. *stationary: the decrease was negligible.
+// *blocked: some channel is held at a limit.
+bool TryStep(const Context& c, double* lambda2, State* s, bool* stationary, bool* blocked) {
+  ResplitStraightJoints(c.skeleton, c.setup, c.channels, s->tips, s->transforms, &s->theta);
+  State bent;
+  if (BentHinges(c, *s, &bent)) {
+    double damping = *lambda2;
+    if (StepFrom(c, bent, s->energy, &damping, s, stationary, blocked)) {
+      *lambda2 = damping;
+      return true;
+    }
+  }
+  return StepFrom(c, *s, s->energy, lambda2, s, stationary, blocked);
+}
+
+// After convergence: least-change steps that keep every residual within the tolerance, until
+// they no longer move the pose or the settle budget is spent.
+void Settle(const Context& c, double lambda2, State* s, int* iterations) {
+  for (int k = 0; k < c.options.max_settle_iterations && c.options.least_change_rate > 0 &&
+                  !c.budget.Exceeded();
+       ++k) {
+    const Linearised l = Linearise(c, *s);
+    if (l.movable.empty()) return;
+    const Steps steps = StepsAt(c, l, *s, lambda2);
+    const Eigen::VectorXd delta = Capped(steps.task + steps.null, c.options.max_step_degrees);
+    if (delta.cwiseAbs().maxCoeff() < kSettledDegrees) return;
+    ++*iterations;
+    State next = Evaluate(c, Clamped(c, s->theta + delta));
+    if (WorstDistance(c, next) > c.tolerance ||
+        ChangeFromReference(c, next.theta) >= ChangeFromReference(c, s->theta)) {
+      return;
+    }
+    *s = std::move(next);
+  }
 }
 
 // True when E fell by less than kCrawl (relative) over the last kCrawlWindow accepted steps: a
@@ -260,29 +412,33 @@ bool Crawling(double energy, std::vector<double>* recent) {
   return energy > (1.0 - kCrawl) * before;
 }
 
+struct Descent {
+  State state;
+  int iterations = 0;
+  StopReason reason = StopReason::kBudget;
+};
+
 // Damped least squares from theta until converged, stationary or out of budget.
-Descent Descend(const Context& c, Eigen::VectorXd theta, int max_iterations) {
+Descent Descend(const Context& c, const Eigen::VectorXd& theta, int max_iterations) {
   Descent d;
-  d.theta = theta.cwiseMax(c.setup.lower).cwiseMin(c.setup.upper);
-  d.tips = c.objective.ResidualTips(d.theta);
-  d.transforms = c.objective.last_transforms();
-  d.energy = c.objective.EnergyOfTips(d.tips);
+  d.state = Evaluate(c, Clamped(c, theta));
   double lambda2 = 1e-6 * c.size * c.size;
   std::vector<double> recent;
   while (d.iterations < max_iterations && !c.budget.Exceeded()) {
-    if (WorstDistance(d.tips, c.setup) <= c.tolerance) {
+    if (WorstDistance(c, d.state) <= c.tolerance) {
+      Settle(c, lambda2, &d.state, &d.iterations);
       d.reason = StopReason::kConverged;
       return d;
     }
     ++d.iterations;
     bool stationary = false, blocked = false;
-    if (!TryStep(c, &lambda2, &d, &stationary, &blocked) || stationary ||
-        Crawling(d.energy, &recent)) {
+    if (!TryStep(c, &lambda2, &d.state, &stationary, &blocked) || stationary ||
+        Crawling(d.state.energy, &recent)) {
       d.reason = blocked ? StopReason::kLimit : StopReason::kStalled;
       return d;
     }
   }
-  if (WorstDistance(d.tips, c.setup) <= c.tolerance) d.reason = StopReason::kConverged;
+  if (WorstDistance(c, d.state) <= c.tolerance) d.reason = StopReason::kConverged;
   return d;
 }
 
@@ -307,6 +463,57 @@ Eigen::VectorXd RestartPose(const Channels& ch, const Eigen::VectorXd& start, in
   return pose;
 }
 
+// The first descent's start: the warm start with straight hinges bent toward their targets.
+Eigen::VectorXd FirstStart(const Context& c, const Eigen::VectorXd& start) {
+  State bent;
+  return BentHinges(c, Evaluate(c, start), &bent) ? bent.theta : start;
+}
+
+IkResult ResultOf(const Context& c, const Descent& best, int iterations) {
+  IkResult result;
+  result.xzx = UnflattenAngles(best.state.theta);
+  result.energy = best.state.energy;
+  result.residual = WorstDistance(c, best.state);
+  result.iterations = iterations;
+  result.stop_reason = best.reason;
+  result.seconds = c.budget.ElapsedSeconds();
+  return result;
+}
+
+// The stiffness levels of the free channels, softest first: stage k frees the channels whose
+// stiffness is at most levels[k], so a stiffer channel moves only when the softer ones cannot
+// reach the targets.
+std::vector<double> StiffnessLevels(const Channels& all) {
+  std::vector<double> levels;
+  for (Eigen::Index j = 0; j < all.mobility.size(); ++j) {
+    if (all.free[static_cast<size_t>(j)]) levels.push_back(1.0 - all.mobility[j]);
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  if (levels.empty()) levels.push_back(0.0);
+  return levels;
+}
+
+// Whether some free channel sits on the max_change_degrees bound rather than on its limit: the
+// solve was stopped by what one call may change, and goes on from here in the next call.
+bool AtChangeBound(const Channels& ch, const IkSetup& setup, const Eigen::VectorXd& theta) {
+  for (Eigen::Index j = 0; j < theta.size(); ++j) {
+    if (!ch.free[static_cast<size_t>(j)]) continue;
+    if ((theta[j] <= ch.lower[j] && ch.lower[j] > setup.lower[j]) ||
+        (theta[j] >= ch.upper[j] && ch.upper[j] < setup.upper[j])) {
+      return true;
+    }
+  }
+  return false;
+}
+
+Channels UpToStiffness(Channels channels, double level) {
+  for (Eigen::Index j = 0; j < channels.mobility.size(); ++j) {
+    if (1.0 - channels.mobility[j] > level) channels.free[static_cast<size_t>(j)] = false;
+  }
+  return channels;
+}
+
 }  // namespace
 
 IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
@@ -314,35 +521,39 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
   const Budget budget(options.max_microseconds);
   const IkSetup setup = ResolveIkProblem(skeleton, problem, start);
   const IkObjective objective(skeleton, setup);
-  const Channels channels = FreeChannels(skeleton, setup);
-  const double tolerance = options.tolerance >= 0 ? options.tolerance : 1e-6 * skeleton.RestSize();
-  const Context context{skeleton, setup,  objective, channels,
-                        options,  budget, tolerance, skeleton.RestSize()};
   const Eigen::VectorXd start_theta =
       FlattenAngles(start).cwiseMax(setup.lower).cwiseMin(setup.upper);
-  // A joint exactly on its stop is a poor start for a gradient method (a straight knee cannot
-  // tell which way to bend); when restarts are allowed (not during a drag), start with such
-  // channels moved slightly inside their range, as restart 0 would.
-  Descent best = Descend(
-      context, options.max_restarts > 0 ? RestartPose(channels, start_theta, 0) : start_theta,
-      options.max_iterations);
-  int iterations = best.iterations;
+  const Channels all = FreeChannels(skeleton, setup, start_theta, options.max_change_degrees);
+  const double tolerance = options.tolerance >= 0 ? options.tolerance : 1e-6 * skeleton.RestSize();
+  const double size = skeleton.RestSize();
+  Descent best;
+  int iterations = 0;
+  Eigen::VectorXd from = start_theta;
+  bool first = true;
+  for (const double level : StiffnessLevels(all)) {
+    const Channels stage = UpToStiffness(all, level);
+    const Context context{skeleton, setup, objective, stage, options, budget, tolerance, size};
+    best = Descend(context, first ? FirstStart(context, from) : from, options.max_iterations);
+    first = false;
+    iterations += best.iterations;
+    from = best.state.theta;
+    if (best.reason == StopReason::kConverged || budget.Exceeded()) break;
+    if (AtChangeBound(stage, setup, best.state.theta)) {
+      best.reason = StopReason::kBudget;  // not a reason to move stiffer channels
+      break;
+    }
+  }
+  const Context context{skeleton, setup, objective, all, options, budget, tolerance, size};
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&
                   (best.reason == StopReason::kStalled || best.reason == StopReason::kLimit);
        ++k) {
     // Restart 0 frees the stuck pose from its limits; the others start afresh.
-    const Eigen::VectorXd& from = k == 0 ? best.theta : start_theta;
-    Descent again = Descend(context, RestartPose(channels, from, k), options.max_iterations);
+    const Eigen::VectorXd& restart_from = k == 0 ? best.state.theta : start_theta;
+    Descent again = Descend(context, RestartPose(all, restart_from, k), options.max_iterations);
     iterations += again.iterations;
-    if (again.energy < best.energy) best = std::move(again);
+    if (again.state.energy < best.state.energy) best = std::move(again);
   }
-  IkResult result;
-  result.xzx = UnflattenAngles(best.theta);
-  result.energy = best.energy;
-  result.iterations = iterations;
-  result.stop_reason = best.reason;
-  result.seconds = budget.ElapsedSeconds();
-  return result;
+  return ResultOf(context, best, iterations);
 }
 
 }  // namespace marionette::ik

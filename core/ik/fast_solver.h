@@ -1,15 +1,23 @@
 // The interactive IK solver: damped least squares (Levenberg–Marquardt in the dual form) on the
-// analytic Jacobian, with exact joint-limit handling, for dragging at 60 Hz.
+// analytic Jacobian, with exact joint-limit handling, stiffness, least change and planted pins,
+// for dragging at 60 Hz. The method: docs/IK.md.
 //
-// Each iteration, with r = W^½ (x − q) over the residual tips and J the analytic Jacobian of the
-// free channels (radians; channels at a limit that the gradient pushes outward are held):
-//   δ = −Jᵀ (J Jᵀ + λ² I)⁻¹ r,   scaled so no channel moves more than max_step_degrees,
-//   θ' = clamp(θ + δ) to the limits; accepted only if E(θ') < E(θ) (then λ shrinks), otherwise λ
-//   grows and the step is retried. The energy therefore never increases.
+// Each iteration, with r the weighted residual (tips: W^½ (x − q); held rotations: see
+// held_rotations.h) and J its analytic Jacobian over the free channels (radians; channels at a
+// limit that the gradient pushes outward are held), in the stiffness metric M = diag(1 − s):
+//   J̃ = J M,   δ = M (−J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ r + P z̃),   z̃ = −β M⁻¹ (θ − θ_ref),
+// P = I − J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ J̃ the projector onto what leaves the residual unchanged to first
+// order. So a stiff channel moves only when the softer ones cannot do the job, and among the
+// poses that reach the targets the solve drifts to the one closest to the reference pose.
+// The step is scaled so no channel moves more than max_step_degrees, clamped to the limits, and
+// accepted only if the energy decreases (then λ shrinks), otherwise λ grows and it is retried.
+// Once every residual is within the tolerance, null-space steps continue while they keep it so.
 // The twist-bend-twist parametrisation has a zero gradient out of a bone's bend plane when its
 // bend θ2 is 0 (θ1 and θ3 then turn about the same axis). Before each Jacobian such a bone's
 // twist is re-split, θ3 = φ, θ1 = (θ1 + θ3) − φ (the same rotation), with φ turning the bend plane
-// toward the residual, so the bend can swing the tip anywhere its limits allow.
+// toward the residual, so the bend can swing the tip anywhere its limits allow. A straight hinge
+// at its stop is bent first when its handle's target lies inside the limb's reach (see
+// straight_hinges.h).
 #pragma once
 
 #include <vector>
@@ -25,15 +33,25 @@ struct FastSolverOptions {
   double tolerance = -1.0;         // converged when every residual tip is this close (rig
                                    // units); < 0 = 1e-6 × the skeleton's rest size
   double max_step_degrees = 30.0;  // largest change of one channel in one iteration
+  // Largest change of any channel over the whole solve, degrees (0 = none): an editor drag caps
+  // what one frame may do, so the limb never jumps while the target moves a little, and the solve
+  // goes on over the next frames.
+  double max_change_degrees = 0.0;
   // When the descent stalls short of the targets (a local minimum, usually against a limit),
   // it is restarted from up to this many deterministic in-limit poses and the best result is
   // kept. Interactive drags pass 0 so successive frames stay continuous.
   int max_restarts = 16;
+  // Null-space steps per iteration toward the reference pose, as a fraction of the way (β);
+  // 0 turns least change off.
+  double least_change_rate = 0.3;
+  // Iterations spent after convergence on null-space steps alone (they stop earlier once the
+  // pose no longer moves by more than 1e-3°).
+  int max_settle_iterations = 8;
 };
 
 // Solves from `start` (#bones xzx degrees, the warm start). `iterations` in the result counts
-// every iteration of every restart. The problem must pass
-// ValidateIkProblem. The result's angles are always within the limits and finite.
+// every iteration of every restart. The problem must pass ValidateIkProblem. The result's angles
+// are always within the limits (and within max_change_degrees of `start`) and finite.
 IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
                    const std::vector<Vec3>& start, const FastSolverOptions& options = {});
 

@@ -12,17 +12,32 @@
 
 namespace marionette::ik {
 
-// A bone's tip pulled toward `target` with `weight` (≥ 0).
+// A bone's tip pulled toward `target` with `weight` (≥ 0). The solve may move the bone and at
+// most `chain` of its ancestors (0 = every ancestor up to the root).
 struct IkHandle {
   int bone = -1;
   Vec3 target = Vec3::Zero();
   double weight = 1.0;
+  int chain = 0;
+};
+
+// A bone held as it is in the problem's reference pose: its tip (weight 1) and, when
+// `orientation`, its rotation too (a planted foot). When something above it moves, the solve may
+// move its bone and at most `chain` ancestors (0 = up to the root) to hold it.
+struct IkPin {
+  int bone = -1;
+  bool orientation = false;
+  int chain = 0;
 };
 
 struct IkProblem {
   std::vector<IkHandle> handles;
-  std::vector<int> pins;          // tips held where they are in the start pose (weight 1)
+  std::vector<IkPin> pins;
   std::vector<int> locked_bones;  // bones that keep their start angles
+  // #bones xzx degrees, or empty for the start pose: what the pins hold, and the pose the fast
+  // solver changes least (stiffness-weighted) among those that reach the targets. An editor drag
+  // passes the pose the drag began with while each frame starts from the previous answer.
+  std::vector<Vec3> reference;
 };
 
 // Checks bones in range, finite weights ≥ 0 and no NaN in targets. Infinite target coordinates
@@ -31,19 +46,26 @@ Status ValidateIkProblem(const rig::Skeleton& skeleton, const IkProblem& problem
 
 // The solver's flat view of a problem at a start pose.
 struct IkSetup {
-  std::vector<int> bones;       // #residual tips: the handles, then the pins
+  std::vector<int> bones;       // #residual tips: the handles, then the pins that can move
   std::vector<Vec3> targets;    // #residual tips, posed space, each coordinate within ±kFar
   std::vector<double> weights;  // #residual tips
-  Eigen::VectorXd lower;        // 3·#bones channel bounds, degrees (locked: the start value)
+  std::vector<int> oriented;    // #held rotations: bones of the orientation pins that can move
+  std::vector<Mat3> rotations;  // #held rotations: T_i's linear part to hold, posed space
+  Eigen::VectorXd lower;        // 3·#bones channel bounds, degrees (held: the start value)
   Eigen::VectorXd upper;        // 3·#bones
+  Eigen::VectorXd reference;    // 3·#bones, degrees: the pose to change least, within bounds
+  Eigen::VectorXd mobility;     // 3·#bones, 1 − stiffness in [0, 1]; 0 for held channels
 };
 
 // Targets farther than this many rig sizes from the rig are pulled in to that distance along
 // each axis: the solve reaches the same way, and squared distances stay finite.
 inline constexpr double kFarInRigSizes = 1e6;
 
-// Pins become handles at their start tips; locked bones and locked channels get lower = upper =
-// start value; start values outside the limits are clamped first. `start` has #bones entries.
+// Handles' chains decide what may move: every channel outside the handles' chains, and outside
+// the chains of the pins below a moving bone, is held at its start value (lower = upper), as are
+// locked bones and channels. Pins that nothing above them moves are exactly held already and are
+// left out; the others become residual tips at their reference tips (and held rotations).
+// Start and reference values outside the limits are clamped first. `start` has #bones entries.
 IkSetup ResolveIkProblem(const rig::Skeleton& skeleton, const IkProblem& problem,
                          const std::vector<Vec3>& start);
 

@@ -21,6 +21,9 @@ std::string_view StopReasonName(StopReason reason);
 struct IkResult {
   std::vector<Vec3> xzx;  // #bones angles, degrees, within the limits
   double energy = 0.0;    // E at xzx
+  // The largest distance of a residual tip from its target, or of a held rotation's residual
+  // (held_rotations.h; the seed solver holds tips only), rig units.
+  double residual = 0.0;
   int iterations = 0;
   double seconds = 0.0;  // wall time of the solve
   StopReason stop_reason = StopReason::kBudget;

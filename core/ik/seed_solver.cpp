@@ -63,6 +63,7 @@ IkResult SolveSeed(const rig::Skeleton& skeleton, const IkProblem& problem,
   }
   result.xzx = UnflattenAngles(theta);
   result.energy = energy;
+  result.residual = WorstDistance(objective, theta);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return result;

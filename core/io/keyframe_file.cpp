@@ -155,9 +155,12 @@ void AppendHandles(const KeyframeDocument& document, const rig::Skeleton& skelet
   for (size_t i = 0; i < document.handles.size(); ++i) {
     const rig::IkHandleSetup& handle = document.handles[i];
     assert(handle.bone >= 0 && handle.bone < skeleton.size() && "handle outside the skeleton");
+    assert(handle.chain >= 0 && "negative chain length");
     *out += i == 0 ? "\n  " : ",\n  ";
     *out += "{\"bone\": " + JsonString(skeleton.bone(handle.bone).name) +
-            ", \"pinned\": " + (handle.pinned ? "true" : "false") + "}";
+            ", \"pinned\": " + (handle.pinned ? "true" : "false") +
+            ", \"chain\": " + std::to_string(handle.chain) +
+            ", \"position_only\": " + (handle.position_only ? "true" : "false") + "}";
   }
   *out += "]}\n";
 }
@@ -207,8 +210,8 @@ Result<std::string> ReadKeyframeRigPath(const std::string& path) {
   const Result<JsonDocument> json = JsonDocument::Read(path);
   if (!json.ok()) return json.error();
   const JsonValue root = json->root();
-  const Status header = CheckKeyframeHeader(root);
-  if (!header.ok()) return header.error();
+  const Result<int> version = CheckKeyframeHeader(root);
+  if (!version.ok()) return version.error();
   const Result<KeyframeRigReference> reference = ReadKeyframeRigReference(root);
   if (!reference.ok()) return reference.error();
   const fs::path resolved = (fs::path(path).parent_path() / reference->path).lexically_normal();

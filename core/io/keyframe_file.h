@@ -1,4 +1,4 @@
-// The keyframe file, "marionette-keys" version 1: a rig reference, fps and range, tracks by bone
+// The keyframe file, "marionette-keys" version 2: a rig reference, fps and range, tracks by bone
 // name, and the IK handle set-up. See docs/KEYFRAME_FILE.md.
 #pragma once
 

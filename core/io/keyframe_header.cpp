@@ -22,7 +22,7 @@ bool IsFingerprint(const std::string& text) {
 
 }  // namespace
 
-Status CheckKeyframeHeader(const JsonValue& root) {
+Result<int> CheckKeyframeHeader(const JsonValue& root) {
   if (!root.IsObject()) {
     return root.ErrorAt("expected an object with \"format\": \"marionette-keys\" (got " +
                         std::string(root.TypeName()) + ")");
@@ -37,12 +37,12 @@ Status CheckKeyframeHeader(const JsonValue& root) {
   if (!version_value.ok()) return version_value.error();
   const Result<int> version = version_value->Int();
   if (!version.ok()) return version.error();
-  if (*version != kKeyframeVersion) {
-    return version_value->ErrorAt("version " + std::to_string(*version) +
-                                  " is not supported (supported: version " +
-                                  std::to_string(kKeyframeVersion) + ")");
+  if (*version < kOldestKeyframeVersion || *version > kKeyframeVersion) {
+    return version_value->ErrorAt(
+        "version " + std::to_string(*version) + " is not supported (supported: versions " +
+        std::to_string(kOldestKeyframeVersion) + " and " + std::to_string(kKeyframeVersion) + ")");
   }
-  return Status::Ok();
+  return *version;
 }
 
 Result<KeyframeRigReference> ReadKeyframeRigReference(const JsonValue& root) {

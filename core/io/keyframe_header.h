@@ -11,11 +11,14 @@
 namespace marionette::io {
 
 inline constexpr std::string_view kKeyframeFormat = "marionette-keys";
-inline constexpr int kKeyframeVersion = 1;
+// Version 2 added the handles' "chain" and "position_only"; version 1 files are still read.
+inline constexpr int kKeyframeVersion = 2;
+inline constexpr int kOldestKeyframeVersion = 1;
 
-// `root` must be an object with "format": "marionette-keys" and "version": 1. Errors name the
-// member ("version: version 2 is not supported (supported: version 1)").
-Status CheckKeyframeHeader(const JsonValue& root);
+// `root` must be an object with "format": "marionette-keys" and "version" 1 or 2; returns the
+// version. Errors name the member ("version: version 3 is not supported (supported: versions 1
+// and 2)").
+Result<int> CheckKeyframeHeader(const JsonValue& root);
 
 struct KeyframeRigReference {
   std::string path;         // as written: relative to the keyframe file's folder

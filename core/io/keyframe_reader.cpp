@@ -298,25 +298,50 @@ Result<animation::Clip> ReadTracks(const JsonValue& root, BoneMatcher* matcher) 
   return clip;
 }
 
-// One element of "ik_handles".
-Status ReadHandle(const JsonValue& value, BoneMatcher* matcher,
+Result<bool> BoolMember(const JsonValue& value, std::string_view key) {
+  Result<JsonValue> member = value.Get(key);
+  if (!member.ok()) return member.error();
+  return member->Bool();
+}
+
+// Version 2's "chain" (an integer ≥ 0) and "position_only" of a handle.
+Status ReadChainAndPin(const JsonValue& value, rig::IkHandleSetup* handle) {
+  Result<JsonValue> chain = value.Get("chain");
+  if (!chain.ok()) return chain.error();
+  const Result<int> count = chain->Int();
+  if (!count.ok()) return count.error();
+  if (*count < 0) return chain->ErrorAt("chain length must be ≥ 0 (0: up to the root)");
+  const Result<bool> position_only = BoolMember(value, "position_only");
+  if (!position_only.ok()) return position_only.error();
+  handle->chain = *count;
+  handle->position_only = *position_only;
+  return Status::Ok();
+}
+
+// One element of "ik_handles". Version 1 handles reach up to the root, and their pins held the
+// tip only.
+Status ReadHandle(const JsonValue& value, int version, BoneMatcher* matcher,
                   std::map<std::string, std::string>* seen,
                   std::vector<rig::IkHandleSetup>* handles) {
   Result<BoneField> field = ReadBoneField(value, matcher, seen);
   if (!field.ok()) return field.error();
-  Result<JsonValue> pinned = value.Get("pinned");
+  const Result<bool> pinned = BoolMember(value, "pinned");
   if (!pinned.ok()) return pinned.error();
-  Result<bool> flag = pinned->Bool();
-  if (!flag.ok()) return flag.error();
+  rig::IkHandleSetup handle{field->bone, *pinned, 0, true};
+  if (version >= 2) {
+    const Status status = ReadChainAndPin(value, &handle);
+    if (!status.ok()) return status;
+  }
   if (field->bone < 0) {
     matcher->Drop(field->value, field->name, "the handle is left out");
   } else {
-    handles->push_back(rig::IkHandleSetup{field->bone, *flag});
+    handles->push_back(handle);
   }
   return Status::Ok();
 }
 
-Result<std::vector<rig::IkHandleSetup>> ReadHandles(const JsonValue& root, BoneMatcher* matcher) {
+Result<std::vector<rig::IkHandleSetup>> ReadHandles(const JsonValue& root, int version,
+                                                    BoneMatcher* matcher) {
   Result<JsonValue> handles_value = root.Get("ik_handles");
   if (!handles_value.ok()) return handles_value.error();
   Result<std::vector<JsonValue>> elements = handles_value->Elements();
@@ -324,7 +349,7 @@ Result<std::vector<rig::IkHandleSetup>> ReadHandles(const JsonValue& root, BoneM
   std::vector<rig::IkHandleSetup> handles;
   std::map<std::string, std::string> seen;
   for (size_t i = 0; i < elements->size(); ++i) {
-    const Status status = ReadHandle((*elements)[i], matcher, &seen, &handles);
+    const Status status = ReadHandle((*elements)[i], version, matcher, &seen, &handles);
     if (!status.ok()) return status.error();
   }
   return handles;
@@ -360,8 +385,8 @@ void AddUnmatchedBonesWarning(std::string_view file, const rig::Skeleton& skelet
 }
 
 // Everything after the header: the parts of the document, matched to `skeleton`.
-Status ReadBody(const JsonValue& root, std::string_view file, const rig::Skeleton& skeleton,
-                KeyframeLoad* load) {
+Status ReadBody(const JsonValue& root, int version, std::string_view file,
+                const rig::Skeleton& skeleton, KeyframeLoad* load) {
   Result<KeyframeRigReference> reference = ReadKeyframeRigReference(root);
   if (!reference.ok()) return reference.error();
   Result<animation::TimeRange> range = ReadTimeRange(root);
@@ -378,7 +403,7 @@ Status ReadBody(const JsonValue& root, std::string_view file, const rig::Skeleto
   if (!translation.ok()) return translation.error();
   clip->root_translation = std::move(translation).value();
   const int dropped_tracks = matcher.dropped();
-  Result<std::vector<rig::IkHandleSetup>> handles = ReadHandles(root, &matcher);
+  Result<std::vector<rig::IkHandleSetup>> handles = ReadHandles(root, version, &matcher);
   if (!handles.ok()) return handles.error();
   if (dropped_tracks > 0) AddUnmatchedBonesWarning(file, skeleton, *clip, &load->warnings);
   load->document.rig_path = std::move(reference->path);
@@ -396,10 +421,10 @@ Result<KeyframeLoad> ReadKeyframeText(std::string_view text, std::string_view fi
   const Result<JsonDocument> json = JsonDocument::Parse(text, file);
   if (!json.ok()) return json.error();
   const JsonValue root = json->root();
-  const Status header = CheckKeyframeHeader(root);
-  if (!header.ok()) return header.error();
+  const Result<int> version = CheckKeyframeHeader(root);
+  if (!version.ok()) return version.error();
   KeyframeLoad load;
-  const Status body = ReadBody(root, file, skeleton, &load);
+  const Status body = ReadBody(root, *version, file, skeleton, &load);
   if (!body.ok()) return body.error();
   return load;
 }

@@ -37,6 +37,24 @@ Status ReadRestT(const JsonValue& bone_value, rig::Bone* bone) {
   return Status::Ok();
 }
 
+// The optional "stiffness" (three numbers in [0, 1]) and "preferred_xzx" (degrees).
+Status ReadIkTuning(const JsonValue& value, rig::Bone* bone) {
+  if (value.Find("stiffness")) {
+    const Status status = ReadField(value, "stiffness", &JsonValue::Vector3, &bone->stiffness);
+    if (!status.ok()) return status;
+    if ((bone->stiffness.array() < 0).any() || (bone->stiffness.array() > 1).any()) {
+      return value.Get("stiffness")->ErrorAt("each stiffness must be in [0, 1]");
+    }
+  }
+  if (value.Find("preferred_xzx")) {
+    Vec3 preferred;
+    const Status status = ReadField(value, "preferred_xzx", &JsonValue::Vector3, &preferred);
+    if (!status.ok()) return status;
+    bone->preferred_xzx = preferred;
+  }
+  return Status::Ok();
+}
+
 Result<rig::Bone> ReadBone(const JsonValue& value) {
   rig::Bone bone;
   Status status = ReadField(value, "parent_id", &JsonValue::Int, &bone.parent);
@@ -48,6 +66,7 @@ Result<rig::Bone> ReadBone(const JsonValue& value) {
   if (status.ok() && value.Find("name")) {
     status = ReadField(value, "name", &JsonValue::String, &bone.name);
   }
+  if (status.ok()) status = ReadIkTuning(value, &bone);
   if (!status.ok()) return status.error();
   if (bone.weight_column < -1) {
     return value.Get("weight_id")->ErrorAt("must be -1 (no weights) or a column index");

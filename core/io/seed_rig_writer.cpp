@@ -39,6 +39,14 @@ void AppendBone(const rig::Bone& bone, std::string* out) {
   AppendJsonVec3(bone.xzx_min, out);
   out->append(", \"xzx_max\": ");
   AppendJsonVec3(bone.xzx_max, out);
+  if (bone.stiffness != Vec3::Zero()) {
+    out->append(", \"stiffness\": ");
+    AppendJsonVec3(bone.stiffness, out);
+  }
+  if (bone.preferred_xzx) {
+    out->append(", \"preferred_xzx\": ");
+    AppendJsonVec3(*bone.preferred_xzx, out);
+  }
   out->push_back('}');
 }
 

@@ -4,6 +4,7 @@
 // rest_T maps the canonical frame to rest-pose space (rigid, 3x4 part used).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/base/math_types.h"
@@ -18,6 +19,12 @@ struct Bone {
   Vec3 xzx_min = Vec3::Zero();         // twist-bend-twist lower limits, degrees
   Vec3 xzx_max = Vec3::Zero();         // upper limits, degrees; min == max == 0 locks the channel
   int weight_column = -1;              // column of the rig's weight matrix, -1 = no skin weights
+  // How reluctantly the fast IK solver moves each channel (θ1, θ2, θ3), each in [0, 1] (Blender's
+  // IK stiffness): 0 moves freely, 1 never moves. Seed rigs have 0.
+  Vec3 stiffness = Vec3::Zero();
+  // Maya's preferred angle: the xzx pose (degrees) a straight hinge at its stop bends toward
+  // when IK must shorten the limb. None: it bends the way that lowers the error.
+  std::optional<Vec3> preferred_xzx;
 };
 
 }  // namespace marionette::rig

@@ -26,7 +26,10 @@ TEST(DefaultCharacterPath, InfoDescribesItWithoutWarnings) {
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.err, "");  // the keys' fingerprint matches the written rig
   EXPECT_NE(result.out.find("skeleton: 32 bones (1 root)"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find("IK handles: hand.L hand.R foot.L foot.R"), std::string::npos);
+  EXPECT_NE(
+      result.out.find("IK handles: hand.L (chain 3) hand.R (chain 3) foot.L (planted, chain 2) "
+                      "foot.R (planted, chain 2)"),
+      std::string::npos);
   EXPECT_NE(result.out.find("0 vertices without weight"), std::string::npos);
   EXPECT_NE(result.out.find("animation: 6 tracks, 42 keys, 0 s to 3 s"), std::string::npos);
 }

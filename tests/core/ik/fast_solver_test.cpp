@@ -177,7 +177,7 @@ TEST(FastSolver, PinsHoldAndLockedBonesKeepTheirAngles) {
   const std::vector<Vec3> start_tips = TipsOf(arm, start);
   IkProblem problem;
   problem.handles = {{3, start_tips[3] + Vec3(-0.4, -0.1, 0.3), 1.0}};  // within reach of tip 1
-  problem.pins = {1};
+  problem.pins = {{1}};
   problem.locked_bones = {0};
   const IkResult r = SolveFast(arm, problem, start);
   EXPECT_EQ(r.xzx[0], start[0]);

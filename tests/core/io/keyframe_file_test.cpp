@@ -76,18 +76,44 @@ TEST(KeyframeFile, WritesTheDocumentedLayout) {
                                 {Key{0, Vec3(0, 0, 0), Interpolation::kCatmullRom},
                                  Key{0.5, Vec3(10, -20, 0.1), Interpolation::kStep}}},
                           Track{0, {}}};
-  document.handles = {{1, true}};
-  EXPECT_EQ(WriteKeyframeText(document, chain),
-            "{\"format\": \"marionette-keys\", \"version\": 1,\n"
-            " \"rig\": {\"path\": \"chain.json\", \"fingerprint\": \"f9c2b2482bcaaf0f\"},\n"
-            " \"fps\": 24, \"range\": {\"start_frame\": 0, \"end_frame\": 48},\n"
-            " \"tracks\": [\n"
-            "  {\"bone\": \"bone_1\", \"keys\": [\n"
-            "    {\"t\": 0, \"xzx\": [0, 0, 0], \"interpolation\": \"catmull-rom\"},\n"
-            "    {\"t\": 0.5, \"xzx\": [10, -20, 0.10000000000000001], \"interpolation\": "
-            "\"step\"}]}],\n"
-            " \"ik_handles\": [\n"
-            "  {\"bone\": \"bone_1\", \"pinned\": true}]}\n");
+  document.handles = {{1, true, 4, false}, {0, false, 0, true}};
+  EXPECT_EQ(
+      WriteKeyframeText(document, chain),
+      "{\"format\": \"marionette-keys\", \"version\": 2,\n"
+      " \"rig\": {\"path\": \"chain.json\", \"fingerprint\": \"f9c2b2482bcaaf0f\"},\n"
+      " \"fps\": 24, \"range\": {\"start_frame\": 0, \"end_frame\": 48},\n"
+      " \"tracks\": [\n"
+      "  {\"bone\": \"bone_1\", \"keys\": [\n"
+      "    {\"t\": 0, \"xzx\": [0, 0, 0], \"interpolation\": \"catmull-rom\"},\n"
+      "    {\"t\": 0.5, \"xzx\": [10, -20, 0.10000000000000001], \"interpolation\": "
+      "\"step\"}]}],\n"
+      " \"ik_handles\": [\n"
+      "  {\"bone\": \"bone_1\", \"pinned\": true, \"chain\": 4, \"position_only\": false},\n"
+      "  {\"bone\": \"bone_0\", \"pinned\": false, \"chain\": 0, \"position_only\": true}]}\n");
+}
+
+// Version 1 had no chain lengths and its pins held the tip only: such a file reads as chains up
+// to the root and position-only pins, and saves as version 2 with the same meaning.
+TEST(KeyframeFile, ReadsVersionOneHandlesAsUnlimitedChainsAndPositionPins) {
+  const rig::Skeleton chain = testing::MakeChain(2, 1.0);
+  const std::string text =
+      "{\"format\": \"marionette-keys\", \"version\": 1,\n"
+      " \"rig\": {\"path\": \"chain.json\", \"fingerprint\": \"f9c2b2482bcaaf0f\"},\n"
+      " \"fps\": 24, \"range\": {\"start_frame\": 0, \"end_frame\": 48},\n"
+      " \"tracks\": [],\n"
+      " \"ik_handles\": [\n"
+      "  {\"bone\": \"bone_1\", \"pinned\": true},\n"
+      "  {\"bone\": \"bone_0\", \"pinned\": false}]}\n";
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "old.keys.json", chain);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  const std::vector<rig::IkHandleSetup> expected = {{1, true, 0, true}, {0, false, 0, true}};
+  EXPECT_EQ(load->document.handles, expected);
+  const std::string saved = WriteKeyframeText(load->document, chain);
+  EXPECT_NE(saved.find("\"version\": 2"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("{\"bone\": \"bone_1\", \"pinned\": true, \"chain\": 0, "
+                       "\"position_only\": true}"),
+            std::string::npos)
+      << saved;
 }
 
 TEST(KeyframeFile, WritesAnEmptyDocument) {
@@ -337,10 +363,10 @@ TEST(KeyframeFile, RigPathIsResolvedAgainstTheFileFolder) {
             "walk.keys.json: rig.path: rig file \"../rigs/leg.json\" not found (looked for " + dir +
                 "/rigs/leg.json)");
   const Result<std::string> wrong_version = ReadKeyframeRigPath(
-      WriteTestFile(dir, "v2.keys.json", R"({"format": "marionette-keys", "version": 2})"));
+      WriteTestFile(dir, "v3.keys.json", R"({"format": "marionette-keys", "version": 3})"));
   ASSERT_FALSE(wrong_version.ok());
   EXPECT_EQ(wrong_version.error().message,
-            "v2.keys.json: version: version 2 is not supported (supported: version 1)");
+            "v3.keys.json: version: version 3 is not supported (supported: versions 1 and 2)");
   EXPECT_FALSE(ReadKeyframeRigPath(dir + "/absent.keys.json").ok());
 }
 
