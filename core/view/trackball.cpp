@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace marionette::view {
@@ -34,18 +35,27 @@ Mat3 TrackballRotation(double x0, double y0, double x1, double y1, double cx, do
   return camera_to_world * q.normalized().toRotationMatrix() * camera_to_world.transpose();
 }
 
-Mat3 RingRotation(const Vec3& axis_world, const Vec3& pivot_world, double x0, double y0, double x1,
-                  double y1, const OrbitCamera& camera, double width, double height) {
+double RingSweepDegrees(const Vec3& axis_world, const Vec3& pivot_world, double x0, double y0,
+                        double x1, double y1, const OrbitCamera& camera, double width,
+                        double height) {
   assert(axis_world.squaredNorm() > 0.0 && "rotation axis must not be zero");
   const std::optional<Vec3> centre = camera.WorldToScreen(pivot_world, width, height);
-  if (!centre) return Mat3::Identity();
+  if (!centre) return 0.0;
   // Screen offsets from the pivot with y up, so counter-clockwise on screen is positive.
   const Eigen::Vector2d a(x0 - centre->x(), centre->y() - y0);
   const Eigen::Vector2d b(x1 - centre->x(), centre->y() - y1);
-  if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return Mat3::Identity();
+  if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return 0.0;
   const double towards_eye = axis_world.dot(camera.Eye() - pivot_world) >= 0.0 ? 1.0 : -1.0;
-  const double angle = towards_eye * SignedAngle(a, b);
-  return Eigen::AngleAxisd(angle, axis_world.normalized()).toRotationMatrix();
+  return towards_eye * SignedAngle(a, b) * 180.0 / std::numbers::pi;
+}
+
+Mat3 RingRotation(const Vec3& axis_world, const Vec3& pivot_world, double x0, double y0, double x1,
+                  double y1, const OrbitCamera& camera, double width, double height) {
+  const double degrees =
+      RingSweepDegrees(axis_world, pivot_world, x0, y0, x1, y1, camera, width, height);
+  if (degrees == 0.0) return Mat3::Identity();
+  return Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, axis_world.normalized())
+      .toRotationMatrix();
 }
 
 }  // namespace marionette::view

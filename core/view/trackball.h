@@ -34,5 +34,10 @@ Mat3 TrackballRotation(double x0, double y0, double x1, double y1, double cx, do
 // mouse moves.
 Mat3 RingRotation(const Vec3& axis_world, const Vec3& pivot_world, double x0, double y0, double x1,
                   double y1, const OrbitCamera& camera, double width, double height);
+// The signed angle of RingRotation about `axis_world`, degrees in (−180, 180]: RingRotation is
+// the rotation by this angle about the normalised axis. 0 in the cases where it is the identity.
+double RingSweepDegrees(const Vec3& axis_world, const Vec3& pivot_world, double x0, double y0,
+                        double x1, double y1, const OrbitCamera& camera, double width,
+                        double height);
 
 }  // namespace marionette::view

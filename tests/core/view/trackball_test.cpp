@@ -166,5 +166,35 @@ TEST(TrackballRing, IdentityWhenThePivotIsBehindTheCameraOrUnderTheMouse) {
                   .isIdentity(0.0));
 }
 
+TEST(TrackballRing, SweepDegreesIsTheSignedAngleOfTheRingRotation) {
+  const OrbitCamera camera = TiltedCamera();
+  const Vec3 pivot(0.5, 1.3, 0.1);
+  const Eigen::Vector3d c = *camera.WorldToScreen(pivot, kWidth, kHeight);
+  const Vec3 towards = (camera.Eye() - pivot).normalized() + Vec3(0.2, 0, 0);
+  // Right of the pivot to above it: +90° about an axis towards the eye, −90° about one away.
+  EXPECT_NEAR(RingSweepDegrees(towards, pivot, c.x() + 50, c.y(), c.x(), c.y() - 50, camera, kWidth,
+                               kHeight),
+              90.0, 1e-12);
+  EXPECT_NEAR(RingSweepDegrees(-towards, pivot, c.x() + 50, c.y(), c.x(), c.y() - 50, camera,
+                               kWidth, kHeight),
+              -90.0, 1e-12);
+  // From (1, 0) to (1, 1) with y up, i.e. 45° counter-clockwise, then 30° clockwise from (0, 1).
+  EXPECT_NEAR(RingSweepDegrees(towards, pivot, c.x() + 10, c.y(), c.x() + 10, c.y() - 10, camera,
+                               kWidth, kHeight),
+              45.0, 1e-12);
+  const double x30 = c.x() + 20 * std::sin(30 * kDeg), y30 = c.y() - 20 * std::cos(30 * kDeg);
+  EXPECT_NEAR(
+      RingSweepDegrees(towards, pivot, c.x(), c.y() - 20, x30, y30, camera, kWidth, kHeight), -30.0,
+      1e-12);
+  // The rotation itself is the one about the axis by that angle.
+  const double degrees =
+      RingSweepDegrees(towards, pivot, 700, 120, 130, 410, camera, kWidth, kHeight);
+  EXPECT_TRUE(
+      RingRotation(towards, pivot, 700, 120, 130, 410, camera, kWidth, kHeight)
+          .isApprox(Eigen::AngleAxisd(degrees * kDeg, towards.normalized()).toRotationMatrix(),
+                    1e-12));
+  EXPECT_EQ(RingSweepDegrees(towards, pivot, c.x(), c.y(), 10, 10, camera, kWidth, kHeight), 0.0);
+}
+
 }  // namespace
 }  // namespace marionette::view
