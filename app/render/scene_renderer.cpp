@@ -55,6 +55,21 @@ void AddBone(ColoredGeometry* g, const BoneDrawing& bone, const Vec3& eye) {
   }
 }
 
+// A ribbon along the strip's segments, each a quad of the strip's width facing the eye.
+void AddStrip(ColoredGeometry* g, const StripDrawing& strip, const Vec3& eye) {
+  const size_t n = strip.points.size();
+  const size_t segments = strip.closed && n > 2 ? n : (n > 0 ? n - 1 : 0);
+  for (size_t i = 0; i < segments; ++i) {
+    const Vec3& a = strip.points[i];
+    const Vec3& b = strip.points[(i + 1) % n];
+    const Vec3 side = (b - a).cross(eye - a);
+    if (side.squaredNorm() == 0) continue;
+    const Vec3 half = 0.5 * strip.width * side.normalized();
+    g->AddTriangle(a - half, a + half, b + half, strip.color);
+    g->AddTriangle(a - half, b + half, b - half, strip.color);
+  }
+}
+
 }  // namespace
 
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const rig::Rig& rig) {
@@ -153,10 +168,16 @@ void SceneRenderer::DrawOverlays(const SceneFrame& frame) {
   for (const PointDrawing& handle : frame.handles) {
     AddDiamond(overlay_.get(), handle.position, handle.size, handle.color, frame.camera.eye);
   }
-  if (overlay_->empty()) return;
-  glClear(GL_DEPTH_BUFFER_BIT);  // bones, handles and the trail show through the mesh
   glUseProgram(lines_.id());
   SetViewProjection(lines_, frame.camera);
+  if (!overlay_->empty()) {
+    glClear(GL_DEPTH_BUFFER_BIT);  // bones, handles and the trail show through the mesh
+    overlay_->Draw();
+  }
+  if (frame.gizmo.empty()) return;
+  overlay_->Clear();
+  for (const StripDrawing& strip : frame.gizmo) AddStrip(overlay_.get(), strip, frame.camera.eye);
+  glClear(GL_DEPTH_BUFFER_BIT);  // and the gizmo through all of them
   overlay_->Draw();
 }
 

@@ -1,5 +1,6 @@
 // Draws one frame of the 3D view: the ground grid, the GPU-skinned mesh (shaded, wireframe or a
-// bone's weight heat map), onion-skin ghosts, bones, IK handles and a motion trail. The same
+// bone's weight heat map), onion-skin ghosts, bones, IK handles, a motion trail and gizmo lines
+// (the rotation rings). The same
 // renderer serves the editor's viewport and `marionette render`. Needs a current OpenGL 3.3 core
 // context; all positions are posed space (metres).
 #pragma once
@@ -33,6 +34,15 @@ struct PointDrawing {
   Color color{1.0F, 0.8F, 0.1F, 1.0F};
 };
 
+// A polyline drawn as a flat ribbon of constant width turned towards the eye (lines of any width,
+// which OpenGL 3.3 core does not guarantee).
+struct StripDrawing {
+  std::vector<Vec3> points;  // posed space, in order
+  bool closed = false;       // also joins the last point to the first
+  double width = 0.004;      // metres
+  Color color{1.0F, 1.0F, 1.0F, 1.0F};
+};
+
 struct Ghost {
   AffineList transforms;  // #bones, a pose of the mesh drawn translucent
   Color color{0.4F, 0.6F, 1.0F, 0.25F};
@@ -52,6 +62,7 @@ struct SceneFrame {
   std::vector<BoneDrawing> bones;     // drawn in front of the mesh
   std::vector<PointDrawing> handles;  // drawn in front of everything
   std::vector<Vec3> trail;            // a polyline
+  std::vector<StripDrawing> gizmo;    // drawn on top of everything, the rest included
   Color trail_color{1.0F, 0.55F, 0.1F, 1.0F};
   Color background{0.16F, 0.17F, 0.19F, 1.0F};
 };
