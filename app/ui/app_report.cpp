@@ -10,6 +10,39 @@ std::string ReportJson(long frame, std::string_view members) {
   return "{\"frame\": " + std::to_string(frame) + ", " + std::string(members) + "}\n";
 }
 
+namespace {
+
+std::string Pixel(double x, double y) {
+  return "\"x\": " + FormatNumber(x) + ", \"y\": " + FormatNumber(y);
+}
+
+// "joint", "rings" and "rotate": the active bone's joint and rotation rings, the running rotate.
+std::string RotateMembers(EditorApp& app) {
+  const edit::Editor& editor = app.editor();
+  const HandleOnScreen joint = app.viewport().ActiveJointOnScreen(editor);
+  std::string out = ", \"joint\": {" + Pixel(joint.x, joint.y) +
+                    ", \"visible\": " + (joint.visible ? "true" : "false") + "}, \"rings\": [";
+  bool first = true;
+  for (const RingOnScreen& ring : app.viewport().RingsOnScreen(editor)) {
+    out += first ? "{" : ", {";
+    first = false;
+    out += "\"axis\": \"" + std::string(1, static_cast<char>('X' + ring.axis)) + "\", " +
+           Pixel(ring.grab_x, ring.grab_y) +
+           ", \"radius\": " + FormatNumber(RotateTool::kRingRadiusPixels) +
+           ", \"grabbable\": " + (ring.grabbable ? "true" : "false") + "}";
+  }
+  const RotateTool& rotate = app.viewport().rotate_tool();
+  out += "], \"rotate\": {\"active\": " + std::string(rotate.active() ? "true" : "false") +
+         ", \"modal\": " + (rotate.modal() ? "true" : "false") +
+         ", \"axis\": " + io::JsonString(rotate.axis_name()) +
+         ", \"degrees\": " + FormatNumber(rotate.degrees()) +
+         ", \"at_limit\": " + (rotate.at_limit() ? "true" : "false") +
+         ", \"hint\": " + io::JsonString(rotate.Hint(editor)) + "}";
+  return out;
+}
+
+}  // namespace
+
 std::string ReportMembers(EditorApp& app) {
   const edit::Editor& editor = app.editor();
   const edit::Document& document = editor.document();
@@ -49,7 +82,7 @@ std::string ReportMembers(EditorApp& app) {
          io::JsonString(editor.selection().active_bone() < 0
                             ? ""
                             : document.rig().skeleton.bone(editor.selection().active_bone()).name);
-  return out;
+  return out + RotateMembers(app);
 }
 
 }  // namespace marionette::app

@@ -1,7 +1,8 @@
 // A machine-readable account of the window's state, for end-to-end tests that drive the real
-// window with real X input: where the IK handles are on screen, the playhead, the dirty flag and
-// the open modal. Written (atomically) after every frame whose content changed, to the file named
-// by $MARIONETTE_REPORT_FILE; nothing is written when it is unset.
+// window with real X input: where the IK handles, bones and rotation rings are on screen, the
+// playhead, the dirty flag, the open modal and the running rotate. Written (atomically) after every
+// frame whose content changed, to the file named by $MARIONETTE_REPORT_FILE; nothing is written
+// when it is unset.
 #pragma once
 
 #include <string>
@@ -16,11 +17,16 @@ namespace marionette::app {
 // "camera": {"right": [x, y, z], "up": [x, y, z]} (the image's axes in world space),
 // "ruler": {"y": px, "frame0_x": px, "pixels_per_frame": px} (timeline_panel.h),
 // "handles": [{"bone": "hand.L", "x": px, "y": px, "visible": bool}, ...],
-// "bones": [{"bone": "hips", "x": px, "y": px}, ...] (each bone's middle), "active_bone": "..."}
+// "bones": [{"bone": "hips", "x": px, "y": px}, ...] (each bone's middle), "active_bone": "...",
+// "joint": {"x": px, "y": px, "visible": bool} (the active bone's joint, its posed tail),
+// "rings": [{"axis": "X", "x": px, "y": px, "radius": px, "grabbable": bool}, ...] (the active
+// bone's rotation rings about the joint when shown: a point of each to grab, and their radius),
+// "rotate": {"active": bool, "modal": bool (R key; else a ring drag), "axis": "local X",
+// "degrees": d, "at_limit": bool, "hint": "..."} (rotate_tool.h)}
 // — x, y in window pixels from the top-left corner. `members` is ReportMembers(app).
 std::string ReportJson(long frame, std::string_view members);
 
-// The report's members after "frame" (from "file" to "active_bone", without braces): what is
+// The report's members after "frame" (from "file" to "rotate", without braces): what is
 // compared from frame to frame to decide whether to write.
 std::string ReportMembers(EditorApp& app);
 

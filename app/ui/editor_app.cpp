@@ -82,9 +82,10 @@ bool EditorApp::Frame(double elapsed_seconds) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
-  // Every key pressed since the last frame, even one pressed and released in between.
+  // Every key pressed since the last frame, even one pressed and released in between. While the
+  // viewport's rotate runs, the keys are its own (axis letters, typed degrees, Enter, Esc).
   const std::vector<KeyPress> presses = TakeKeyPresses();
-  if (OpenModal().empty() && !ImGui::GetIO().WantTextInput) {
+  if (OpenModal().empty() && !ImGui::GetIO().WantTextInput && !viewport_->TakesKeyboard()) {
     for (const KeyPress& press : presses) Dispatch(ShortcutFor(press));
   }
   DrawMenuBar();

@@ -33,6 +33,8 @@ std::vector<KeyPress> TakeKeyPresses() {
   return ThisFrame();
 }
 
+const std::vector<KeyPress>& PressesThisFrame() { return ThisFrame(); }
+
 bool PressedThisFrame(int key) {
   for (const KeyPress& press : ThisFrame()) {
     if (press.key == key) return true;

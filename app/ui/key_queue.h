@@ -22,5 +22,8 @@ std::vector<KeyPress> TakeKeyPresses();
 // Whether `key` (a GLFW key code, any modifiers) was pressed since the frame began: for modals
 // (Enter, Esc) that must not miss a quick tap.
 bool PressedThisFrame(int key);
+// This frame's presses (what TakeKeyPresses returned last), oldest first: for modal tools that
+// read keys in order with their modifiers.
+const std::vector<KeyPress>& PressesThisFrame();
 
 }  // namespace marionette::app

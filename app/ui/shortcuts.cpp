@@ -15,7 +15,7 @@ struct Binding {
   Action action;
 };
 
-constexpr std::array<Shortcut, 30> kShortcuts = {{
+constexpr std::array<Shortcut, 34> kShortcuts = {{
     {"I", "insert keys for the selected bones (all without a selection)", Action::kInsertKey},
     {"Alt+I", "delete the keys at the current frame", Action::kDeleteKey},
     {"Space", "play / pause", Action::kPlayPause},
@@ -42,10 +42,17 @@ constexpr std::array<Shortcut, 30> kShortcuts = {{
     {"Alt+T", "motion trail on / off", Action::kToggleMotionTrail},
     {"F1", "this list", Action::kShowShortcuts},
     {"Left click", "select a bone (Shift: add or remove)", Action::kNone},
-    {"Left drag", "drag an IK handle, or rotate the active bone (trackball)", Action::kNone},
+    {"R", "rotate the active bone about the view axis, following the mouse", Action::kNone},
+    {"R, then R", "rotate with the trackball instead", Action::kNone},
+    {"R, then X / Y / Z", "rotate about the world axis (twice: the bone's local axis)",
+     Action::kNone},
+    {"R, then digits, Enter", "rotate by the typed degrees (Enter or click confirms)",
+     Action::kNone},
+    {"Left drag", "drag a rotation ring or an IK handle, or rotate the active bone (trackball)",
+     Action::kNone},
     {"Middle drag / Alt+left drag", "orbit (Shift: pan)", Action::kNone},
     {"Wheel", "zoom", Action::kNone},
-    {"Esc / right click", "cancel the drag", Action::kNone},
+    {"Esc / right click", "cancel the drag or the rotate", Action::kNone},
 }};
 
 constexpr std::array<Binding, 31> kBindings = {{

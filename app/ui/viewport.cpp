@@ -37,6 +37,18 @@ std::vector<double> NeighbourKeyTimes(const animation::Clip& clip, double t) {
   return times;
 }
 
+// Dashes of 5 px every 10 px from a to b (window pixels).
+void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double length = (b - a).norm();
+  auto at = [&](double t) {
+    const Eigen::Vector2d p = a + (b - a) * (std::min(t, length) / length);
+    return ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  };
+  for (double t = 0; t < length; t += 10) {
+    draw->AddLine(at(t), at(t + 5), IM_COL32(20, 20, 20, 220), 1.5F);
+  }
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
@@ -56,6 +68,8 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
   height_ = std::max(height, 1.0);
   const ImGuiIO& io = ImGui::GetIO();
   const double mx = io.MousePos.x - x_, my = io.MousePos.y - y_;
+  const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;
+  if (HandleRotateTool(editor, mx, my, inside && !io.WantCaptureMouse)) return;
   if (tool_ != Tool::kNone) {
     const bool cancel =
         PressedThisFrame(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(ImGuiMouseButton_Right);
@@ -73,7 +87,6 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
     UpdateTool(editor, mx, my);
     return;
   }
-  const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;
   if (!inside || io.WantCaptureMouse) return;
   if (io.MouseWheel != 0) camera_.Zoom(io.MouseWheel);
   press_x_ = last_x_ = mx;
@@ -89,7 +102,55 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
   }
 }
 
+bool Viewport::HandleRotateTool(edit::Editor& editor, double x, double y, bool inside) {
+  RotateInput input;
+  input.x = x;
+  input.y = y;
+  input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  input.right_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  input.left_down = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  const std::vector<KeyPress>& keys = PressesThisFrame();
+  if (!rotate_.active()) {
+    // R (no modifiers) over the view; the keys typed after it in the same frame go to the tool.
+    auto r = std::find_if(keys.begin(), keys.end(), [](const KeyPress& k) {
+      return k.key == GLFW_KEY_R && !k.ctrl && !k.shift && !k.alt && !k.repeat;
+    });
+    if (tool_ != Tool::kNone || !inside || ImGui::GetIO().WantTextInput || r == keys.end() ||
+        !rotate_.BeginModal(editor, x, y)) {
+      return false;
+    }
+    input.keys.assign(r + 1, keys.end());
+    input.left_clicked = input.right_clicked = false;
+  } else {
+    input.keys = keys;
+  }
+  rotate_.Update(editor, RotateArea(), input);
+  DrawRotateHint(editor);
+  return true;
+}
+
+void Viewport::DrawRotateHint(const edit::Editor& editor) const {
+  if (!rotate_.active()) return;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const std::string hint = rotate_.Hint(editor);
+  const ImVec2 at(static_cast<float>(x_ + 10), static_cast<float>(y_ + 10));
+  const ImVec2 size = ImGui::CalcTextSize(hint.c_str());
+  draw->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4),
+                      IM_COL32(20, 20, 24, 210), 3.0F);
+  const ImU32 color =
+      rotate_.at_limit() ? IM_COL32(255, 217, 0, 255) : IM_COL32(235, 235, 235, 255);
+  draw->AddText(at, color, hint.c_str());
+  if (!rotate_.modal()) return;
+  // A dashed line from the joint to the mouse, as Blender draws it while rotating.
+  const std::optional<Eigen::Vector3d> joint =
+      camera_.WorldToScreen(rotate_.joint(), width_, height_);
+  if (!joint) return;
+  DrawDashedLine(draw, Eigen::Vector2d(x_ + joint->x(), y_ + joint->y()),
+                 Eigen::Vector2d(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y));
+}
+
 void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shift) {
+  if (rotate_.BeginRingDrag(editor, RotateArea(), x, y)) return;
   const rig::Skeleton& skeleton = editor.document().rig().skeleton;
   const AffineList transforms = editor.CurrentTransforms();
   const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
@@ -212,6 +273,7 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   if (options.onion_skin) {
     frame.ghosts = Ghosts(rig.skeleton, state, editor.timeline().playhead());
   }
+  rotate_.AddDrawings(editor, RotateArea(), tool_ == Tool::kNone, &frame);
   renderer_->Draw(frame);
 }
 
@@ -313,6 +375,24 @@ std::vector<HandleOnScreen> Viewport::HandlesOnScreen(const edit::Editor& editor
     out.push_back(OnScreen(handle.bone, tips[static_cast<size_t>(handle.bone)]));
   }
   return out;
+}
+
+HandleOnScreen Viewport::ActiveJointOnScreen(const edit::Editor& editor) const {
+  const int bone = editor.selection().active_bone();
+  if (bone < 0) return HandleOnScreen();
+  const rig::Bone& b = editor.document().rig().skeleton.bone(bone);
+  const Affine frame = editor.CurrentTransforms()[static_cast<size_t>(bone)] * b.rest_T;
+  return OnScreen(bone, frame.translation());
+}
+
+std::vector<RingOnScreen> Viewport::RingsOnScreen(const edit::Editor& editor) const {
+  if (tool_ != Tool::kNone) return {};
+  std::vector<RingOnScreen> rings = rotate_.RingsOnScreen(editor, RotateArea());
+  for (RingOnScreen& ring : rings) {
+    ring.grab_x += x_;
+    ring.grab_y += y_;
+  }
+  return rings;
 }
 
 std::vector<HandleOnScreen> Viewport::BoneMiddlesOnScreen(const edit::Editor& editor) const {

@@ -1,9 +1,14 @@
 // The 3D view: the orbit camera, the GPU-drawn scene, and the mouse tools that pose the
-// character (bone picking and rotation by trackball, IK handle dragging), all through the
-// edit::Editor (one undo step per drag). Mouse (Blender-like; Maya's Alt combinations too):
+// character (bone picking, rotation by trackball, rotation rings and the R key, IK handle
+// dragging), all through the edit::Editor (one undo step per drag or rotate). Mouse and keys
+// (Blender-like; Maya's Alt combinations too):
 //   left click        select the bone under the mouse (Shift: add/remove), or nothing
-//   left drag         on an IK handle: move its target in the view plane at its depth (IK);
+//   left drag         on a rotation ring of the active bone: rotate it about that local axis;
+//                     on an IK handle: move its target in the view plane at its depth (IK);
 //                     on the active bone: rotate it with a trackball about its joint
+//   R                 rotate the active bone about the view axis following the mouse; then R
+//                     trackball, X/Y/Z world axis (twice: local), typed degrees, Enter or click
+//                     confirm (rotate_tool.h)
 //   middle drag / Alt+left drag         orbit      Shift+middle / Alt+middle / Alt+Shift+left  pan
 //   wheel                               zoom       Esc or right click during a drag          cancel
 #pragma once
@@ -13,6 +18,7 @@
 #include <vector>
 
 #include "app/render/scene_renderer.h"
+#include "app/ui/rotate_tool.h"
 #include "core/base/result.h"
 #include "core/edit/editor.h"
 #include "core/ik/ik_result.h"
@@ -53,6 +59,14 @@ class Viewport {
   std::vector<HandleOnScreen> HandlesOnScreen(const edit::Editor& editor) const;
   // The middle of each bone (#bones, in skeleton order), where a click selects it.
   std::vector<HandleOnScreen> BoneMiddlesOnScreen(const edit::Editor& editor) const;
+  // The active bone's joint (its posed tail; bone −1 when none is active), and its rotation
+  // rings with a point of each to grab in window pixels (none while they are hidden).
+  HandleOnScreen ActiveJointOnScreen(const edit::Editor& editor) const;
+  std::vector<RingOnScreen> RingsOnScreen(const edit::Editor& editor) const;
+  // The R-key rotate or ring drag, while it runs (its Hint is shown at the top of the view).
+  const RotateTool& rotate_tool() const { return rotate_; }
+  // Whether the keyboard belongs to the view (a rotate runs): no global shortcuts meanwhile.
+  bool TakesKeyboard() const { return rotate_.active(); }
 
   // The last IK solve of the current IK drag, or of the last committed one (the status bar keeps
   // showing it); nothing before the first IK drag or after a cancelled one.
@@ -66,6 +80,11 @@ class Viewport {
   void UpdateTool(edit::Editor& editor, double x, double y);
   void EndTool(edit::Editor& editor);
   void UpdateRotate(edit::Editor& editor, double x, double y);
+  // The rotate tool's share of HandleInput: runs it, or starts it on R; true when it took the
+  // frame's input.
+  bool HandleRotateTool(edit::Editor& editor, double x, double y, bool inside);
+  void DrawRotateHint(const edit::Editor& editor) const;
+  RotateView RotateArea() const { return {&camera_, width_, height_}; }
   HandleOnScreen OnScreen(int bone, const Vec3& world) const;
   void AddHandles(const edit::Editor& editor, const std::vector<Vec3>& tips,
                   render::SceneFrame* frame) const;
@@ -89,6 +108,7 @@ class Viewport {
   Mat3 start_rotation_ = Mat3::Identity();  // rotate: R(xzx) at drag begin
   Vec3 start_angles_ = Vec3::Zero();
   std::optional<ik::IkResult> last_ik_;
+  RotateTool rotate_;
 
   struct Overlays {
     animation::Clip clip;  // what the trail and the ghosts were computed from
