@@ -15,12 +15,14 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <thread>
 
 #include "app/cli/default_character_path.h"
 #include "core/base/math_types.h"
+#include "core/edit/open_document.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
 
@@ -224,6 +226,235 @@ TEST_F(EditorEndToEnd, QuittingWithUnsavedChangesAsksFirst) {
   ASSERT_TRUE(WaitFor([](const json& r) { return r["modal"] == ""; }));
   Sleep(200);
   EXPECT_TRUE(Running());
+}
+
+// --- rotating bones: the R key and the rotation rings ------------------------------------------
+
+// What `marionette eval` says of a keyframe file at time t: per bone, T_i and the tip.
+struct Evaluated {
+  std::vector<std::string> names;
+  AffineList transforms;
+  std::vector<Vec3> tips;
+  int Bone(const std::string& name) const {
+    for (size_t b = 0; b < names.size(); ++b) {
+      if (names[b] == name) return static_cast<int>(b);
+    }
+    return -1;
+  }
+};
+
+Evaluated Evaluate(const std::string& keys, double t) {
+  const testing::CommandResult result = testing::RunMarionette(
+      "eval '" + keys + "' --time " + std::to_string(t) + " --no-vertices -o -");
+  const json eval = json::parse(result.out);
+  Evaluated out;
+  const json& sample = eval["samples"][0];
+  for (size_t b = 0; b < eval["bones"].size(); ++b) {
+    out.names.push_back(eval["bones"][b]["name"]);
+    const json& m = sample["bone_transforms"][b];  // 3x4, row-major
+    Affine transform = Affine::Identity();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) transform.matrix()(r, c) = m[static_cast<size_t>(4 * r + c)];
+    }
+    out.transforms.push_back(transform);
+    const json& tip = sample["tips"][b];
+    out.tips.emplace_back(tip[0], tip[1], tip[2]);
+  }
+  return out;
+}
+
+// Whether bone `b` is `ancestor` or below it.
+bool InSubtree(const rig::Skeleton& skeleton, int b, int ancestor) {
+  for (; b >= 0; b = skeleton.bone(b).parent) {
+    if (b == ancestor) return true;
+  }
+  return false;
+}
+
+json Named(const json& list, const std::string& key, const std::string& value) {
+  for (const json& item : list) {
+    if (item[key] == value) return item;
+  }
+  return json();
+}
+
+std::string Pixel(double x, double y) {
+  return std::to_string(static_cast<int>(std::lround(x))) + " " +
+         std::to_string(static_cast<int>(std::lround(y)));
+}
+
+// Every bone middle on screen, as the report gives it (to compare poses exactly).
+std::vector<double> Middles(const json& report) {
+  std::vector<double> out;
+  for (const json& b : report["bones"]) {
+    out.push_back(b["x"]);
+    out.push_back(b["y"]);
+  }
+  return out;
+}
+
+class RotateEndToEnd : public EditorEndToEnd {
+ protected:
+  // Clicks the middle of `bone` and waits until it is the active bone with its rings shown.
+  void SelectBone(const std::string& bone) {
+    const json middle = Named(Report()["bones"], "bone", bone);
+    ASSERT_FALSE(middle.is_null()) << bone;
+    Xdo("mousemove --sync " + Pixel(middle["x"], middle["y"]));
+    Sleep(100);
+    Xdo("click 1");
+    ASSERT_TRUE(WaitFor([&](const json& r) {
+      return r["active_bone"] == bone && r["rings"].size() == 3;
+    })) << Report().dump();
+  }
+
+  // Waits for the running rotate's report to satisfy `ready`.
+  bool WaitForRotate(const std::function<bool(const json&)>& ready) {
+    return WaitFor([&](const json& r) { return ready(r["rotate"]); });
+  }
+};
+
+TEST_F(RotateEndToEnd, RThenXXThirtyEnterTwistsTheUpperArmByThirtyDegreesAboutItsLocalX) {
+  const std::string bone = "upper_arm.L";
+  const Evaluated before = Evaluate(keys_, 0);
+  const json report_before = Report();
+  SelectBone(bone);
+  Xdo("key r");
+  ASSERT_TRUE(WaitForRotate([](const json& r) {
+    return r["active"] == true && r["modal"] == true;
+  })) << Report().dump();
+  Xdo("key x");
+  ASSERT_TRUE(WaitForRotate([](const json& r) { return r["axis"] == "world X"; }));
+  Xdo("key x");
+  ASSERT_TRUE(WaitForRotate([](const json& r) { return r["axis"] == "local X"; }));
+  Xdo("type 30");
+  ASSERT_TRUE(WaitForRotate([](const json& r) { return r["degrees"] == 30.0; })) << Report().dump();
+  const std::string hint = Report()["rotate"]["hint"];
+  std::printf("hint: %s\n", hint.c_str());
+  EXPECT_EQ(hint.rfind("Rotate upper_arm.L: 30|° about local X", 0), 0U) << hint;
+  EXPECT_EQ(Report()["rotate"]["at_limit"], false);
+  Xdo("key Return");
+  ASSERT_TRUE(
+      WaitFor([](const json& r) { return r["rotate"]["active"] == false && r["dirty"] == true; }));
+  Xdo("key i");
+  Sleep(200);
+  Xdo("key ctrl+s");
+  ASSERT_TRUE(WaitFor([](const json& r) { return r["dirty"] == false; })) << Report().dump();
+
+  // The saved key: θ1 + 30 exactly, and every bone from the upper arm down turned by 30° about
+  // the arm's own axis (its joint to its tip, at rest here) through its joint.
+  Result<edit::OpenedDocument> saved = edit::OpenDocument(keys_);
+  ASSERT_TRUE(saved.ok()) << saved.error().message;
+  const rig::Skeleton& skeleton = saved->document->rig().skeleton;
+  const int arm = skeleton.FindBone(bone);
+  ASSERT_EQ(before.Bone(bone), arm);
+  const Vec3 angles = saved->document->PoseAt(0)[static_cast<size_t>(arm)];
+  EXPECT_NEAR((angles - Vec3(30, 0, 0)).norm(), 0, 1e-12) << angles.transpose();
+  const Evaluated after = Evaluate(keys_, 0);
+  const Affine& rest_T = skeleton.bone(arm).rest_T;
+  const Vec3 joint = before.transforms[static_cast<size_t>(arm)] * rest_T.translation();
+  const Vec3 axis = (before.tips[static_cast<size_t>(arm)] - joint).normalized();
+  const Mat3 turn = Eigen::AngleAxisd(30 * std::numbers::pi / 180, axis).toRotationMatrix();
+  // T' = T · rest_T · Rx(30°) · rest_T⁻¹ for the arm, by hand.
+  Affine rx = Affine::Identity();
+  rx.linear() = Eigen::AngleAxisd(30 * std::numbers::pi / 180, Vec3::UnitX()).toRotationMatrix();
+  const Affine expected_arm =
+      before.transforms[static_cast<size_t>(arm)] * rest_T * rx * rest_T.inverse(Eigen::Isometry);
+  EXPECT_TRUE(
+      after.transforms[static_cast<size_t>(arm)].matrix().isApprox(expected_arm.matrix(), 1e-6));
+  double moved = 0;
+  for (int b = 0; b < skeleton.size(); ++b) {
+    const size_t i = static_cast<size_t>(b);
+    const Vec3 expected = InSubtree(skeleton, b, arm)
+                              ? Vec3(joint + turn * (before.tips[i] - joint))
+                              : before.tips[i];
+    EXPECT_LT((after.tips[i] - expected).norm(), 1e-6) << skeleton.bone(b).name;
+    moved = std::max(moved, (after.tips[i] - before.tips[i]).norm());
+  }
+  std::printf("the twist moved tips below the upper arm by up to %.4f m\n", moved);
+  EXPECT_GT(moved, 0.005);  // the hand and fingers hang off the arm's axis
+  EXPECT_LT((after.tips[static_cast<size_t>(arm)] - before.tips[static_cast<size_t>(arm)]).norm(),
+            1e-9);  // a twist leaves the arm's own tip where it was
+
+  // Ctrl+Z twice (the key, then the rotate) gives back the exact pose; saved, it is the original.
+  Xdo("key ctrl+z");
+  Sleep(150);
+  Xdo("key ctrl+z");
+  ASSERT_TRUE(WaitFor([&](const json& r) { return Middles(r) == Middles(report_before); }))
+      << Report().dump();
+  Xdo("key ctrl+s");
+  ASSERT_TRUE(WaitFor([](const json& r) { return r["dirty"] == false; }));
+  const Evaluated restored = Evaluate(keys_, 0);
+  for (size_t b = 0; b < before.tips.size(); ++b) {
+    EXPECT_EQ(restored.tips[b], before.tips[b]) << before.names[b];
+    EXPECT_TRUE(restored.transforms[b].matrix() == before.transforms[b].matrix());
+  }
+}
+
+TEST_F(RotateEndToEnd, DraggingARingIsOneUndoStepAndEscCancelsTheRKey) {
+  const json start = Report();
+  SelectBone("upper_arm.L");
+  const json selected = Report();
+  const json ring = Named(selected["rings"], "axis", "Z");
+  ASSERT_TRUE(ring["grabbable"].get<bool>()) << selected.dump();
+  const double cx = selected["joint"]["x"], cy = selected["joint"]["y"];
+  const double x0 = std::lround(ring["x"].get<double>()), y0 = std::lround(ring["y"].get<double>());
+  // Round the joint by 40° counter-clockwise on screen, in small steps, at the grab's radius.
+  const double radius = std::hypot(x0 - cx, y0 - cy), a0 = std::atan2(cy - y0, x0 - cx);
+  Xdo("mousemove --sync " + Pixel(x0, y0));
+  Sleep(100);
+  Xdo("mousedown 1");
+  Sleep(100);
+  double x1 = x0, y1 = y0;
+  for (int step = 1; step <= 10; ++step) {
+    const double a = a0 + step * 4 * std::numbers::pi / 180;
+    x1 = std::lround(cx + radius * std::cos(a));
+    y1 = std::lround(cy - radius * std::sin(a));
+    Xdo("mousemove " + Pixel(x1, y1));
+    Sleep(40);
+  }
+  // The swept angle of the real (whole-pixel) mouse positions round the joint, by hand.
+  const double swept = std::atan2((x0 - cx) * (cy - y1) - (cy - y0) * (x1 - cx),
+                                  (x0 - cx) * (x1 - cx) + (cy - y0) * (cy - y1)) *
+                       180 / std::numbers::pi;
+  ASSERT_TRUE(WaitForRotate([&](const json& rot) {
+    return rot["active"] == true && rot["modal"] == false && rot["axis"] == "local Z" &&
+           std::abs(std::abs(rot["degrees"].get<double>()) - std::abs(swept)) < 1e-6;
+  })) << Report().dump()
+      << " swept " << swept;
+  std::printf("ring drag: %.3f° about local Z (mouse swept %.3f°)\n",
+              Report()["rotate"]["degrees"].get<double>(), swept);
+  Xdo("mouseup 1");
+  ASSERT_TRUE(
+      WaitFor([](const json& r) { return r["rotate"]["active"] == false && r["dirty"] == true; }));
+  const json arm_before = Named(selected["bones"], "bone", "forearm.L");
+  const json arm_after = Named(Report()["bones"], "bone", "forearm.L");
+  EXPECT_GT(std::hypot(arm_after["x"].get<double>() - arm_before["x"].get<double>(),
+                       arm_after["y"].get<double>() - arm_before["y"].get<double>()),
+            5.0);
+  // One Ctrl+Z: the exact pose, and nothing left unsaved.
+  Xdo("key ctrl+z");
+  ASSERT_TRUE(WaitFor([&](const json& r) {
+    return Middles(r) == Middles(start) && r["dirty"] == false;
+  })) << Report().dump();
+
+  // R, a turn of the mouse, then Esc: the exact pose again, and no undo step.
+  Xdo("mousemove --sync " + Pixel(cx + 60, cy));
+  Sleep(100);
+  Xdo("key r");
+  ASSERT_TRUE(WaitForRotate([](const json& rot) { return rot["active"] == true; }));
+  for (int step = 1; step <= 6; ++step) {
+    const double a = step * 10 * std::numbers::pi / 180;
+    Xdo("mousemove " + Pixel(cx + 60 * std::cos(a), cy - 60 * std::sin(a)));
+    Sleep(40);
+  }
+  ASSERT_TRUE(WaitFor([&](const json& r) {
+    return std::abs(r["rotate"]["degrees"].get<double>()) > 30 && Middles(r) != Middles(start);
+  })) << Report().dump();
+  Xdo("key Escape");
+  ASSERT_TRUE(WaitFor([&](const json& r) {
+    return r["rotate"]["active"] == false && Middles(r) == Middles(start);
+  })) << Report().dump();
+  EXPECT_EQ(Report()["dirty"], false);  // no undo step was recorded
 }
 
 }  // namespace
