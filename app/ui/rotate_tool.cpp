@@ -278,7 +278,7 @@ void RotateTool::AddDrawings(const edit::Editor& editor, const RotateView& view,
       trackball ? kTrackballShare * std::min(view.width, view.height) : kRingRadiusPixels;
   AddRing({joint, axis, radius_pixels * mpp}, camera, color, (trackball ? 1.5 : 3.0) * mpp,
           &frame->gizmo);
-  if (along_axis) {  // the constraint line through the joint, as Blender draws it
+  if (along_axis && s.modal) {  // the constraint line through the joint, as Blender draws it
     frame->gizmo.push_back(
         {{joint - kAxisLinePixels * mpp * axis, joint + kAxisLinePixels * mpp * axis},
          false,
@@ -298,18 +298,27 @@ std::string RotateTool::axis_name() const {
   return active() ? view::ConstraintName(session_->constraint) : "";
 }
 
-std::string RotateTool::Hint(const edit::Editor& editor) const {
+std::string RotateTool::Status(const edit::Editor& editor) const {
   if (!active()) return "";
   const Session& s = *session_;
-  const bool trackball = s.constraint.kind == view::RotateAxisKind::kTrackball;
-  std::string hint = "Rotate " + editor.document().rig().skeleton.bone(s.bone).name + ": ";
-  hint += s.typed.empty() ? FormatDegrees(s.degrees) : s.typed.text() + "|°";
-  hint += trackball ? " trackball" : " about " + axis_name();
-  if (at_limit()) hint += ", at limit (" + s.held + ")";
-  if (!s.modal) return hint + "  (release to confirm, Esc cancel)";
-  return hint + (trackball ? "  (R view axis, X/Y/Z axis, Enter confirm, Esc cancel)"
-                           : "  (X/Y/Z axis, R trackball, type degrees, Enter confirm, "
-                             "Esc cancel)");
+  std::string status = "Rotate " + editor.document().rig().skeleton.bone(s.bone).name + ": ";
+  status += s.typed.empty() ? FormatDegrees(s.degrees) : s.typed.text() + "|°";
+  status += s.constraint.kind == view::RotateAxisKind::kTrackball ? " trackball"
+                                                                  : " about " + axis_name();
+  return at_limit() ? status + ", at limit (" + s.held + ")" : status;
+}
+
+std::string RotateTool::KeyHelp() const {
+  if (!active()) return "";
+  if (!session_->modal) return "release to confirm, Esc cancel";
+  if (session_->constraint.kind == view::RotateAxisKind::kTrackball) {
+    return "R view axis, X/Y/Z axis, Enter confirm, Esc cancel";
+  }
+  return "X/Y/Z axis, R trackball, type degrees, Enter confirm, Esc cancel";
+}
+
+std::string RotateTool::Hint(const edit::Editor& editor) const {
+  return active() ? Status(editor) + "  (" + KeyHelp() + ")" : "";
 }
 
 }  // namespace marionette::app

@@ -78,8 +78,12 @@ class RotateTool {
   void AddDrawings(const edit::Editor& editor, const RotateView& view, bool show_idle,
                    render::SceneFrame* frame) const;
 
-  // While running: "Rotate hand.L: 35.0° about local X (X/Y/Z axis, ...)"; "" when idle.
+  // While running: "Rotate hand.L: 35.0° about local X  (X/Y/Z axis, ...)", i.e. the Status
+  // "Rotate hand.L: 35.0° about local X" (", at limit (theta1 twist at 20.0°)" when held) and
+  // the KeyHelp in brackets; "" when idle. A typed angle shows as typed, "30|°".
   std::string Hint(const edit::Editor& editor) const;
+  std::string Status(const edit::Editor& editor) const;
+  std::string KeyHelp() const;
   // While running: the angle about the axis (trackball: the turn's angle), degrees; whether the
   // bone's limits hold it back; the axis' name (view::ConstraintName).
   double degrees() const { return active() ? session_->degrees : 0; }

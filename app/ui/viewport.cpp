@@ -44,8 +44,9 @@ void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vec
     const Eigen::Vector2d p = a + (b - a) * (std::min(t, length) / length);
     return ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
   };
-  for (double t = 0; t < length; t += 10) {
-    draw->AddLine(at(t), at(t + 5), IM_COL32(20, 20, 20, 220), 1.5F);
+  for (double t = 0; t < length; t += 10) {  // light on dark: seen on the mesh and the background
+    draw->AddLine(at(t), at(t + 5), IM_COL32(15, 15, 15, 200), 3.5F);
+    draw->AddLine(at(t), at(t + 5), IM_COL32(235, 235, 235, 255), 1.5F);
   }
 }
 
@@ -131,15 +132,25 @@ bool Viewport::HandleRotateTool(edit::Editor& editor, double x, double y, bool i
 
 void Viewport::DrawRotateHint(const edit::Editor& editor) const {
   if (!rotate_.active()) return;
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  // One line when it fits the view, else the key help on a second line.
+  const std::string status = rotate_.Status(editor), help = "(" + rotate_.KeyHelp() + ")";
   const std::string hint = rotate_.Hint(editor);
-  const ImVec2 at(static_cast<float>(x_ + 10), static_cast<float>(y_ + 10));
-  const ImVec2 size = ImGui::CalcTextSize(hint.c_str());
-  draw->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4),
-                      IM_COL32(20, 20, 24, 210), 3.0F);
+  const bool one_line = ImGui::CalcTextSize(hint.c_str()).x + 20 <= width_;
   const ImU32 color =
       rotate_.at_limit() ? IM_COL32(255, 217, 0, 255) : IM_COL32(235, 235, 235, 255);
-  draw->AddText(at, color, hint.c_str());
+  const ImVec2 at(static_cast<float>(x_ + 10), static_cast<float>(y_ + 10));
+  const ImVec2 size = one_line ? ImGui::CalcTextSize(hint.c_str())
+                               : ImVec2(std::max(ImGui::CalcTextSize(status.c_str()).x,
+                                                 ImGui::CalcTextSize(help.c_str()).x),
+                                        2 * ImGui::GetTextLineHeightWithSpacing());
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  draw->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4),
+                      IM_COL32(20, 20, 24, 210), 3.0F);
+  draw->AddText(at, color, (one_line ? hint : status).c_str());
+  if (!one_line) {
+    draw->AddText(ImVec2(at.x, at.y + ImGui::GetTextLineHeightWithSpacing()),
+                  IM_COL32(170, 170, 170, 255), help.c_str());
+  }
   if (!rotate_.modal()) return;
   // A dashed line from the joint to the mouse, as Blender draws it while rotating.
   const std::optional<Eigen::Vector3d> joint =
