@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -36,6 +37,9 @@
 #include "bench/shared_data.h"
 #include "core/base/math_types.h"
 #include "core/base/result.h"
+#include "core/character/default_character.h"
+#include "core/character/humanoid_skeleton.h"
+#include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
 #include "core/ik/ik_problem.h"
 #include "core/ik/ik_result.h"
@@ -68,6 +72,11 @@ struct BenchRig {
   std::vector<Vec3> rest;              // #bones zeros: the start pose, degrees
   double tolerance = 0;                // rig units
   int seed_bench_targets = 0;          // targets per BM_Seed run (≤ kSeedTableTargets)
+  // Dragging only: per handle its chain length (none: 0, to the root), the pins a drag holds,
+  // and the poses whose tips the drag's path runs through (none: RandomPose).
+  std::vector<int> handle_chains;
+  std::vector<ik::IkPin> pins;
+  std::function<std::vector<Vec3>(std::mt19937&)> drag_pose;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -226,6 +235,36 @@ std::vector<BenchRig> MakeRigs() {
   MakeTargets(&humanoid, 1004, 4);  // its seed solves take up to ~15 s each
   rigs.push_back(std::move(humanoid));
   return rigs;
+}
+
+// The default character's left hand dragged as the editor drags it: its handle reaches up to
+// the clavicle (or, `to_root`, up to the hips), both feet planted, along the tips of random
+// in-limit poses of the upper arm, forearm and hand (the rest of the body at rest), so every
+// target is reachable by the arm. Drag table only.
+BenchRig DefaultCharacterHand(bool to_root) {
+  BenchRig r;
+  r.name = to_root ? "character-chain0" : "character-hand";
+  r.skeleton = character::HumanoidSkeleton();
+  r.handle_bones = {r.skeleton.FindBone("hand.L")};
+  r.handle_chains = {to_root ? 0 : character::kHandChain};
+  for (const char* foot : {"foot.L", "foot.R"}) {
+    r.pins.push_back({r.skeleton.FindBone(foot), true, character::kFootChain});
+  }
+  r.rest.assign(static_cast<size_t>(r.skeleton.size()), Vec3::Zero());
+  r.tolerance = kToleranceInRigSizes * r.skeleton.RestSize();
+  const rig::Skeleton skeleton = r.skeleton;
+  r.drag_pose = [skeleton](std::mt19937& rng) {
+    std::vector<Vec3> xzx(static_cast<size_t>(skeleton.size()), Vec3::Zero());
+    for (const char* name : {"upper_arm.L", "forearm.L", "hand.L"}) {
+      const int b = skeleton.FindBone(name);
+      for (int c = 0; c < 3; ++c) {
+        xzx[static_cast<size_t>(b)][c] = std::uniform_real_distribution<double>(
+            skeleton.bone(b).xzx_min[c], skeleton.bone(b).xzx_max[c])(rng);
+      }
+    }
+    return xzx;
+  };
+  return r;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -397,49 +436,106 @@ void PrintTable(const std::vector<BenchRig>& rigs) {
 
 // ---------------------------------------------------------------------------------------------
 // Dragging: what the editor does at 60 Hz. Each frame the handles' targets move along a smooth
-// path (the tips of a pose blended from one random in-limit pose to the next over 60 frames)
-// and the fast solver starts from the previous frame's answer with max_restarts = 0, as the
-// editor's drag does. 600 frames per rig; per-frame solve time, median and p99.
+// path (the tips of a pose blended from the rest pose to a random in-limit pose, then on to the
+// next one, over 60 frames each), and the fast solver starts from the previous frame's answer
+// with the editor's drag options: no restarts, at most ik::DragChangeCap per channel and frame,
+// a 2 ms budget, pins held as at rest (where the drag began).
+// 600 frames per rig; per-frame solve time, median and p99, and the fraction of frames that end
+// within the tolerance (every target on the path is reachable); jump_deg: the largest change of
+// a channel in a frame whose targets moved at most 1 % of the rig size.
+struct DragStats {
+  std::vector<double> micros, iterations;
+  std::vector<bool> converged;
+  int stop_counts[4] = {0, 0, 0, 0};  // indexed by ik::StopReason
+  double jump = 0;  // largest change of a channel in a frame whose targets moved ≤ 1 % of the size
+};
+
+// The furthest a handle's target moved since the last frame (*last: their previous targets,
+// updated; empty on the first frame).
+double LargestMove(const ik::IkProblem& problem, std::vector<Vec3>* last) {
+  double moved = 0;
+  for (size_t k = 0; k < last->size() && k < problem.handles.size(); ++k) {
+    moved = std::max(moved, (problem.handles[k].target - (*last)[k]).norm());
+  }
+  last->clear();
+  for (const ik::IkHandle& h : problem.handles) last->push_back(h.target);
+  return moved;
+}
+
+ik::FastSolverOptions DragOptions(double tolerance) {
+  ik::FastSolverOptions options;
+  options.tolerance = tolerance;
+  options.max_restarts = 0;
+  options.max_microseconds = 2000;
+  return options;
+}
+
+// One frame's problem: `bones` pulled to their tips in `pose`, with the rig's chains and pins.
+ik::IkProblem DragProblem(const BenchRig& r, const std::vector<Vec3>& pose) {
+  const std::vector<Vec3> tips = Tips(r.skeleton, pose);
+  ik::IkProblem problem;
+  for (size_t k = 0; k < r.handle_bones.size(); ++k) {
+    const int bone = r.handle_bones[k];
+    const int chain = k < r.handle_chains.size() ? r.handle_chains[k] : 0;
+    problem.handles.push_back({bone, tips[static_cast<size_t>(bone)], 1.0, chain});
+  }
+  problem.pins = r.pins;
+  problem.pin_pose = r.rest;
+  return problem;
+}
+
+DragStats Drag(const BenchRig& r) {
+  std::mt19937 rng(77);
+  const auto next_pose = [&r](std::mt19937& g) {
+    return r.drag_pose ? r.drag_pose(g) : RandomPose(r.skeleton, g);
+  };
+  std::vector<Vec3> from = r.rest, to = next_pose(rng);
+  std::vector<Vec3> pose = r.rest;  // the drag starts at rest, where the handles are
+  DragStats stats;
+  std::vector<Vec3> last_targets;
+  for (int frame = 0; frame < 600; ++frame) {
+    if (frame % 60 == 0 && frame > 0) {
+      from = to;
+      to = next_pose(rng);
+    }
+    const double s = (frame % 60 + 1) / 60.0;
+    std::vector<Vec3> blend(from.size());
+    for (size_t i = 0; i < from.size(); ++i) blend[i] = (1 - s) * from[i] + s * to[i];
+    const ik::IkProblem problem = DragProblem(r, blend);
+    const double moved = LargestMove(problem, &last_targets);
+    ik::FastSolverOptions options = DragOptions(r.tolerance);
+    options.max_change_degrees = ik::DragChangeCap(moved, r.skeleton.RestSize());
+    const auto start = std::chrono::steady_clock::now();
+    const ik::IkResult result = ik::SolveFast(r.skeleton, problem, pose, options);
+    stats.micros.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count());
+    stats.iterations.push_back(result.iterations);
+    stats.converged.push_back(result.stop_reason == ik::StopReason::kConverged);
+    ++stats.stop_counts[static_cast<int>(result.stop_reason)];
+    if (moved <= 0.01 * r.skeleton.RestSize()) {
+      for (size_t b = 0; b < pose.size(); ++b) {
+        stats.jump = std::max(stats.jump, (result.xzx[b] - pose[b]).cwiseAbs().maxCoeff());
+      }
+    }
+    pose = result.xzx;
+  }
+  return stats;
+}
+
 void PrintDragTable(const std::vector<BenchRig>& rigs) {
   std::printf(
-      "Dragging (warm start from the previous frame, no restarts, 600 frames of 10 moves):\n");
-  std::printf("%-10s %10s %10s %9s %8s %6s\n", "rig", "median_us", "p99_us", "mean_it", "p99_it",
-              "conv");
+      "Dragging from rest (warm start from the previous frame, the editor's drag options, 600 "
+      "frames of 10 moves):\n");
+  std::printf("%-18s %10s %10s %9s %8s %6s %8s  %s\n", "rig", "median_us", "p99_us", "mean_it",
+              "p99_it", "conv", "jump_deg", "stops c/s/l/b");
   for (const BenchRig& r : rigs) {
     if (!r.error.empty()) continue;
-    std::mt19937 rng(77);
-    std::vector<Vec3> from = RandomPose(r.skeleton, rng), to = RandomPose(r.skeleton, rng);
-    std::vector<Vec3> pose = from;  // the drag starts where the handles are
-    std::vector<double> micros, iterations;
-    std::vector<bool> converged;
-    for (int frame = 0; frame < 600; ++frame) {
-      if (frame % 60 == 0 && frame > 0) {
-        from = to;
-        to = RandomPose(r.skeleton, rng);
-      }
-      const double s = (frame % 60 + 1) / 60.0;
-      std::vector<Vec3> blend(from.size());
-      for (size_t i = 0; i < from.size(); ++i) blend[i] = (1 - s) * from[i] + s * to[i];
-      const std::vector<Vec3> tips = Tips(r.skeleton, blend);
-      ik::IkProblem problem;
-      for (int bone : r.handle_bones) {
-        problem.handles.push_back({bone, tips[static_cast<size_t>(bone)], 1.0});
-      }
-      ik::FastSolverOptions options;
-      options.tolerance = r.tolerance;
-      options.max_restarts = 0;
-      const auto start = std::chrono::steady_clock::now();
-      const ik::IkResult result = ik::SolveFast(r.skeleton, problem, pose, options);
-      micros.push_back(
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-              .count());
-      iterations.push_back(result.iterations);
-      converged.push_back(result.stop_reason == ik::StopReason::kConverged);
-      pose = result.xzx;
-    }
-    std::printf("%-10s %10.1f %10.1f %9.1f %8.0f %6.3f\n", r.name.c_str(), Percentile(micros, 0.5),
-                Percentile(micros, 0.99), Mean(iterations), Percentile(iterations, 0.99),
-                Fraction(converged));
+    const DragStats s = Drag(r);
+    std::printf("%-18s %10.1f %10.1f %9.1f %8.0f %6.3f %8.2f  %d/%d/%d/%d\n", r.name.c_str(),
+                Percentile(s.micros, 0.5), Percentile(s.micros, 0.99), Mean(s.iterations),
+                Percentile(s.iterations, 0.99), Fraction(s.converged), s.jump, s.stop_counts[0],
+                s.stop_counts[1], s.stop_counts[2], s.stop_counts[3]);
   }
   std::printf("\n");
   std::fflush(stdout);
@@ -494,7 +590,10 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   const std::vector<marionette::BenchRig> rigs = marionette::MakeRigs();
   marionette::PrintTable(rigs);
-  marionette::PrintDragTable(rigs);
+  std::vector<marionette::BenchRig> drag_rigs = rigs;
+  drag_rigs.push_back(marionette::DefaultCharacterHand(false));
+  drag_rigs.push_back(marionette::DefaultCharacterHand(true));
+  marionette::PrintDragTable(drag_rigs);
   marionette::RegisterBenchmarks(rigs);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/animation/sample_track.h"
+#include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
@@ -92,7 +93,7 @@ ik::IkProblem Editor::IkDragProblem(const Vec3& target) const {
       problem.pins.push_back({h.bone, !h.position_only, h.chain});
     }
   }
-  problem.reference = drag_->pose;
+  problem.pin_pose = drag_->pose;
   return problem;
 }
 
@@ -101,7 +102,10 @@ ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds
   ik::FastSolverOptions options;
   options.max_microseconds = budget_microseconds;
   options.max_restarts = 0;  // successive frames stay continuous
-  options.max_change_degrees = kIkDragMaxChangeDegrees;
+  const double rig_size = document_->rig().skeleton.RestSize();
+  options.max_change_degrees =
+      ik::DragChangeCap(drag_->last_target ? (target - *drag_->last_target).norm() : 0.0, rig_size);
+  drag_->last_target = target;
   // Warm start from the current preview (the previous frame's answer): called again with the
   // same target, the solve goes on from where the last frame stopped.
   const ik::IkResult result =

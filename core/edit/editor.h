@@ -62,12 +62,11 @@ class Editor {
   void BeginRotate(int bone);
   void UpdateRotate(const Vec3& xzx);
   // Dragging the IK handle of `bone` to a target (posed space): the fast solver moves the
-  // handle's chain from the drag's current pose (warm start), with the other pinned handles held
-  // as they were when the drag began (planted, or position only) and least change from that pose.
-  // One call changes no channel by more than kIkDragMaxChangeDegrees, so a limb never jumps;
-  // calling again with the same target (the mouse held still) goes on toward it. Returns the
-  // solve.
-  static constexpr double kIkDragMaxChangeDegrees = 10.0;
+  // handle's chain from the drag's current pose (warm start, least change from it), with the
+  // other pinned handles held as they were when the drag began (planted, or position only). One
+  // call changes no channel by more than ik::DragChangeCap of the target's motion since the last
+  // call (10° while it moves at most 1 % of the rig size), so a limb never jumps; calling again
+  // with the same target (the mouse held still) goes on toward it. Returns the solve.
   void BeginIkDrag(int bone);
   ik::IkResult UpdateIkDrag(const Vec3& target, double budget_microseconds = 2000);
   // The bones the open IK drag may move (its handle's chain, nearest first); empty otherwise.
@@ -106,8 +105,9 @@ class Editor {
     DragKind kind;
     int bone = -1;
     std::unique_ptr<Interaction> interaction;
-    std::vector<KeyRef> keys;  // kMoveKeys: the keys as they were
-    std::vector<Vec3> pose;    // the pose when the drag began
+    std::vector<KeyRef> keys;         // kMoveKeys: the keys as they were
+    std::vector<Vec3> pose;           // the pose when the drag began
+    std::optional<Vec3> last_target;  // kIk: the target of the last update
   };
   bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
   void BeginDrag(DragKind kind, int bone, const std::string& label);

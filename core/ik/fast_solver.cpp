@@ -544,6 +544,13 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
     }
   }
   const Context context{skeleton, setup, objective, all, options, budget, tolerance, size};
+  if (options.max_restarts == 0 && best.reason == StopReason::kLimit && !budget.Exceeded()) {
+    // Held against a stop while dragging: ease the channels on their stops inward, within what
+    // one call may change, and keep that if it ends lower.
+    Descent eased = Descend(context, RestartPose(all, best.state.theta, 0), options.max_iterations);
+    iterations += eased.iterations;
+    if (eased.state.energy < best.state.energy) best = std::move(eased);
+  }
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&
                   (best.reason == StopReason::kStalled || best.reason == StopReason::kLimit);
        ++k) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
@@ -95,6 +96,22 @@ bool AnyAncestorMoves(const rig::Skeleton& skeleton, const std::vector<bool>& mo
   return false;
 }
 
+// An optional pose: empty, or #bones finite angles.
+Status CheckPose(const rig::Skeleton& skeleton, const std::string& name,
+                 const std::vector<Vec3>& pose) {
+  if (pose.empty()) return Status::Ok();
+  if (pose.size() != static_cast<size_t>(skeleton.size())) {
+    return Error{name + ": " + std::to_string(pose.size()) + " bones, the skeleton has " +
+                 std::to_string(skeleton.size())};
+  }
+  for (size_t b = 0; b < pose.size(); ++b) {
+    if (!pose[b].allFinite()) {
+      return EntryError(skeleton, name, static_cast<int>(b), "angle is not finite");
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status ValidateIkProblem(const rig::Skeleton& skeleton, const IkProblem& problem) {
@@ -130,16 +147,10 @@ Status ValidateIkProblem(const rig::Skeleton& skeleton, const IkProblem& problem
                         "chain length must be ≥ 0");
     }
   }
-  if (!problem.reference.empty()) {
-    if (problem.reference.size() != static_cast<size_t>(skeleton.size())) {
-      return Error{"reference pose: " + std::to_string(problem.reference.size()) +
-                   " bones, the skeleton has " + std::to_string(skeleton.size())};
-    }
-    for (size_t b = 0; b < problem.reference.size(); ++b) {
-      if (!problem.reference[b].allFinite()) {
-        return EntryError(skeleton, "reference pose", static_cast<int>(b), "angle is not finite");
-      }
-    }
+  for (const auto& [name, pose] : {std::pair{"reference pose", &problem.reference},
+                                   std::pair{"pin pose", &problem.pin_pose}}) {
+    const Status status = CheckPose(skeleton, name, *pose);
+    if (!status.ok()) return status;
   }
   for (size_t l = 0; l < problem.locked_bones.size(); ++l) {
     if (!BoneInRange(skeleton, problem.locked_bones[l])) {
@@ -164,9 +175,13 @@ IkSetup ResolveIkProblem(const rig::Skeleton& skeleton, const IkProblem& problem
       problem.reference.empty() ? clamped : FlattenAngles(problem.reference);
   setup.reference = reference.cwiseMax(setup.lower).cwiseMin(setup.upper);
 
+  const Eigen::VectorXd held =
+      problem.pin_pose.empty()
+          ? clamped
+          : FlattenAngles(problem.pin_pose).cwiseMax(setup.lower).cwiseMin(setup.upper);
   AffineList transforms;
-  kinematics::ForwardKinematics(
-      skeleton, kinematics::PoseFromEulerAngles(UnflattenAngles(setup.reference)), &transforms);
+  kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(UnflattenAngles(held)),
+                                &transforms);
   const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
   const Vec3 centre = tips.empty() ? Vec3::Zero() : tips.front();
   const double far = kFarInRigSizes * skeleton.RestSize();

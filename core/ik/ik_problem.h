@@ -21,7 +21,7 @@ struct IkHandle {
   int chain = 0;
 };
 
-// A bone held as it is in the problem's reference pose: its tip (weight 1) and, when
+// A bone held as it is in the problem's pin pose: its tip (weight 1) and, when
 // `orientation`, its rotation too (a planted foot). When something above it moves, the solve may
 // move its bone and at most `chain` ancestors (0 = up to the root) to hold it.
 struct IkPin {
@@ -34,9 +34,12 @@ struct IkProblem {
   std::vector<IkHandle> handles;
   std::vector<IkPin> pins;
   std::vector<int> locked_bones;  // bones that keep their start angles
-  // #bones xzx degrees, or empty for the start pose: what the pins hold, and the pose the fast
-  // solver changes least (stiffness-weighted) among those that reach the targets. An editor drag
-  // passes the pose the drag began with while each frame starts from the previous answer.
+  // #bones xzx degrees, or empty for the start pose: the pose the pins hold their bones as. An
+  // editor drag passes the pose the drag began with while each frame starts from the previous
+  // frame's answer.
+  std::vector<Vec3> pin_pose;
+  // #bones xzx degrees, or empty for the start pose: the pose the fast solver changes least
+  // (stiffness-weighted) among those that reach the targets.
   std::vector<Vec3> reference;
 };
 

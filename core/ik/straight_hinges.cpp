@@ -40,14 +40,27 @@ double BendToReach(const Vec3& o_p, const Vec3& o_h, const Vec3& x, const Vec3& 
   return std::max(0.0, interior(reach) - interior(d)) * kDegreesPerRadian;
 }
 
-// The bone nearest the handle's bone (itself included) among it and its ancestors that has a
-// parent and a movable bend sitting on a stop; -1 when none.
+// Among `bone` and its ancestors that have a parent and a movable bend sitting on a stop, the
+// one whose bend toward the target moves the tip the most (bend × lever: the knee rather than the
+// foot under it); -1 when none needs bending. *bend: its bend, degrees.
 int StraightHinge(const rig::Skeleton& skeleton, const IkSetup& setup, const Eigen::VectorXd& theta,
-                  int bone) {
+                  const AffineList& transforms, int bone, const Vec3& target, double* bend) {
+  const Vec3 tip = Tip(skeleton, transforms, bone);
+  int best = -1;
+  double best_motion = 0;
   for (int i = bone; i >= 0 && skeleton.bone(i).parent >= 0; i = skeleton.bone(i).parent) {
-    if (BendAtStop(setup, theta, i)) return i;
+    if (!BendAtStop(setup, theta, i)) continue;
+    const Vec3 joint = Joint(skeleton, transforms, i);
+    const double b =
+        BendToReach(Joint(skeleton, transforms, skeleton.bone(i).parent), joint, tip, target);
+    const double motion = b * (tip - joint).norm();
+    if (motion > best_motion) {
+      best = i;
+      best_motion = motion;
+      *bend = b;
+    }
   }
-  return -1;
+  return best;
 }
 
 // θ with hinge i bent by `bend` degrees: toward its preferred pose, or along θ2 the way that
@@ -96,15 +109,11 @@ Eigen::VectorXd BendStraightHinges(const rig::Skeleton& skeleton, const IkSetup&
   Eigen::VectorXd out = theta;
   std::vector<bool> done(static_cast<size_t>(skeleton.size()), false);
   for (size_t k = 0; k < setup.bones.size(); ++k) {
-    const int bone = setup.bones[k];
-    const int hinge = StraightHinge(skeleton, setup, theta, bone);
+    double bend = 0;
+    const int hinge =
+        StraightHinge(skeleton, setup, theta, transforms, setup.bones[k], setup.targets[k], &bend);
     if (hinge < 0 || done[static_cast<size_t>(hinge)]) continue;
     done[static_cast<size_t>(hinge)] = true;
-    const int parent = skeleton.bone(hinge).parent;
-    const double bend =
-        BendToReach(Joint(skeleton, transforms, parent), Joint(skeleton, transforms, hinge),
-                    Tip(skeleton, transforms, bone), setup.targets[k]);
-    if (bend <= 0) continue;
     out = Bent(skeleton, lower, upper, out, hinge, bend, energy);
   }
   return out;

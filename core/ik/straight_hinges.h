@@ -4,10 +4,10 @@
 // its handle's target comes closer to the limb's root than the tip is, the limb must fold, but to
 // first order bending only swings the tip sideways: the gradient along the bend is zero and a
 // gradient method holds the limb straight. So for each residual tip (a handle, or a pin whose
-// limb the rest of the pose has pushed together), the hinge nearest it in its chain whose bend
-// sits on a stop is bent by the angle that makes the limb's
-// reach equal the target's distance (law of cosines on the hinge's parent joint o_p, the hinge's
-// joint o_h and the handle's tip x, all posed space):
+// limb the rest of the pose has pushed together), the hinge in its chain whose bend sits on a
+// stop and would move the tip the most (bend × its distance from the hinge) is bent by the angle
+// that makes the limb's reach equal the target's distance (law of cosines on the hinge's parent
+// joint o_p, the hinge's joint o_h and the handle's tip x, all posed space):
 //   a = |o_h − o_p|, b = |x − o_h|, d = |q − o_p|,  interior angle γ = acos((a² + b² − d²)/(2ab)),
 //   bend = γ_now − γ  (0 when d is at least the present reach |x − o_p|),
 // so the bend grows continuously from 0 as the target moves inside the reach. A bone with a

@@ -12,6 +12,7 @@
 
 #include "core/character/default_character.h"
 #include "core/character/humanoid_skeleton.h"
+#include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
@@ -136,7 +137,7 @@ TEST(FastSolverPosing, AStraightElbowFoldsTheWayItPrefersOnTheFirstFrame) {
   ASSERT_EQ(h.rest[static_cast<size_t>(forearm)].y(), h.skeleton.bone(forearm).xzx_min.y());
   FastSolverOptions drag;
   drag.max_restarts = 0;
-  drag.max_change_degrees = 10;
+  drag.max_change_degrees = kDragChangeDegrees;
   const IkResult first = SolveFast(h.skeleton, HandProblem(h, target, 3), h.rest, drag);
   std::vector<Vec3> pose = first.xzx;
   IkResult last = first;
@@ -224,7 +225,7 @@ TEST(FastSolverPosing, ADragNeverJumpsWhileTheTargetMovesALittle) {
   std::mt19937 rng(3);
   FastSolverOptions drag;
   drag.max_restarts = 0;
-  drag.max_change_degrees = 10;
+  drag.max_change_degrees = kDragChangeDegrees;
   drag.max_microseconds = 2000;
   std::vector<Vec3> pose = h.rest;
   Vec3 target = Tips(h.skeleton, h.rest)[static_cast<size_t>(h.Bone("hand.L"))];
@@ -236,7 +237,7 @@ TEST(FastSolverPosing, ADragNeverJumpsWhileTheTargetMovesALittle) {
     while ((goal - target).norm() > 1e-9) {
       target += step.norm() < (goal - target).norm() ? step : Vec3(goal - target);
       IkProblem problem = HandProblem(h, target, 3);
-      problem.reference = h.rest;
+      problem.pin_pose = h.rest;
       const IkResult r = SolveFast(h.skeleton, problem, pose, drag);
       for (size_t b = 0; b < pose.size(); ++b) {
         largest = std::max(largest, (r.xzx[b] - pose[b]).cwiseAbs().maxCoeff());
