@@ -137,8 +137,12 @@ void EditorApp::DrawStatusBar(float y, float width, float height) {
   ImGui::Text("frame %.1f ms", smoothed_frame_ms_);
   ImGui::SameLine(0, 24);
   if (const std::optional<ik::IkResult>& ik = viewport_->last_ik(); ik.has_value()) {
-    ImGui::Text("IK %.0f us, %d iterations, residual %.2g m", 1e6 * ik->seconds, ik->iterations,
-                std::sqrt(std::max(ik->energy, 0.0)));
+    // While the mouse holds still the solve goes on each frame, and the residual falls.
+    ImGui::Text("IK %.0f us, %d iterations, residual %.2g m, %s", 1e6 * ik->seconds, ik->iterations,
+                ik->residual,
+                ik->stop_reason == ik::StopReason::kConverged ? "reached"
+                : editor_->dragging()                         ? "solving..."
+                                      : std::string(ik::StopReasonName(ik->stop_reason)).c_str());
   } else {
     ImGui::TextDisabled("IK idle");
   }

@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -113,6 +114,47 @@ void DrawLimits(const rig::Bone& bone) {
   }
 }
 
+// The fast IK solver's stiffness and preferred bend of the bone, when it has any.
+void DrawIkTuning(const rig::Bone& bone) {
+  if (bone.stiffness != Vec3::Zero()) {
+    ImGui::Text("IK stiffness: %.2f, %.2f, %.2f", bone.stiffness.x(), bone.stiffness.y(),
+                bone.stiffness.z());
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip(
+          "0 moves freely, 1 never moves: a stiff channel moves only when the\n"
+          "softer ones cannot reach the target");
+    }
+  }
+  if (bone.preferred_xzx) {
+    ImGui::Text("Preferred bend: %.0f, %.0f, %.0f", bone.preferred_xzx->x(),
+                bone.preferred_xzx->y(), bone.preferred_xzx->z());
+  }
+}
+
+// The handle's chain length and pin: one undo step per change.
+void DrawHandleSetup(edit::Editor& editor, const rig::IkHandleSetup& handle) {
+  int chain = handle.chain;
+  ImGui::SetNextItemWidth(100);
+  if (ImGui::InputInt("Chain length", &chain))
+    editor.SetHandleChain(handle.bone, std::max(chain, 0));
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Bones a drag of this handle moves above its own (0: up to the root)");
+  }
+  ImGui::SameLine();
+  ImGui::TextColored(ImColor(kDimColor), "%s", handle.chain == 0 ? "(to the root)" : "");
+  bool position_only = handle.position_only;
+  ImGui::BeginDisabled(!handle.pinned);
+  if (ImGui::Checkbox("Position only", &position_only)) {
+    editor.SetPinPositionOnly(handle.bone, position_only);
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip(
+        "A pin holds its bone's position and orientation (planted);\n"
+        "position only holds the tip and lets the bone turn about it");
+  }
+}
+
 void DrawHandleControls(edit::Editor& editor, int bone) {
   const rig::IkHandleSetup* handle = rig::FindHandle(editor.document().state().handles, bone);
   bool has_handle = handle != nullptr;
@@ -122,6 +164,10 @@ void DrawHandleControls(edit::Editor& editor, int bone) {
   ImGui::BeginDisabled(handle == nullptr);
   if (ImGui::Checkbox("Pinned", &pinned)) editor.TogglePin(bone);
   ImGui::EndDisabled();
+  // A copy: the commands above may have replaced the handle list.
+  if (const rig::IkHandleSetup* now = rig::FindHandle(editor.document().state().handles, bone)) {
+    DrawHandleSetup(editor, rig::IkHandleSetup(*now));
+  }
 }
 
 void DrawKeyState(const edit::Editor& editor, int bone) {
@@ -148,6 +194,7 @@ void DrawActiveBone(edit::Editor& editor, SliderDrag& drag) {
   ImGui::Separator();
   DrawRotationSliders(editor, bone, drag);
   DrawLimits(editor.document().rig().skeleton.bone(bone));
+  DrawIkTuning(editor.document().rig().skeleton.bone(bone));
   ImGui::Separator();
   DrawHandleControls(editor, bone);
   DrawKeyState(editor, bone);

@@ -272,8 +272,10 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
   if (options.bones) {
-    frame.bones =
-        render::BoneDrawings(rig.skeleton, frame.transforms, editor.selection().bones, active);
+    // While an IK handle is dragged, the bones its chain may move are highlighted.
+    const std::vector<int> chain = editor.IkDragChain();
+    frame.bones = render::BoneDrawings(rig.skeleton, frame.transforms,
+                                       chain.empty() ? editor.selection().bones : chain, active);
   }
   AddHandles(editor, kinematics::TransformedTips(rig.skeleton, frame.transforms), &frame);
   const edit::DocumentState& state = editor.document().state();

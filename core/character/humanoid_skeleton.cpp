@@ -114,6 +114,8 @@ const std::vector<IkTuning>& IkTunings() {
       {"clavicle.", Vec3::Constant(0.5), std::nullopt},
       {"forearm.", Vec3(0, 0, 0.8), Vec3(0, 90, 0)},
       {"shin.", Vec3(0, 0, 0.8), Vec3(0, 90, 0)},
+      {"foot.", Vec3(0, 0.6, 0.6), std::nullopt},
+      {"hand.", Vec3(0.3, 0.3, 0.3), std::nullopt},
   };
   return tunings;
 }

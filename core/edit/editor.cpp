@@ -260,6 +260,26 @@ bool Editor::TogglePin(int bone) {
   });
 }
 
+bool Editor::SetHandleChain(int bone, int chain) {
+  const rig::IkHandleSetup* handle = rig::FindHandle(document_->state().handles, bone);
+  if (handle == nullptr || chain < 0 || handle->chain == chain) return false;
+  return Apply("Set IK chain length", [&](DocumentState* s) {
+    for (rig::IkHandleSetup& h : s->handles) {
+      if (h.bone == bone) h.chain = chain;
+    }
+  });
+}
+
+bool Editor::SetPinPositionOnly(int bone, bool position_only) {
+  const rig::IkHandleSetup* handle = rig::FindHandle(document_->state().handles, bone);
+  if (handle == nullptr || handle->position_only == position_only) return false;
+  return Apply(position_only ? "Pin position only" : "Plant pin", [&](DocumentState* s) {
+    for (rig::IkHandleSetup& h : s->handles) {
+      if (h.bone == bone) h.position_only = position_only;
+    }
+  });
+}
+
 void Editor::CopyPose() {
   clipboard_ = edit::CopyPose(document_->rig().skeleton, CurrentPose(), SelectedOrAllBones());
 }

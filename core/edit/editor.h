@@ -92,6 +92,10 @@ class Editor {
   bool ResetBone(int bone);
   bool ToggleHandle(int bone);
   bool TogglePin(int bone);
+  // The chain length of the handle on `bone` (≥ 0; 0 = up to the root), and whether its pin holds
+  // the tip only. False (no step) when there is no handle on `bone` or nothing changes.
+  bool SetHandleChain(int bone, int chain);
+  bool SetPinPositionOnly(int bone, bool position_only);
   void CopyPose();  // the selected bones (all when none), by name
   bool PastePose(bool mirrored);
 

@@ -8,6 +8,7 @@
 #include "core/ik/held_rotations.h"
 #include "core/ik/ik_objective.h"
 #include "core/ik/straight_hinges.h"
+#include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/tip_jacobian.h"
 
 namespace marionette::ik {
@@ -355,30 +356,10 @@ bool StepFrom(const Context& c, const State& from, double to_beat, double* lambd
   return false;
 }
 
-// *s with the straight hinges of the residual tips bent toward their targets; false when none.
-bool BentHinges(const Context& c, const State& s, State* bent) {
-  const Eigen::VectorXd theta = BendStraightHinges(
-      c.skeleton, c.setup, c.channels.lower, c.channels.upper, s.theta, s.transforms,
-      [&c](const Eigen::VectorXd& t) { return Evaluate(c, t).energy; });
-  if (theta == s.theta) return false;
-  *bent = Evaluate(c, theta);
-  return true;
-}
-
-// One damped step from *s; false when no step decreases E. A straight hinge at its stop is first
-// tried bent (a knee under a planted foot as the hips lower), kept only if the step from there
-// ends lower than a step without it could start. *stationary: the decrease was negligible.
-// *blocked: some channel is held at a limit.
+// One damped step from *s; false when no step decreases E. *stationary: the decrease was
+// negligible. *blocked: some channel is held at a limit.
 bool TryStep(const Context& c, double* lambda2, State* s, bool* stationary, bool* blocked) {
   ResplitStraightJoints(c.skeleton, c.setup, c.channels, s->tips, s->transforms, &s->theta);
-  State bent;
-  if (BentHinges(c, *s, &bent)) {
-    double damping = *lambda2;
-    if (StepFrom(c, bent, s->energy, &damping, s, stationary, blocked)) {
-      *lambda2 = damping;
-      return true;
-    }
-  }
   return StepFrom(c, *s, s->energy, lambda2, s, stationary, blocked);
 }
 
@@ -463,10 +444,18 @@ Eigen::VectorXd RestartPose(const Channels& ch, const Eigen::VectorXd& start, in
   return pose;
 }
 
-// The first descent's start: the warm start with straight hinges bent toward their targets.
-Eigen::VectorXd FirstStart(const Context& c, const Eigen::VectorXd& start) {
-  State bent;
-  return BentHinges(c, Evaluate(c, start), &bent) ? bent.theta : start;
+// The first descent's start: the warm start with straight hinges folded toward their targets
+// (straight_hinges.h), and the channels whose folds the solve keeps (their bounds tightened).
+Eigen::VectorXd FoldedStart(const rig::Skeleton& skeleton, const IkSetup& setup,
+                            const Eigen::VectorXd& start, Channels* channels) {
+  const AffineList transforms = kinematics::PosedTransforms(skeleton, UnflattenAngles(start));
+  const HingeFolds folds =
+      FoldStraightHinges(skeleton, setup, channels->lower, channels->upper, start, transforms);
+  for (const auto& [c, direction] : folds.held) {
+    if (direction > 0) channels->lower[c] = std::max(channels->lower[c], folds.theta[c]);
+    if (direction < 0) channels->upper[c] = std::min(channels->upper[c], folds.theta[c]);
+  }
+  return folds.theta;
 }
 
 IkResult ResultOf(const Context& c, const Descent& best, int iterations) {
@@ -494,13 +483,15 @@ std::vector<double> StiffnessLevels(const Channels& all) {
   return levels;
 }
 
-// Whether some free channel sits on the max_change_degrees bound rather than on its limit: the
-// solve was stopped by what one call may change, and goes on from here in the next call.
-bool AtChangeBound(const Channels& ch, const IkSetup& setup, const Eigen::VectorXd& theta) {
+// Whether some free channel of `stage` sits on its max_change_degrees bound (in `capped`) rather
+// than on its limit: the solve was stopped by what one call may change, and goes on from here in
+// the next call.
+bool AtChangeBound(const Channels& stage, const Channels& capped, const IkSetup& setup,
+                   const Eigen::VectorXd& theta) {
   for (Eigen::Index j = 0; j < theta.size(); ++j) {
-    if (!ch.free[static_cast<size_t>(j)]) continue;
-    if ((theta[j] <= ch.lower[j] && ch.lower[j] > setup.lower[j]) ||
-        (theta[j] >= ch.upper[j] && ch.upper[j] < setup.upper[j])) {
+    if (!stage.free[static_cast<size_t>(j)]) continue;
+    if ((theta[j] <= capped.lower[j] && capped.lower[j] > setup.lower[j]) ||
+        (theta[j] >= capped.upper[j] && capped.upper[j] < setup.upper[j])) {
       return true;
     }
   }
@@ -524,21 +515,20 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
   const Eigen::VectorXd start_theta =
       FlattenAngles(start).cwiseMax(setup.lower).cwiseMin(setup.upper);
   const Channels all = FreeChannels(skeleton, setup, start_theta, options.max_change_degrees);
+  Channels held = all;  // with the folded hinges kept folded
+  Eigen::VectorXd from = FoldedStart(skeleton, setup, start_theta, &held);
   const double tolerance = options.tolerance >= 0 ? options.tolerance : 1e-6 * skeleton.RestSize();
   const double size = skeleton.RestSize();
   Descent best;
   int iterations = 0;
-  Eigen::VectorXd from = start_theta;
-  bool first = true;
   for (const double level : StiffnessLevels(all)) {
-    const Channels stage = UpToStiffness(all, level);
+    const Channels stage = UpToStiffness(held, level);
     const Context context{skeleton, setup, objective, stage, options, budget, tolerance, size};
-    best = Descend(context, first ? FirstStart(context, from) : from, options.max_iterations);
-    first = false;
+    best = Descend(context, from, options.max_iterations);
     iterations += best.iterations;
     from = best.state.theta;
     if (best.reason == StopReason::kConverged || budget.Exceeded()) break;
-    if (AtChangeBound(stage, setup, best.state.theta)) {
+    if (AtChangeBound(stage, all, setup, best.state.theta)) {
       best.reason = StopReason::kBudget;  // not a reason to move stiffer channels
       break;
     }

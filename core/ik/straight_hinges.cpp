@@ -6,6 +6,11 @@
 #include <optional>
 #include <vector>
 
+#include "core/kinematics/euler_angles_to_transform.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/rotation_to_euler_angles.h"
+#include "core/kinematics/tip_jacobian.h"
+
 namespace marionette::ik {
 namespace {
 
@@ -29,94 +34,136 @@ bool BendAtStop(const IkSetup& setup, const Eigen::VectorXd& theta, int i) {
          std::abs(theta[c] - setup.upper[c]) <= kAtStopDegrees;
 }
 
-// The bend (degrees, ≥ 0) that brings the reach of the limb o_p – o_h – x to |q − o_p|.
-double BendToReach(const Vec3& o_p, const Vec3& o_h, const Vec3& x, const Vec3& q) {
-  const double a = (o_h - o_p).norm(), b = (x - o_h).norm();
-  const double reach = (x - o_p).norm(), d = (q - o_p).norm();
-  if (a <= 0 || b <= 0 || d >= reach * (1 - 1e-9)) return 0;
-  auto interior = [&](double length) {
-    return std::acos(std::clamp((a * a + b * b - length * length) / (2 * a * b), -1.0, 1.0));
-  };
-  return std::max(0.0, interior(reach) - interior(d)) * kDegreesPerRadian;
+// A straight hinge i and what bending it would do for one residual tip.
+struct Hinge {
+  int bone = -1;
+  double bend = 0;  // degrees of θ2 (signed: the fold direction) that bring the reach to the target
+};
+
+// The tip's signed angle α (radians) about the bend axis n (unit, world) from the direction of
+// the hinge's parent joint o_p, seen from the hinge's joint o_h: the interior angle is |α|.
+double TipAngle(const Vec3& o_p, const Vec3& o_h, const Vec3& x, const Vec3& n) {
+  const Vec3 u = o_p - o_h, v = x - o_h;
+  return std::atan2(n.dot(u.cross(v)), u.dot(v));
 }
 
-// Among `bone` and its ancestors that have a parent and a movable bend sitting on a stop, the
-// one whose bend toward the target moves the tip the most (bend × lever: the knee rather than the
-// foot under it); -1 when none needs bending. *bend: its bend, degrees.
-int StraightHinge(const rig::Skeleton& skeleton, const IkSetup& setup, const Eigen::VectorXd& theta,
-                  const AffineList& transforms, int bone, const Vec3& target, double* bend) {
+// The θ2 change (degrees, signed like `direction`, +1 or −1) that makes the limb o_p – o_h – x
+// reach |q − o_p|: α must go to ±γ with γ = acos((a² + b² − d²)/(2ab)); the shorter turn in
+// `direction` to either. 0 when the target is not inside the reach.
+double BendToReach(const Vec3& o_p, const Vec3& o_h, const Vec3& x, const Vec3& q, const Vec3& n,
+                   double direction) {
+  const double a = (o_p - o_h).norm(), b = (x - o_h).norm(), d = (q - o_p).norm();
+  if (a <= 0 || b <= 0 || d >= (x - o_p).norm() * (1 - 1e-9)) return 0;
+  const double gamma = std::acos(std::clamp((a * a + b * b - d * d) / (2 * a * b), -1.0, 1.0));
+  const double alpha = TipAngle(o_p, o_h, x, n);
+  double best = -1;
+  for (const double goal : {gamma, -gamma}) {
+    double change = std::fmod(direction * (goal - alpha), 2 * std::numbers::pi);
+    if (change < 0) change += 2 * std::numbers::pi;
+    if (best < 0 || change < best) best = change;
+  }
+  return direction * best * kDegreesPerRadian;
+}
+
+// The direction a hinge folds: the sign of its preferred bend (from straight); else, on a stop,
+// into its range; else none (0): a free bend folds by the gradient.
+double FoldDirection(const rig::Bone& bone, const IkSetup& setup, const Eigen::VectorXd& theta,
+                     int i) {
+  if (bone.preferred_xzx && bone.preferred_xzx->y() != 0) {
+    return bone.preferred_xzx->y() > 0 ? 1.0 : -1.0;
+  }
+  if (!BendAtStop(setup, theta, i)) return 0;
+  return std::abs(theta[3 * i + 1] - setup.lower[3 * i + 1]) <= kAtStopDegrees ? 1.0 : -1.0;
+}
+
+// Among `bone` and its ancestors that have a parent, the hinge to fold for `target`: one whose
+// bend can move, that has a fold direction, and that folding would first straighten (its tip is
+// on the near side: the interior angle grows as it bends, so the gradient holds it back), when
+// the target is inside the reach. Of those, the one whose fold moves the tip least (a knee before
+// the ankle below it, whose short lever needs a large turn); none when no hinge needs it.
+Hinge StraightHinge(const rig::Skeleton& skeleton, const IkSetup& setup,
+                    const Eigen::VectorXd& theta, const AffineList& transforms, int bone,
+                    const Vec3& target) {
+  const std::vector<Vec3> xzx = UnflattenAngles(theta);
   const Vec3 tip = Tip(skeleton, transforms, bone);
-  int best = -1;
+  Hinge best;
   double best_motion = 0;
   for (int i = bone; i >= 0 && skeleton.bone(i).parent >= 0; i = skeleton.bone(i).parent) {
-    if (!BendAtStop(setup, theta, i)) continue;
-    const Vec3 joint = Joint(skeleton, transforms, i);
-    const double b =
-        BendToReach(Joint(skeleton, transforms, skeleton.bone(i).parent), joint, tip, target);
-    const double motion = b * (tip - joint).norm();
-    if (motion > best_motion) {
-      best = i;
+    const double direction = FoldDirection(skeleton.bone(i), setup, theta, i);
+    if (direction == 0 || !(setup.lower[3 * i + 1] < setup.upper[3 * i + 1])) continue;
+    Vec3 joint;
+    const Vec3 axis = kinematics::ChannelAxes(skeleton, xzx, transforms, i, &joint).col(1);
+    const Vec3 pivot = Joint(skeleton, transforms, skeleton.bone(i).parent);
+    if (direction * TipAngle(pivot, joint, tip, axis) < -1e-9) continue;  // already folding
+    const double bend = BendToReach(pivot, joint, tip, target, axis, direction);
+    const double motion = std::abs(bend) * (tip - joint).norm();
+    if (bend != 0 && (best.bone < 0 || motion < best_motion)) {
+      best = {i, bend};
       best_motion = motion;
-      *bend = b;
     }
   }
   return best;
 }
 
-// θ with hinge i bent by `bend` degrees: toward its preferred pose, or along θ2 the way that
-// gives the lower energy.
+// θ with the hinge's parent p turned about its joint so that the tip of `bone` points at
+// `target` again (the shortest turn, posed space), within [lower, upper]: with the hinge bent to
+// the target's distance this is two-bone IK, and the tip lands on the target.
+Eigen::VectorXd Reaimed(const rig::Skeleton& skeleton, const Eigen::VectorXd& lower,
+                        const Eigen::VectorXd& upper, Eigen::VectorXd theta, int p, int bone,
+                        const Vec3& target) {
+  const std::vector<Vec3> xzx = UnflattenAngles(theta);
+  const AffineList transforms = kinematics::PosedTransforms(skeleton, xzx);
+  const Vec3 pivot = Joint(skeleton, transforms, p);
+  const Mat3 turn =
+      Eigen::Quaterniond::FromTwoVectors(Tip(skeleton, transforms, bone) - pivot, target - pivot)
+          .toRotationMatrix();
+  const rig::Bone& b = skeleton.bone(p);
+  const Mat3 frame =
+      (b.parent < 0 ? b.rest_T : transforms[static_cast<size_t>(b.parent)] * b.rest_T).linear();
+  const Vec3& now = xzx[static_cast<size_t>(p)];
+  const Mat3 local = frame.transpose() * turn * frame * kinematics::EulerAnglesToRotation(now);
+  theta.segment<3>(3 * p) = kinematics::RotationToEulerAngles(local, now);
+  return theta.cwiseMax(lower).cwiseMin(upper);
+}
+
+// θ with the hinge bent (its bend, and its other channels by the same fraction of the way toward
+// its preferred pose, if any) and its parent re-aimed at the target, within [lower, upper].
 Eigen::VectorXd Bent(const rig::Skeleton& skeleton, const Eigen::VectorXd& lower,
-                     const Eigen::VectorXd& upper, const Eigen::VectorXd& theta, int i, double bend,
-                     const std::function<double(const Eigen::VectorXd&)>& energy) {
+                     const Eigen::VectorXd& upper, const Eigen::VectorXd& theta, const Hinge& hinge,
+                     int bone, const Vec3& target) {
+  const int i = hinge.bone;
+  Eigen::VectorXd c = theta;
   const std::optional<Vec3>& preferred = skeleton.bone(i).preferred_xzx;
-  std::vector<Eigen::VectorXd> candidates;
-  if (preferred) {
-    const Vec3 now = theta.segment<3>(3 * i);
-    const double span = std::abs(preferred->y() - now.y());
-    if (span <= kAtStopDegrees) return theta;
-    Eigen::VectorXd c = theta;
-    c.segment<3>(3 * i) = now + std::min(bend / span, 1.0) * (*preferred - now);
-    candidates.push_back(c);
+  const Vec3 now = theta.segment<3>(3 * i);
+  if (preferred && preferred->y() != now.y()) {
+    const double t = std::min(std::abs(hinge.bend / (preferred->y() - now.y())), 1.0);
+    c.segment<3>(3 * i) = now + t * (*preferred - now);
+    c[3 * i + 1] = now.y() + hinge.bend;
   } else {
-    for (double sign : {1.0, -1.0}) {
-      Eigen::VectorXd c = theta;
-      c[3 * i + 1] += sign * bend;
-      candidates.push_back(c);
-    }
+    c[3 * i + 1] += hinge.bend;
   }
-  Eigen::VectorXd best = theta;
-  double best_energy = 0;
-  bool found = false;
-  for (Eigen::VectorXd& c : candidates) {
-    c = c.cwiseMax(lower).cwiseMin(upper);
-    if (c == theta) continue;
-    const double e = energy(c);
-    if (!found || e < best_energy) {
-      best = c;
-      best_energy = e;
-      found = true;
-    }
-  }
-  return best;
+  c = c.cwiseMax(lower).cwiseMin(upper);
+  if (c == theta) return theta;
+  return Reaimed(skeleton, lower, upper, c, skeleton.bone(i).parent, bone, target);
 }
 
 }  // namespace
 
-Eigen::VectorXd BendStraightHinges(const rig::Skeleton& skeleton, const IkSetup& setup,
-                                   const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                                   const Eigen::VectorXd& theta, const AffineList& transforms,
-                                   const std::function<double(const Eigen::VectorXd&)>& energy) {
-  Eigen::VectorXd out = theta;
+HingeFolds FoldStraightHinges(const rig::Skeleton& skeleton, const IkSetup& setup,
+                              const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                              const Eigen::VectorXd& theta, const AffineList& transforms) {
+  HingeFolds folds{theta, {}};
   std::vector<bool> done(static_cast<size_t>(skeleton.size()), false);
   for (size_t k = 0; k < setup.bones.size(); ++k) {
-    double bend = 0;
-    const int hinge =
-        StraightHinge(skeleton, setup, theta, transforms, setup.bones[k], setup.targets[k], &bend);
-    if (hinge < 0 || done[static_cast<size_t>(hinge)]) continue;
-    done[static_cast<size_t>(hinge)] = true;
-    out = Bent(skeleton, lower, upper, out, hinge, bend, energy);
+    const Hinge hinge =
+        StraightHinge(skeleton, setup, theta, transforms, setup.bones[k], setup.targets[k]);
+    if (hinge.bone < 0 || done[static_cast<size_t>(hinge.bone)]) continue;
+    done[static_cast<size_t>(hinge.bone)] = true;
+    folds.theta =
+        Bent(skeleton, lower, upper, folds.theta, hinge, setup.bones[k], setup.targets[k]);
+    folds.held.push_back({3 * hinge.bone + 1, hinge.bend > 0 ? 1.0 : -1.0});
   }
-  return out;
+  return folds;
 }
 
 }  // namespace marionette::ik

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/animation/sample_track.h"
+#include "core/character/default_character.h"
+#include "core/character/humanoid_skeleton.h"
 #include "core/edit/open_document.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -201,6 +203,49 @@ TEST(Editor, HandlesToggleAndSaveClearsDirty) {
   EXPECT_EQ(e.document().path(), "other.keys.json");
   e.Undo();
   EXPECT_TRUE(e.dirty());
+}
+
+// The default character's skeleton and handles (hands to the clavicle, planted feet to the
+// thigh), without its mesh.
+std::unique_ptr<Document> HumanoidDocument() {
+  rig::Rig rig;
+  rig.skeleton = character::HumanoidSkeleton();
+  DocumentState state;
+  for (const char* hand : {"hand.L", "hand.R"}) {
+    state.handles.push_back({rig.skeleton.FindBone(hand), false, character::kHandChain});
+  }
+  for (const char* foot : {"foot.L", "foot.R"}) {
+    state.handles.push_back({rig.skeleton.FindBone(foot), true, character::kFootChain});
+  }
+  return std::make_unique<Document>(std::move(rig), state, "humanoid.keys.json");
+}
+
+// Dragging a foot up moves its target 2 mm a frame; holding the mouse still then lets the solve
+// finish over the next frames, the residual falling every frame.
+TEST(Editor, ADraggedFootBendsItsKneeAndHoldingStillFinishesTheSolve) {
+  Editor e(HumanoidDocument());
+  const rig::Skeleton& s = e.document().rig().skeleton;
+  const int foot = s.FindBone("foot.L"), shin = s.FindBone("shin.L");
+  const Vec3 start = TipOf(e, foot), other = TipOf(e, s.FindBone("toe.R"));
+  e.BeginIkDrag(foot);
+  const Vec3 target = start + Vec3(0, 0.25, -0.05);
+  for (int i = 1; i <= 60; ++i) e.UpdateIkDrag(start + (i / 60.0) * (target - start));
+  std::vector<double> residuals;
+  for (int frame = 0; frame < 30; ++frame) {
+    const ik::IkResult r = e.UpdateIkDrag(target);
+    residuals.push_back(r.residual);
+    if (r.stop_reason == ik::StopReason::kConverged) break;
+  }
+  std::printf("foot drag: knee %.1f deg, residual after the moves %.3g, then %zu frames to %.3g\n",
+              e.CurrentPose()[static_cast<size_t>(shin)].y(), residuals.front(), residuals.size(),
+              residuals.back());
+  for (size_t k = 1; k < residuals.size(); ++k) EXPECT_LE(residuals[k], residuals[k - 1]);
+  EXPECT_LE(residuals.back(), 1e-6 * s.RestSize());
+  EXPECT_GE(e.CurrentPose()[static_cast<size_t>(shin)].y(), 25.0);
+  EXPECT_EQ(TipOf(e, s.FindBone("toe.R")), other);  // the other leg is outside the chain
+  EXPECT_EQ(e.IkDragChain(), (std::vector<int>{foot, shin, s.FindBone("thigh.L")}));
+  EXPECT_TRUE(e.CommitDrag());
+  EXPECT_TRUE(e.IkDragChain().empty());
 }
 
 }  // namespace
