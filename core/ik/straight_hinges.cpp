@@ -94,7 +94,9 @@ Hinge StraightHinge(const rig::Skeleton& skeleton, const IkSetup& setup,
     Vec3 joint;
     const Vec3 axis = kinematics::ChannelAxes(skeleton, xzx, transforms, i, &joint).col(1);
     const Vec3 pivot = Joint(skeleton, transforms, skeleton.bone(i).parent);
-    if (direction * TipAngle(pivot, joint, tip, axis) < -1e-9) continue;  // already folding
+    const double alpha = TipAngle(pivot, joint, tip, axis);
+    const bool straight = std::abs(alpha) >= std::numbers::pi - 1e-9;  // α = ±π alike
+    if (!straight && direction * alpha < 0) continue;                  // already folding
     const double bend = BendToReach(pivot, joint, tip, target, axis, direction);
     const double motion = std::abs(bend) * (tip - joint).norm();
     if (bend != 0 && (best.bone < 0 || motion < best_motion)) {

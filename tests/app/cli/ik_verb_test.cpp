@@ -1,9 +1,15 @@
 // `marionette ik` run as a real process; results checked against core FK in the test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "app/cli/default_character_path.h"
+#include "core/character/humanoid_skeleton.h"
 #include "core/io/seed_rig_reader.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
@@ -87,6 +93,10 @@ TEST(IkVerb, BadTargetsAndBonesAreRejectedWithExitTwo) {
       {"--target 4=1,2 -o -", "--target 4=1,2: expected BONE=x,y,z"},
       {"--target 4=0,0,0 --solver magic -o -", "--solver magic: expected seed or fast"},
       {"--target 4=0,0,0 --pin 12 -o -", "--pin 12: no such bone"},
+      {"--target 4=0,0,0 --pin-position 12 -o -", "--pin-position 12: no such bone"},
+      {"--target 4=0,0,0 --chain 4=-1 -o -", "--chain 4=-1: expected BONE=N"},
+      {"--target 4=0,0,0 --chain 4=two -o -", "--chain 4=two: expected BONE=N"},
+      {"--target 4=0,0,0 --chain hand=2 -o -", "--chain hand: no such bone"},
       {"-o -", "missing --target"},
   };
   for (const Case& c : cases) {
@@ -95,6 +105,38 @@ TEST(IkVerb, BadTargetsAndBonesAreRejectedWithExitTwo) {
     EXPECT_NE(run.err.find(c.message), std::string::npos) << c.args << ": " << run.err;
   }
   EXPECT_EQ(testing::RunMarionette("ik --help").exit_code, 0);
+}
+
+// The default character's keyframe file gives hand.L a chain up to the clavicle; --chain
+// overrides it. Bones outside the chain keep their start angles exactly.
+TEST(IkVerb, ChainsComeFromTheFileAndTheCommandLine) {
+  const rig::Skeleton s = character::HumanoidSkeleton();
+  std::vector<Vec3> arm(static_cast<size_t>(s.size()), Vec3::Zero());
+  arm[static_cast<size_t>(s.FindBone("upper_arm.L"))] = Vec3(20, 40, 10);
+  arm[static_cast<size_t>(s.FindBone("forearm.L"))] = Vec3(0, 60, 0);
+  const Vec3 target = TipOf(s, arm, s.FindBone("hand.L"));
+  const std::string args = "ik '" + cli::DefaultCharacterPath() +
+                           "' --target hand.L=" + std::to_string(target.x()) + "," +
+                           std::to_string(target.y()) + "," + std::to_string(target.z()) +
+                           " --pin foot.L --pin foot.R -o -";
+  for (const auto& [extra, moving] :
+       {std::pair{std::string(),
+                  std::vector<std::string>{"hand.L", "forearm.L", "upper_arm.L", "clavicle.L"}},
+        std::pair{std::string(" --chain hand.L=1"),
+                  std::vector<std::string>{"hand.L", "forearm.L"}}}) {
+    const testing::CommandResult run = testing::RunMarionette(args + extra);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::vector<Vec3> pose = PoseOf(json::parse(run.out));
+    for (int b = 0; b < s.size(); ++b) {
+      const bool in_chain = std::find(moving.begin(), moving.end(), s.bone(b).name) != moving.end();
+      if (!in_chain) {
+        EXPECT_EQ(pose[static_cast<size_t>(b)], Vec3::Zero()) << s.bone(b).name << extra;
+      }
+    }
+    if (extra.empty()) {
+      EXPECT_LE((TipOf(s, pose, s.FindBone("hand.L")) - target).norm(), 1e-5) << run.out;
+    }
+  }
 }
 
 TEST(IkVerb, InfiniteTargetStaysFinite) {

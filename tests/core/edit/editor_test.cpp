@@ -248,5 +248,23 @@ TEST(Editor, ADraggedFootBendsItsKneeAndHoldingStillFinishesTheSolve) {
   EXPECT_TRUE(e.IkDragChain().empty());
 }
 
+TEST(Editor, ChainLengthAndPositionOnlyPinAreOneUndoStepEach) {
+  Editor e(HumanoidDocument());
+  const int foot = e.document().rig().skeleton.FindBone("foot.L");
+  const DocumentState before = e.document().state();
+  EXPECT_TRUE(e.SetHandleChain(foot, 5));
+  EXPECT_FALSE(e.SetHandleChain(foot, 5));   // no change, no step
+  EXPECT_FALSE(e.SetHandleChain(foot, -1));  // refused
+  EXPECT_FALSE(e.SetHandleChain(0, 2));      // the hips have no handle
+  EXPECT_TRUE(e.SetPinPositionOnly(foot, true));
+  EXPECT_EQ(rig::FindHandle(e.document().state().handles, foot)->chain, 5);
+  EXPECT_TRUE(rig::FindHandle(e.document().state().handles, foot)->position_only);
+  EXPECT_EQ(e.history().Labels(),
+            (std::vector<std::string>{"Set IK chain length", "Pin position only"}));
+  EXPECT_TRUE(e.Undo());
+  EXPECT_TRUE(e.Undo());
+  EXPECT_EQ(e.document().state(), before);
+}
+
 }  // namespace
 }  // namespace marionette::edit

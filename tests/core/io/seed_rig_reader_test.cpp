@@ -294,6 +294,27 @@ std::vector<BadSeed> BadSeeds() {
        {},
        {},
        "rig.json: bones[2]: rest_T is not rigid"},
+      {"stiffness_above_one",
+       [](Json& j) {
+         j["bones"][1]["stiffness"] = {0, 1.5, 0};
+       },
+       {},
+       {},
+       "rig.json: bones[1].stiffness: each stiffness must be in [0, 1]"},
+      {"stiffness_short",
+       [](Json& j) {
+         j["bones"][1]["stiffness"] = {0, 1};
+       },
+       {},
+       {},
+       "rig.json: bones[1].stiffness: "},
+      {"preferred_not_numbers",
+       [](Json& j) {
+         j["bones"][2]["preferred_xzx"] = {0, "ninety", 0};
+       },
+       {},
+       {},
+       "rig.json: bones[2].preferred_xzx[1]: not a number (got a string)"},
       {"limits_reversed",
        [](Json& j) { j["bones"][1]["xzx_min"][1] = 100; },
        {},

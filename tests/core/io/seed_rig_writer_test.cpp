@@ -119,6 +119,27 @@ TEST_F(SeedRigWriterTest, HandBuiltRigReadsBackEqual) {
   EXPECT_NEAR(seed->rig.weights.weights(4)[0], 2.0 / 3.0, 1e-15);  // 0.2 / (0.1 + 0.2)
 }
 
+// Stiffness and preferred bends are written only where a bone has them, and read back exactly.
+TEST_F(SeedRigWriterTest, IkTuningRoundTrips) {
+  const rig::Skeleton named = NamedSkeleton();
+  std::vector<rig::Bone> bones(named.bones().begin(), named.bones().end());
+  bones[1].stiffness = Vec3(0.25, 1.0 / 3.0, 1);
+  bones[2].preferred_xzx = Vec3(0, 90, -12.5);
+  const rig::Skeleton skeleton = rig::Skeleton::Create(std::move(bones), "tuned").value();
+  const std::string text = SeedRigJsonText(skeleton, "", "", {});
+  const Json json = Json::parse(text);
+  EXPECT_FALSE(json["bones"][0].contains("stiffness"));
+  EXPECT_FALSE(json["bones"][0].contains("preferred_xzx"));
+  const std::string path = dir_ + "/tuned.json";
+  ASSERT_TRUE(WriteSeedRig(rig::Rig{"tuned", skeleton, {}, {}}, {}, path).ok());
+  const Result<SeedRig> seed = ReadSeedRig(path);
+  ASSERT_TRUE(seed.ok()) << seed.error().message;
+  EXPECT_EQ(seed->rig.skeleton.bone(0).stiffness, Vec3::Zero());
+  EXPECT_FALSE(seed->rig.skeleton.bone(0).preferred_xzx.has_value());
+  EXPECT_EQ(seed->rig.skeleton.bone(1).stiffness, Vec3(0.25, 1.0 / 3.0, 1));
+  EXPECT_EQ(seed->rig.skeleton.bone(2).preferred_xzx, Vec3(0, 90, -12.5));
+}
+
 TEST_F(SeedRigWriterTest, JsonHasTheReaderKeys) {
   const rig::Skeleton skeleton = NamedSkeleton();
   const Json json = Json::parse(SeedRigJsonText(skeleton, "a.ply", "a.dmat", {1}));
