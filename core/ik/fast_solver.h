@@ -15,9 +15,10 @@
 // The twist-bend-twist parametrisation has a zero gradient out of a bone's bend plane when its
 // bend θ2 is 0 (θ1 and θ3 then turn about the same axis). Before each Jacobian such a bone's
 // twist is re-split, θ3 = φ, θ1 = (θ1 + θ3) − φ (the same rotation), with φ turning the bend plane
-// toward the residual, so the bend can swing the tip anywhere its limits allow. A straight hinge
-// at its stop is bent first when its handle's target lies inside the limb's reach (see
-// straight_hinges.h).
+// toward the residual, so the bend can swing the tip anywhere its limits allow. Before the
+// descent, straight hinges are folded by two-bone IK where a target lies inside the limb's reach
+// (straight_hinges.h), and the solve keeps them folded. Channels are freed in stages of
+// increasing stiffness: a stiffer channel moves only when the softer ones cannot reach.
 #pragma once
 
 #include <vector>

@@ -1,20 +1,21 @@
-// Bending a straight hinge off its stop, for the fast IK solver.
+// Folding a straight hinge, for the fast IK solver (docs/IK.md, "Folding straight hinges").
 //
 // An elbow or knee at rest sits straight on its joint limit (θ2 = 0 with θ2 ∈ [0°, 150°]). When
-// its handle's target comes closer to the limb's root than the tip is, the limb must fold, but to
-// first order bending only swings the tip sideways: the gradient along the bend is zero and a
-// gradient method holds the limb straight. So for each residual tip (a handle, or a pin whose
-// limb the rest of the pose has pushed together), a hinge in its chain that is straight (θ2 = 0)
-// on a stop (or, folding toward its preferred bend, not yet past straight) is bent so that the
-// limb's reach equals the target's distance: with the hinge's
-// parent joint o_p, its joint o_h and the tip x (posed space), a = |o_h − o_p|, b = |x − o_h|,
-// d = |q − o_p|, the interior angle at o_h must become γ = acos((a² + b² − d²)/(2ab)); measured
-// as the tip's signed angle about the hinge's bend axis, the bend is the shorter turn to ±γ in
-// the hinge's direction (toward its preferred bend, rig::Bone::preferred_xzx, Maya's preferred
-// angle; else into its range). Of the hinges that can, the one whose turn moves the tip least (a
-// knee before the ankle below it). The bend grows continuously from 0 as the target moves
-// inside the reach. Then the hinge's parent turns about its joint so the tip points at the
-// target again: two-bone IK, and the tip lands on the target when the limits allow.
+// a target comes closer to the limb's root than its tip is, the limb must fold, but to first order
+// bending only swings the tip sideways: the gradient along the bend is zero and a gradient method
+// holds the limb straight. So for each residual tip (a handle, or a pin whose limb the rest of the
+// pose has pushed together) whose target is inside the reach, a hinge of its chain that folds one
+// way (toward the sign of its preferred bend, rig::Bone::preferred_xzx, Maya's preferred angle;
+// else into its range from the stop it sits on) and that folding would first straighten (the
+// tip's interior angle grows as it bends) is folded by two-bone IK. With the hinge's parent
+// joint o_p, its joint o_h and the tip x (posed space), a = |o_h − o_p|, b = |x − o_h|,
+// d = |q − o_p|, the interior angle at o_h must become γ = acos((a² + b² − d²)/(2ab)); measured as
+// the tip's signed angle about the hinge's own bend axis, the fold is the shorter turn to ±γ in
+// its direction, so a knee whose tip (the ball of the foot) sits in front of its line folds past
+// straight. Of the hinges that can, the one whose turn moves the tip least (the knee before the
+// ankle below it). Then the hinge's parent turns about its joint so the tip points at the target
+// again: the tip lands on the target when the limits allow. The fold grows continuously from 0 as
+// the target moves inside the reach.
 #pragma once
 
 #include <utility>
