@@ -7,6 +7,7 @@
 
 #include "core/ik/held_rotations.h"
 #include "core/ik/ik_objective.h"
+#include "core/ik/solver_channels.h"
 #include "core/ik/straight_hinges.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/tip_jacobian.h"
@@ -22,51 +23,10 @@ constexpr size_t kCrawlWindow = 3;             // steps over which progress is j
 constexpr double kCrawl = 1e-2;                // relative decrease over that window: too slow
 constexpr double kSettledDegrees = 1e-3;       // a settle step this small ends the solve
 
-struct Channels {
-  std::vector<bool> free;        // 3·#bones: can move and affects some residual
-  Eigen::VectorXd lower, upper;  // the setup's bounds within max_change_degrees of the start
-  Eigen::VectorXd mobility;      // 1 − stiffness
-};
-
-bool IsAncestorOrSelf(const rig::Skeleton& s, int ancestor, int bone) {
-  for (int b = bone; b >= 0; b = s.bone(b).parent) {
-    if (b == ancestor) return true;
-  }
-  return false;
-}
-
-bool AffectsResidual(const rig::Skeleton& s, const IkSetup& setup, int i) {
-  for (int b : setup.bones) {
-    if (IsAncestorOrSelf(s, i, b)) return true;
-  }
-  for (int b : setup.oriented) {
-    if (IsAncestorOrSelf(s, i, b)) return true;
-  }
-  return false;
-}
-
-Channels FreeChannels(const rig::Skeleton& s, const IkSetup& setup, const Eigen::VectorXd& start,
-                      double max_change) {
-  Channels ch{std::vector<bool>(static_cast<size_t>(3 * s.size()), false), setup.lower, setup.upper,
-              setup.mobility};
-  if (max_change > 0) {
-    ch.lower = ch.lower.cwiseMax((start.array() - max_change).matrix()).cwiseMin(start);
-    ch.upper = ch.upper.cwiseMin((start.array() + max_change).matrix()).cwiseMax(start);
-  }
-  for (int i = 0; i < s.size(); ++i) {
-    const bool affects = AffectsResidual(s, setup, i);
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Index j = 3 * i + c;
-      ch.free[static_cast<size_t>(j)] = affects && ch.lower[j] < ch.upper[j] && ch.mobility[j] > 0;
-    }
-  }
-  return ch;
-}
-
 // The split φ of a straight joint's twist (θ3 = φ) whose bend plane lets θ2 reduce E fastest,
 // the candidate φ + k·180° nearest the current θ3 that keeps θ1 and θ3 within their limits.
 // Returns false when no candidate fits or the current split is already as good.
-bool BestTwistSplit(const Channels& ch, int i, const Vec3& xzx, double g_y, double g_z,
+bool BestTwistSplit(const SolverChannels& ch, int i, const Vec3& xzx, double g_y, double g_z,
                     double* phi) {
   const double best = std::atan2(-g_y, g_z) * kDegreesPerRadian;
   const double sum = xzx.x() + xzx.z();
@@ -90,7 +50,7 @@ bool BestTwistSplit(const Channels& ch, int i, const Vec3& xzx, double g_y, doub
 }
 
 // True when bone i is straight (|θ2| ≈ 0) with all three channels free.
-bool IsStraightFreeJoint(const Channels& ch, const Eigen::VectorXd& theta, int i) {
+bool IsStraightFreeJoint(const SolverChannels& ch, const Eigen::VectorXd& theta, int i) {
   const size_t c = static_cast<size_t>(3 * i);
   return ch.free[c] && ch.free[c + 1] && ch.free[c + 2] &&
          std::abs(theta[3 * i + 1]) <= kSingularBendDegrees;
@@ -98,7 +58,7 @@ bool IsStraightFreeJoint(const Channels& ch, const Eigen::VectorXd& theta, int i
 
 // Re-splits the twist of every straight joint (|θ2| ≈ 0, θ1 and θ3 free) toward the residual.
 // `transforms` are the bone transforms at *theta.
-void ResplitStraightJoints(const rig::Skeleton& s, const IkSetup& setup, const Channels& ch,
+void ResplitStraightJoints(const rig::Skeleton& s, const IkSetup& setup, const SolverChannels& ch,
                            const std::vector<Vec3>& tips, const AffineList& transforms,
                            Eigen::VectorXd* theta) {
   const std::vector<Vec3> xzx = UnflattenAngles(*theta);
@@ -120,24 +80,6 @@ void ResplitStraightJoints(const rig::Skeleton& s, const IkSetup& setup, const C
   }
 }
 
-// Indices of channels that may move this iteration: free, and not pushed against a limit.
-std::vector<Eigen::Index> MovableChannels(const Channels& ch, const Eigen::VectorXd& theta,
-                                          const Eigen::VectorXd& gradient, bool* blocked) {
-  std::vector<Eigen::Index> movable;
-  *blocked = false;
-  for (Eigen::Index j = 0; j < theta.size(); ++j) {
-    if (!ch.free[static_cast<size_t>(j)]) continue;
-    const bool pushed_out = (theta[j] <= ch.lower[j] && gradient[j] > 0) ||
-                            (theta[j] >= ch.upper[j] && gradient[j] < 0);
-    if (pushed_out) {
-      *blocked = *blocked || gradient[j] != 0;
-      continue;
-    }
-    movable.push_back(j);
-  }
-  return movable;
-}
-
 // J Jᵀ over the given columns of J: a (#rows)² matrix.
 Eigen::MatrixXd Gram(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& columns) {
   Eigen::MatrixXd selected(j.rows(), static_cast<Eigen::Index>(columns.size()));
@@ -148,12 +90,12 @@ Eigen::MatrixXd Gram(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& 
 }
 
 // The bound-respecting damped step (degrees, full length) for the `movable` channels, with
-// j = J̃ = J M (per radian) and gram = J̃ J̃ᵀ over them: δ = −M J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ r. Channels the
-// step would carry past a limit are moved exactly to it and taken out; the others are solved
+// j = J̃ = J M (per radian) and gram = J̃ J̃ᵀ over them: δ = −M J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ r. SolverChannels
+// the step would carry past a limit are moved exactly to it and taken out; the others are solved
 // again for what is left of the residual (r + J δ_fixed), up to a few passes.
 Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
                            std::vector<Eigen::Index> movable, Eigen::MatrixXd gram, double lambda2,
-                           const Eigen::VectorXd& theta, const Channels& ch) {
+                           const Eigen::VectorXd& theta, const SolverChannels& ch) {
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(theta.size());
   Eigen::VectorXd residual = r;
   for (int pass = 0; pass < 4 && !movable.empty(); ++pass) {
@@ -186,7 +128,7 @@ Eigen::VectorXd DampedStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
 Eigen::VectorXd NullStep(const Eigen::MatrixXd& j, const std::vector<Eigen::Index>& movable,
                          const Eigen::LLT<Eigen::MatrixXd>& damped_gram,
                          const Eigen::VectorXd& theta, const Eigen::VectorXd& reference,
-                         const Channels& ch, double rate) {
+                         const SolverChannels& ch, double rate) {
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(theta.size());
   if (rate <= 0 || movable.empty()) return delta;
   Eigen::VectorXd z = Eigen::VectorXd::Zero(theta.size());
@@ -228,7 +170,7 @@ struct Context {
   const rig::Skeleton& skeleton;
   const IkSetup& setup;
   const IkObjective& objective;
-  const Channels& channels;
+  const SolverChannels& channels;
   const FastSolverOptions& options;
   const Budget& budget;
   double tolerance;
@@ -423,31 +365,10 @@ Descent Descend(const Context& c, const Eigen::VectorXd& theta, int max_iteratio
   return d;
 }
 
-// The k-th restart pose. k = 0: the given (stuck) pose with every free channel that sits on a limit
-// moved 15% into its range (straight knees and elbows at their stop get a slight bend, the usual
-// way out of such a minimum). k ≥ 1: free channels spread over their limits (capped to ±180°) by a
-// golden-ratio sequence, so restarts are deterministic and cover the range.
-Eigen::VectorXd RestartPose(const Channels& ch, const Eigen::VectorXd& start, int k) {
-  Eigen::VectorXd pose = start;
-  for (Eigen::Index j = 0; j < pose.size(); ++j) {
-    if (!ch.free[static_cast<size_t>(j)]) continue;
-    const double lo = std::max(ch.lower[j], -180.0), hi = std::min(ch.upper[j], 180.0);
-    if (k == 0) {
-      const double inset = std::min(0.15 * (hi - lo), 30.0);
-      if (pose[j] <= ch.lower[j]) pose[j] = ch.lower[j] + inset;
-      if (pose[j] >= ch.upper[j]) pose[j] = ch.upper[j] - inset;
-      continue;
-    }
-    const double u = std::fmod(0.5 + (k * pose.size() + j + 1) * 0.6180339887498949, 1.0);
-    pose[j] = lo + u * (hi - lo);
-  }
-  return pose;
-}
-
 // The first descent's start: the warm start with straight hinges folded toward their targets
 // (straight_hinges.h), and the channels whose folds the solve keeps (their bounds tightened).
 Eigen::VectorXd FoldedStart(const rig::Skeleton& skeleton, const IkSetup& setup,
-                            const Eigen::VectorXd& start, Channels* channels) {
+                            const Eigen::VectorXd& start, SolverChannels* channels) {
   const AffineList transforms = kinematics::PosedTransforms(skeleton, UnflattenAngles(start));
   const HingeFolds folds =
       FoldStraightHinges(skeleton, setup, channels->lower, channels->upper, start, transforms);
@@ -469,42 +390,6 @@ IkResult ResultOf(const Context& c, const Descent& best, int iterations) {
   return result;
 }
 
-// The stiffness levels of the free channels, softest first: stage k frees the channels whose
-// stiffness is at most levels[k], so a stiffer channel moves only when the softer ones cannot
-// reach the targets.
-std::vector<double> StiffnessLevels(const Channels& all) {
-  std::vector<double> levels;
-  for (Eigen::Index j = 0; j < all.mobility.size(); ++j) {
-    if (all.free[static_cast<size_t>(j)]) levels.push_back(1.0 - all.mobility[j]);
-  }
-  std::sort(levels.begin(), levels.end());
-  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
-  if (levels.empty()) levels.push_back(0.0);
-  return levels;
-}
-
-// Whether some free channel of `stage` sits on its max_change_degrees bound (in `capped`) rather
-// than on its limit: the solve was stopped by what one call may change, and goes on from here in
-// the next call.
-bool AtChangeBound(const Channels& stage, const Channels& capped, const IkSetup& setup,
-                   const Eigen::VectorXd& theta) {
-  for (Eigen::Index j = 0; j < theta.size(); ++j) {
-    if (!stage.free[static_cast<size_t>(j)]) continue;
-    if ((theta[j] <= capped.lower[j] && capped.lower[j] > setup.lower[j]) ||
-        (theta[j] >= capped.upper[j] && capped.upper[j] < setup.upper[j])) {
-      return true;
-    }
-  }
-  return false;
-}
-
-Channels UpToStiffness(Channels channels, double level) {
-  for (Eigen::Index j = 0; j < channels.mobility.size(); ++j) {
-    if (1.0 - channels.mobility[j] > level) channels.free[static_cast<size_t>(j)] = false;
-  }
-  return channels;
-}
-
 }  // namespace
 
 IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
@@ -514,15 +399,15 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
   const IkObjective objective(skeleton, setup);
   const Eigen::VectorXd start_theta =
       FlattenAngles(start).cwiseMax(setup.lower).cwiseMin(setup.upper);
-  const Channels all = FreeChannels(skeleton, setup, start_theta, options.max_change_degrees);
-  Channels held = all;  // with the folded hinges kept folded
+  const SolverChannels all = FreeChannels(skeleton, setup, start_theta, options.max_change_degrees);
+  SolverChannels held = all;  // with the folded hinges kept folded
   Eigen::VectorXd from = FoldedStart(skeleton, setup, start_theta, &held);
   const double tolerance = options.tolerance >= 0 ? options.tolerance : 1e-6 * skeleton.RestSize();
   const double size = skeleton.RestSize();
   Descent best;
   int iterations = 0;
   for (const double level : StiffnessLevels(all)) {
-    const Channels stage = UpToStiffness(held, level);
+    const SolverChannels stage = UpToStiffness(held, level);
     const Context context{skeleton, setup, objective, stage, options, budget, tolerance, size};
     best = Descend(context, from, options.max_iterations);
     iterations += best.iterations;
