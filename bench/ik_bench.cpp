@@ -440,9 +440,9 @@ void PrintTable(const std::vector<BenchRig>& rigs) {
 // next one, over 60 frames each), and the fast solver starts from the previous frame's answer
 // with the editor's drag options: no restarts, at most ik::DragChangeCap per channel and frame,
 // a 2 ms budget, pins held as at rest (where the drag began).
-// 600 frames per rig; per-frame solve time, median and p99, and the fraction of frames that end
-// within the tolerance (every target on the path is reachable); jump_deg: the largest change of
-// a channel in a frame whose targets moved at most 1 % of the rig size.
+// 5 drags of 600 frames per rig; per-frame solve time, median and p99, and the fraction of frames
+// that end within the tolerance (every target on the path is reachable); jump_deg: the largest
+// change of a channel in a frame whose targets moved at most 1 % of the rig size.
 struct DragStats {
   std::vector<double> micros, iterations;
   std::vector<bool> converged;
@@ -484,14 +484,15 @@ ik::IkProblem DragProblem(const BenchRig& r, const std::vector<Vec3>& pose) {
   return problem;
 }
 
-DragStats Drag(const BenchRig& r) {
-  std::mt19937 rng(77);
+// One drag of 600 frames along the path that `seed` draws, added to *stats.
+void Drag(const BenchRig& r, unsigned seed, DragStats* out) {
+  std::mt19937 rng(seed);
   const auto next_pose = [&r](std::mt19937& g) {
     return r.drag_pose ? r.drag_pose(g) : RandomPose(r.skeleton, g);
   };
   std::vector<Vec3> from = r.rest, to = next_pose(rng);
   std::vector<Vec3> pose = r.rest;  // the drag starts at rest, where the handles are
-  DragStats stats;
+  DragStats& stats = *out;
   std::vector<Vec3> last_targets;
   for (int frame = 0; frame < 600; ++frame) {
     if (frame % 60 == 0 && frame > 0) {
@@ -520,18 +521,21 @@ DragStats Drag(const BenchRig& r) {
     }
     pose = result.xzx;
   }
-  return stats;
 }
+
+// Five drags per rig, on five paths.
+constexpr unsigned kDragSeeds[] = {77, 1, 2, 3, 4};
 
 void PrintDragTable(const std::vector<BenchRig>& rigs) {
   std::printf(
-      "Dragging from rest (warm start from the previous frame, the editor's drag options, 600 "
-      "frames of 10 moves):\n");
+      "Dragging from rest (warm start from the previous frame, the editor's drag options, 5 "
+      "drags of 600 frames of 10 moves):\n");
   std::printf("%-18s %10s %10s %9s %8s %6s %8s  %s\n", "rig", "median_us", "p99_us", "mean_it",
               "p99_it", "conv", "jump_deg", "stops c/s/l/b");
   for (const BenchRig& r : rigs) {
     if (!r.error.empty()) continue;
-    const DragStats s = Drag(r);
+    DragStats s;
+    for (const unsigned seed : kDragSeeds) Drag(r, seed, &s);
     std::printf("%-18s %10.1f %10.1f %9.1f %8.0f %6.3f %8.2f  %d/%d/%d/%d\n", r.name.c_str(),
                 Percentile(s.micros, 0.5), Percentile(s.micros, 0.99), Mean(s.iterations),
                 Percentile(s.iterations, 0.99), Fraction(s.converged), s.jump, s.stop_counts[0],

@@ -266,7 +266,7 @@ const char* IkHelp() {
          "  --lock BONE          keep BONE's angles (repeatable)\n"
          "  --solver seed|fast   the lecture's gradient descent, or the fast solver (default)\n"
          "  --from-pose FILE     start pose (a pose file; default: the rest pose)\n"
-         "  --max-iters N        iteration cap (default: seed 1000, fast 50 per restart)\n"
+         "  --max-iters N        iteration cap (default: seed 1000, fast 100 per descent)\n"
          "  --tolerance T        stop when every tip is within T (default 1e-6 x rig size)\n"
          "  -o OUT               output file, or - for standard output\n"
          "Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input.\n";

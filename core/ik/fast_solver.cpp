@@ -262,13 +262,18 @@ Linearised Linearise(const Context& c, const State& s) {
   return l;
 }
 
-Steps StepsAt(const Context& c, const Linearised& l, const State& s, double lambda2) {
-  Eigen::MatrixXd a = l.gram;
-  a.diagonal().array() += lambda2;
-  const Eigen::LLT<Eigen::MatrixXd> llt(a);
-  return {DampedStep(l.j, l.r, l.movable, l.gram, lambda2, s.theta, c.channels),
-          NullStep(l.j, l.movable, llt, s.theta, c.setup.reference, c.channels,
-                   c.options.least_change_rate)};
+// The task step at s with damping λ², and with `least_change` the null-space step too.
+Steps StepsAt(const Context& c, const Linearised& l, const State& s, double lambda2,
+              bool least_change) {
+  Steps steps{DampedStep(l.j, l.r, l.movable, l.gram, lambda2, s.theta, c.channels),
+              Eigen::VectorXd::Zero(s.theta.size())};
+  if (least_change) {
+    Eigen::MatrixXd a = l.gram;
+    a.diagonal().array() += lambda2;
+    steps.null = NullStep(l.j, l.movable, Eigen::LLT<Eigen::MatrixXd>(a), s.theta,
+                          c.setup.reference, c.channels, c.options.least_change_rate);
+  }
+  return steps;
 }
 
 Eigen::VectorXd Clamped(const Context& c, const Eigen::VectorXd& theta) {
@@ -282,16 +287,14 @@ bool StepFrom(const Context& c, const State& from, double to_beat, double* lambd
   const Linearised l = Linearise(c, from);
   *blocked = l.blocked;
   for (int retry = 0; retry < kMaxRetries && !l.movable.empty(); ++retry) {
-    const Steps steps = StepsAt(c, l, from, *lambda2);
-    for (const Eigen::VectorXd& delta : {Eigen::VectorXd(steps.task + steps.null), steps.task}) {
-      State next = Evaluate(c, Clamped(c, from.theta + Capped(delta, c.options.max_step_degrees)));
-      if (next.energy < to_beat) {  // false for NaN too
-        *stationary = to_beat - next.energy <= kStationary * to_beat;
-        *out = std::move(next);
-        *lambda2 = std::max(*lambda2 / 9.0, 1e-12 * c.size * c.size);
-        return true;
-      }
-      if (steps.null.cwiseAbs().maxCoeff() == 0) break;  // the second candidate is the same
+    const Steps steps = StepsAt(c, l, from, *lambda2, false);
+    State next =
+        Evaluate(c, Clamped(c, from.theta + Capped(steps.task, c.options.max_step_degrees)));
+    if (next.energy < to_beat) {  // false for NaN too
+      *stationary = to_beat - next.energy <= kStationary * to_beat;
+      *out = std::move(next);
+      *lambda2 = std::max(*lambda2 / 9.0, 1e-12 * c.size * c.size);
+      return true;
     }
     *lambda2 *= 16.0;
   }
@@ -313,7 +316,7 @@ void Settle(const Context& c, double lambda2, State* s, int* iterations) {
        ++k) {
     const Linearised l = Linearise(c, *s);
     if (l.movable.empty()) return;
-    const Steps steps = StepsAt(c, l, *s, lambda2);
+    const Steps steps = StepsAt(c, l, *s, lambda2, true);
     const Eigen::VectorXd delta = Capped(steps.task + steps.null, c.options.max_step_degrees);
     if (delta.cwiseAbs().maxCoeff() < kSettledDegrees) return;
     ++*iterations;

@@ -5,13 +5,13 @@
 // Each iteration, with r the weighted residual (tips: W^½ (x − q); held rotations: see
 // held_rotations.h) and J its analytic Jacobian over the free channels (radians; channels at a
 // limit that the gradient pushes outward are held), in the stiffness metric M = diag(1 − s):
-//   J̃ = J M,   δ = M (−J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ r + P z̃),   z̃ = −β M⁻¹ (θ − θ_ref),
+//   J̃ = J M,   δ = −M J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ r,
+// and after convergence least-change steps δ = M P z̃, z̃ = −β M⁻¹ (θ − θ_ref), with
 // P = I − J̃ᵀ (J̃ J̃ᵀ + λ² I)⁻¹ J̃ the projector onto what leaves the residual unchanged to first
-// order. So a stiff channel moves only when the softer ones cannot do the job, and among the
-// poses that reach the targets the solve drifts to the one closest to the reference pose.
+// order: among the poses that reach the targets the solve drifts toward the one closest to the
+// reference pose.
 // The step is scaled so no channel moves more than max_step_degrees, clamped to the limits, and
 // accepted only if the energy decreases (then λ shrinks), otherwise λ grows and it is retried.
-// Once every residual is within the tolerance, null-space steps continue while they keep it so.
 // The twist-bend-twist parametrisation has a zero gradient out of a bone's bend plane when its
 // bend θ2 is 0 (θ1 and θ3 then turn about the same axis). Before each Jacobian such a bone's
 // twist is re-split, θ3 = φ, θ1 = (θ1 + θ3) − φ (the same rotation), with φ turning the bend plane
@@ -29,7 +29,7 @@
 namespace marionette::ik {
 
 struct FastSolverOptions {
-  int max_iterations = 50;
+  int max_iterations = 100;
   double max_microseconds = 0.0;   // wall-time budget; 0 = none
   double tolerance = -1.0;         // converged when every residual tip is this close (rig
                                    // units); < 0 = 1e-6 × the skeleton's rest size
@@ -42,12 +42,14 @@ struct FastSolverOptions {
   // it is restarted from up to this many deterministic in-limit poses and the best result is
   // kept. Interactive drags pass 0 so successive frames stay continuous.
   int max_restarts = 16;
-  // Null-space steps per iteration toward the reference pose, as a fraction of the way (β);
-  // 0 turns least change off.
+  // Least change: once every residual is within the tolerance, up to max_settle_iterations
+  // steps that move β = least_change_rate of the way back toward the reference pose in the
+  // stiffness metric, projected so the residual is unchanged to first order, each kept only if
+  // every residual stays within the tolerance (they stop once the pose moves by less than
+  // 1e-3°). 0 turns least change off. (Taken during the descent too, the pull slowed it 3 to 5
+  // times on the seed rigs.)
   double least_change_rate = 0.3;
-  // Iterations spent after convergence on null-space steps alone (they stop earlier once the
-  // pose no longer moves by more than 1e-3°).
-  int max_settle_iterations = 8;
+  int max_settle_iterations = 4;
 };
 
 // Solves from `start` (#bones xzx degrees, the warm start). `iterations` in the result counts
