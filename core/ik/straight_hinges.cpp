@@ -26,14 +26,6 @@ Vec3 Tip(const rig::Skeleton& skeleton, const AffineList& transforms, int bone) 
   return transforms[static_cast<size_t>(bone)] * (b.rest_T * Vec3(b.length, 0, 0));
 }
 
-// Whether bone i's bend can move and sits on one of its limits.
-bool BendAtStop(const IkSetup& setup, const Eigen::VectorXd& theta, int i) {
-  const Eigen::Index c = 3 * i + 1;
-  if (!(setup.lower[c] < setup.upper[c])) return false;
-  return std::abs(theta[c] - setup.lower[c]) <= kAtStopDegrees ||
-         std::abs(theta[c] - setup.upper[c]) <= kAtStopDegrees;
-}
-
 // A straight hinge i and what bending it would do for one residual tip.
 struct Hinge {
   int bone = -1;
@@ -65,15 +57,16 @@ double BendToReach(const Vec3& o_p, const Vec3& o_h, const Vec3& x, const Vec3& 
   return direction * best * kDegreesPerRadian;
 }
 
-// The direction a hinge folds: the sign of its preferred bend (from straight); else, on a stop,
-// into its range; else none (0): a free bend folds by the gradient.
-double FoldDirection(const rig::Bone& bone, const IkSetup& setup, const Eigen::VectorXd& theta,
-                     int i) {
+// The direction a hinge folds: the sign of its preferred bend (from straight); else, for a bend
+// that stops at straight (θ2 ∈ [0, max] or [min, 0], an elbow's or a knee's), into its range;
+// else none (0): a bend free both ways, or stopped elsewhere, folds by the gradient.
+double FoldDirection(const rig::Bone& bone, const IkSetup& setup, int i) {
   if (bone.preferred_xzx && bone.preferred_xzx->y() != 0) {
     return bone.preferred_xzx->y() > 0 ? 1.0 : -1.0;
   }
-  if (!BendAtStop(setup, theta, i)) return 0;
-  return std::abs(theta[3 * i + 1] - setup.lower[3 * i + 1]) <= kAtStopDegrees ? 1.0 : -1.0;
+  if (std::abs(setup.lower[3 * i + 1]) <= kAtStopDegrees) return 1.0;
+  if (std::abs(setup.upper[3 * i + 1]) <= kAtStopDegrees) return -1.0;
+  return 0;
 }
 
 // Among `bone` and its ancestors that have a parent, the hinge to fold for `target`: one whose
@@ -89,14 +82,15 @@ Hinge StraightHinge(const rig::Skeleton& skeleton, const IkSetup& setup,
   Hinge best;
   double best_motion = 0;
   for (int i = bone; i >= 0 && skeleton.bone(i).parent >= 0; i = skeleton.bone(i).parent) {
-    const double direction = FoldDirection(skeleton.bone(i), setup, theta, i);
+    const double direction = FoldDirection(skeleton.bone(i), setup, i);
     if (direction == 0 || !(setup.lower[3 * i + 1] < setup.upper[3 * i + 1])) continue;
     Vec3 joint;
     const Vec3 axis = kinematics::ChannelAxes(skeleton, xzx, transforms, i, &joint).col(1);
     const Vec3 pivot = Joint(skeleton, transforms, skeleton.bone(i).parent);
     const double alpha = TipAngle(pivot, joint, tip, axis);
     const bool straight = std::abs(alpha) >= std::numbers::pi - 1e-9;  // α = ±π alike
-    if (!straight && direction * alpha < 0) continue;                  // already folding
+    const bool on_stop = std::abs(theta[3 * i + 1]) <= kAtStopDegrees;  // θ2 = 0, at straight
+    if (!straight && !on_stop && direction * alpha < 0) continue;      // already folding
     const double bend = BendToReach(pivot, joint, tip, target, axis, direction);
     const double motion = std::abs(bend) * (tip - joint).norm();
     if (bend != 0 && (best.bone < 0 || motion < best_motion)) {
