@@ -88,9 +88,9 @@ Hinge StraightHinge(const rig::Skeleton& skeleton, const IkSetup& setup,
     const Vec3 axis = kinematics::ChannelAxes(skeleton, xzx, transforms, i, &joint).col(1);
     const Vec3 pivot = Joint(skeleton, transforms, skeleton.bone(i).parent);
     const double alpha = TipAngle(pivot, joint, tip, axis);
-    const bool straight = std::abs(alpha) >= std::numbers::pi - 1e-9;  // α = ±π alike
+    const bool straight = std::abs(alpha) >= std::numbers::pi - 1e-9;   // α = ±π alike
     const bool on_stop = std::abs(theta[3 * i + 1]) <= kAtStopDegrees;  // θ2 = 0, at straight
-    if (!straight && !on_stop && direction * alpha < 0) continue;      // already folding
+    if (!straight && !on_stop && direction * alpha < 0) continue;       // already folding
     const double bend = BendToReach(pivot, joint, tip, target, axis, direction);
     const double motion = std::abs(bend) * (tip - joint).norm();
     if (bend != 0 && (best.bone < 0 || motion < best_motion)) {
