@@ -12,9 +12,10 @@
 // is the mirror of its .L bone's with z negated (right-handed), so a mirrored pose has equal bends
 // and negated twists, and the .R twist limits are the .L ones negated.
 //
-// IK (rig::Bone::stiffness, preferred_xzx): hips 0.95, spine 0.85, neck 0.7 and clavicles 0.5
-// stiff on every channel, the rest 0; forearms and shins prefer (0°, 90°, 0°), so a straight
-// elbow folds forward and a straight knee backward.
+// IK (rig::Bone::stiffness, preferred_xzx): hips 0.95, spine 0.85, neck 0.7, clavicles 0.5 and
+// hands 0.3 stiff on every channel, the forearms' and shins' last twist 0.8, the feet's bend and
+// twist 0.6, the rest 0; forearms and shins prefer (0°, 90°, 0°), so a straight elbow folds
+// forward and a straight knee backward.
 #pragma once
 
 #include "core/rig/skeleton.h"
