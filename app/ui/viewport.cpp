@@ -9,10 +9,9 @@
 #include "app/render/bone_drawings.h"
 #include "app/ui/key_queue.h"
 #include "core/animation/sample_track.h"
-#include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
-#include "core/kinematics/rotation_to_euler_angles.h"
 #include "core/kinematics/transformed_tips.h"
+#include "core/kinematics/world_rotation_to_angles.h"
 #include "core/view/picking.h"
 #include "core/view/trackball.h"
 
@@ -219,7 +218,6 @@ void Viewport::UpdateTool(edit::Editor& editor, double x, double y) {
             bone.parent < 0 ? Affine::Identity() : transforms[static_cast<size_t>(bone.parent)];
         parent_frame_ = (parent * bone.rest_T).linear();
         start_angles_ = editor.CurrentPose()[static_cast<size_t>(tool_bone_)];
-        start_rotation_ = kinematics::EulerAnglesToRotation(start_angles_);
         drag_anchor_ = parent * bone.rest_T.translation();  // the joint, posed space
         editor.BeginRotate(tool_bone_);
         tool_ = Tool::kRotateBone;
@@ -247,8 +245,8 @@ void Viewport::UpdateRotate(edit::Editor& editor, double x, double y) {
   const double radius = 0.35 * std::min(width_, height_);
   const Mat3 world = view::TrackballRotation(press_x_, press_y_, x, y, cx, cy, radius, camera_);
   // The world rotation W about the joint, as a new local rotation: R' = Fᵀ W F R.
-  const Mat3 local = parent_frame_.transpose() * world * parent_frame_ * start_rotation_;
-  editor.UpdateRotate(kinematics::RotationToEulerAngles(local, start_angles_));
+  editor.UpdateRotate(
+      kinematics::AnglesAfterWorldRotation(parent_frame_, start_angles_, world, start_angles_));
 }
 
 void Viewport::EndTool(edit::Editor& editor) {

@@ -103,9 +103,8 @@ class Viewport {
   Tool tool_ = Tool::kNone;
   double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;  // viewport pixels
   int tool_bone_ = -1;
-  Vec3 drag_anchor_ = Vec3::Zero();         // IK: the handle's tip when the drag began
-  Mat3 parent_frame_ = Mat3::Identity();    // rotate: rotation of T_parent · rest_T at drag begin
-  Mat3 start_rotation_ = Mat3::Identity();  // rotate: R(xzx) at drag begin
+  Vec3 drag_anchor_ = Vec3::Zero();       // IK: the handle's tip when the drag began
+  Mat3 parent_frame_ = Mat3::Identity();  // rotate: rotation of T_parent · rest_T at drag begin
   Vec3 start_angles_ = Vec3::Zero();
   std::optional<ik::IkResult> last_ik_;
   RotateTool rotate_;

@@ -280,32 +280,24 @@ Eigen::VectorXd Clamped(const Context& c, const Eigen::VectorXd& theta) {
   return theta.cwiseMax(c.channels.lower).cwiseMin(c.channels.upper);
 }
 
-// A damped step from `from` whose energy is below `to_beat` (retrying with more damping); false
-// when there is none. *stationary: the decrease from `to_beat` was negligible.
-bool StepFrom(const Context& c, const State& from, double to_beat, double* lambda2, State* out,
-              bool* stationary, bool* blocked) {
-  const Linearised l = Linearise(c, from);
+// One damped step from *s, retrying with more damping; false when no step decreases E.
+// *stationary: the decrease was negligible. *blocked: some channel is held at a limit.
+bool TryStep(const Context& c, double* lambda2, State* s, bool* stationary, bool* blocked) {
+  ResplitStraightJoints(c.skeleton, c.setup, c.channels, s->tips, s->transforms, &s->theta);
+  const Linearised l = Linearise(c, *s);
   *blocked = l.blocked;
   for (int retry = 0; retry < kMaxRetries && !l.movable.empty(); ++retry) {
-    const Steps steps = StepsAt(c, l, from, *lambda2, false);
-    State next =
-        Evaluate(c, Clamped(c, from.theta + Capped(steps.task, c.options.max_step_degrees)));
-    if (next.energy < to_beat) {  // false for NaN too
-      *stationary = to_beat - next.energy <= kStationary * to_beat;
-      *out = std::move(next);
+    const Steps steps = StepsAt(c, l, *s, *lambda2, false);
+    State next = Evaluate(c, Clamped(c, s->theta + Capped(steps.task, c.options.max_step_degrees)));
+    if (next.energy < s->energy) {  // false for NaN too
+      *stationary = s->energy - next.energy <= kStationary * s->energy;
+      *s = std::move(next);
       *lambda2 = std::max(*lambda2 / 9.0, 1e-12 * c.size * c.size);
       return true;
     }
     *lambda2 *= 16.0;
   }
   return false;
-}
-
-// One damped step from *s; false when no step decreases E. *stationary: the decrease was
-// negligible. *blocked: some channel is held at a limit.
-bool TryStep(const Context& c, double* lambda2, State* s, bool* stationary, bool* blocked) {
-  ResplitStraightJoints(c.skeleton, c.setup, c.channels, s->tips, s->transforms, &s->theta);
-  return StepFrom(c, *s, s->energy, lambda2, s, stationary, blocked);
 }
 
 // After convergence: least-change steps that keep every residual within the tolerance, until

@@ -6,10 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
-#include "core/kinematics/rotation_to_euler_angles.h"
 #include "core/kinematics/tip_jacobian.h"
+#include "core/kinematics/world_rotation_to_angles.h"
 
 namespace marionette::ik {
 namespace {
@@ -113,12 +112,9 @@ Eigen::VectorXd Reaimed(const rig::Skeleton& skeleton, const Eigen::VectorXd& lo
   const Mat3 turn =
       Eigen::Quaterniond::FromTwoVectors(Tip(skeleton, transforms, bone) - pivot, target - pivot)
           .toRotationMatrix();
-  const rig::Bone& b = skeleton.bone(p);
-  const Mat3 frame =
-      (b.parent < 0 ? b.rest_T : transforms[static_cast<size_t>(b.parent)] * b.rest_T).linear();
   const Vec3& now = xzx[static_cast<size_t>(p)];
-  const Mat3 local = frame.transpose() * turn * frame * kinematics::EulerAnglesToRotation(now);
-  theta.segment<3>(3 * p) = kinematics::RotationToEulerAngles(local, now);
+  const Mat3 frame = kinematics::ChannelFrame(skeleton, xzx, transforms, p).linear();
+  theta.segment<3>(3 * p) = kinematics::AnglesAfterWorldRotation(frame, now, turn, now);
   return theta.cwiseMax(lower).cwiseMin(upper);
 }
 

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "core/kinematics/euler_angles_to_transform.h"
-#include "core/kinematics/rotation_to_euler_angles.h"
+#include "core/kinematics/world_rotation_to_angles.h"
 
 namespace marionette::view {
 
@@ -59,9 +59,7 @@ Vec3 ConstraintAxis(const RotateConstraint& constraint, const BoneRotationStart&
 
 Vec3 AnglesAfterWorldRotation(const BoneRotationStart& bone, const Mat3& world,
                               const Vec3& reference) {
-  const Mat3& f = bone.parent_frame;
-  const Mat3 local = f.transpose() * world * f * kinematics::EulerAnglesToRotation(bone.angles);
-  return kinematics::RotationToEulerAngles(local, reference);
+  return kinematics::AnglesAfterWorldRotation(bone.parent_frame, bone.angles, world, reference);
 }
 
 Vec3 AnglesAfterAxisRotation(const BoneRotationStart& bone, const RotateConstraint& constraint,
