@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/ik/held_rotations.h"
 #include "core/ik/ik_objective.h"
@@ -385,6 +386,33 @@ IkResult ResultOf(const Context& c, const Descent& best, int iterations) {
   return result;
 }
 
+// A capped solve that ended short: the same problem solved without the cap, with restarts, from
+// `start`. When that reaches the targets, the step straight toward it (every channel scaled
+// alike) that changes no channel by more than the cap; otherwise none. The step may raise the
+// residual for a few calls: it leaves the basin that held the solve short.
+std::optional<Descent> TowardReachingPose(const Context& c, const IkProblem& problem,
+                                          const Eigen::VectorXd& start) {
+  FastSolverOptions search = c.options;
+  search.max_change_degrees = 0;
+  search.max_restarts = c.options.reach_search_restarts;
+  if (c.options.max_microseconds > 0) {
+    search.max_microseconds =
+        std::max(1.0, c.options.max_microseconds - c.budget.ElapsedSeconds() * 1e6);
+  }
+  const IkResult reaching = SolveFast(c.skeleton, problem, UnflattenAngles(start), search);
+  if (reaching.stop_reason != StopReason::kConverged) return std::nullopt;
+  const Eigen::VectorXd step = FlattenAngles(reaching.xzx) - start;
+  const double largest = step.cwiseAbs().maxCoeff();
+  const double scale =
+      largest > c.options.max_change_degrees ? c.options.max_change_degrees / largest : 1.0;
+  Descent d;
+  d.state = Evaluate(c, Clamped(c, start + scale * step));
+  d.iterations = reaching.iterations;
+  d.reason =
+      WorstDistance(c, d.state) <= c.tolerance ? StopReason::kConverged : StopReason::kBudget;
+  return d;
+}
+
 }  // namespace
 
 IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
@@ -414,12 +442,10 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
     }
   }
   const Context context{skeleton, setup, objective, all, options, budget, tolerance, size};
-  if (options.max_restarts == 0 && best.reason == StopReason::kLimit && !budget.Exceeded()) {
-    // Held against a stop while dragging: ease the channels on their stops inward, within what
-    // one call may change, and keep that if it ends lower.
-    Descent eased = Descend(context, RestartPose(all, best.state.theta, 0), options.max_iterations);
-    iterations += eased.iterations;
-    if (eased.state.energy < best.state.energy) best = std::move(eased);
+  if (options.max_change_degrees > 0 && options.reach_search_restarts > 0 &&
+      best.reason != StopReason::kConverged && !budget.Exceeded()) {
+    std::optional<Descent> toward = TowardReachingPose(context, problem, start_theta);
+    if (toward) best = std::move(*toward);
   }
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&
                   (best.reason == StopReason::kStalled || best.reason == StopReason::kLimit);

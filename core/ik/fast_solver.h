@@ -42,6 +42,12 @@ struct FastSolverOptions {
   // it is restarted from up to this many deterministic in-limit poses and the best result is
   // kept. Interactive drags pass 0 so successive frames stay continuous.
   int max_restarts = 16;
+  // A capped solve (max_change_degrees > 0) that ends short of the targets, usually a drag held
+  // against a stop in a basin that cannot reach, solves again without the cap and with this many
+  // restarts; when that reaches, the result moves straight toward it by at most
+  // max_change_degrees, so over the next calls the limb slides into a pose that reaches instead
+  // of staying short. 0 turns it off.
+  int reach_search_restarts = 16;
   // Least change: once every residual is within the tolerance, up to max_settle_iterations
   // steps that move β = least_change_rate of the way back toward the reference pose in the
   // stiffness metric, projected so the residual is unchanged to first order, each kept only if

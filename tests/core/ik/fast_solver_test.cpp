@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -198,6 +199,43 @@ TEST(FastSolver, LimitsAreNeverViolatedAndHeldJointsReportLimit) {
   EXPECT_EQ(r.stop_reason, StopReason::kLimit);
   EXPECT_NEAR(r.xzx[0].y(), 45.0, 1e-9);
   ExpectWithinLimits(hinge, r.xzx);
+}
+
+// A hinge that bends ±170°: from +160° a target at −160° is 40° away past the stop, and the
+// gradient pushes into the +170° stop. A capped drag stuck there slides the other way round,
+// at most the cap per call, until it reaches; without the reach search it stays on the stop.
+TEST(FastSolver, ACappedDragStuckOnAStopSlidesToAPoseThatReaches) {
+  rig::Skeleton hinge = [] {
+    std::vector<rig::Bone> bones = {testing::MakeBone(-1, Vec3::Zero(), 1.0)};
+    bones[0].xzx_min = Vec3(0, -170, 0);
+    bones[0].xzx_max = Vec3(0, 170, 0);
+    return std::move(rig::Skeleton::Create(bones, "hinge").value());
+  }();
+  IkProblem problem;
+  problem.handles = {{0, TipsOf(hinge, {Vec3(0, -160, 0)})[0], 1.0}};
+  FastSolverOptions drag;
+  drag.max_restarts = 0;
+  drag.max_change_degrees = 10;
+  std::vector<Vec3> pose = {Vec3(0, 160, 0)};
+  double largest = 0;
+  int calls = 0;
+  IkResult r;
+  do {
+    r = SolveFast(hinge, problem, pose, drag);
+    largest = std::max(largest, std::abs(r.xzx[0].y() - pose[0].y()));
+    pose = r.xzx;
+  } while (++calls < 40 && r.stop_reason != StopReason::kConverged);
+  std::printf("slid from 160 to %.6f deg in %d calls, largest change %.3f deg\n", pose[0].y(),
+              calls, largest);
+  EXPECT_EQ(r.stop_reason, StopReason::kConverged);
+  EXPECT_NEAR(pose[0].y(), -160.0, 1e-4);
+  EXPECT_EQ(calls, 32);  // 320° at 10° per call
+  EXPECT_LE(largest, 10.0 + 1e-9);
+
+  drag.reach_search_restarts = 0;
+  const IkResult held = SolveFast(hinge, problem, {Vec3(0, 160, 0)}, drag);
+  EXPECT_EQ(held.stop_reason, StopReason::kLimit);
+  EXPECT_NEAR(held.xzx[0].y(), 170.0, 1e-9);
 }
 
 TEST(FastSolver, ExtremeTargetsGiveFiniteAnglesAndNaNIsRejected) {
