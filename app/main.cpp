@@ -10,6 +10,7 @@
 #include "app/cli/ik_verb.h"
 #include "app/cli/info_verb.h"
 #include "app/cli/render_verb.h"
+#include "app/cli/weights_verb.h"
 #include "app/ui/editor_window.h"
 
 namespace {
@@ -22,6 +23,7 @@ const char* kUsage =
     "       marionette render INPUT --time T -o OUT.png [--size WxH]   draw one frame offscreen\n"
     "       marionette export INPUT -o OUT.glb    write the rig and its keys as glTF 2.0\n"
     "       marionette info INPUT                 describe what a file holds\n"
+    "       marionette weights INPUT -o OUT.dmat  write automatic (bone heat) skin weights\n"
     "Run `marionette VERB --help` for a verb's options.\n";
 
 }  // namespace
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   if (verb == "ik") return cli::RunIk(rest);
   if (verb == "render") return cli::RunRender(rest);
   if (verb == "export") return cli::RunExport(rest);
+  if (verb == "weights") return cli::RunWeights(rest);
   if (verb == "--help" || verb == "-h" || verb == "help") {
     std::cout << kUsage;
     return cli::kExitOk;

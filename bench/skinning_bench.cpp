@@ -1,6 +1,8 @@
-// CPU skinning throughput: 100k vertices, 4 influences per vertex, 64 bones, positions + normals,
-// one thread. Compares marionette::skinning::LinearBlendSkinning with a naive per-influence
-// Eigen baseline in the same run (docs/PERFORMANCE.md).
+// CPU skinning throughput, positions + normals, one thread, on two meshes: "sparse4" (100k
+// vertices, 4 influences per vertex, 64 bones) and "dense18" (the tests' generated dense rig,
+// 100k vertices, 18 bones each with a weight on every vertex, some slightly negative). Compares
+// marionette::skinning::LinearBlendSkinning with a naive per-influence Eigen baseline, and
+// DualQuaternionSkinning with LBS, in the same run (docs/PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -9,9 +11,12 @@
 #include <vector>
 
 #include "core/base/math_types.h"
+#include "core/kinematics/forward_kinematics.h"
 #include "core/rig/skin_weights.h"
+#include "core/skinning/dual_quaternion_skinning.h"
 #include "core/skinning/linear_blend_skinning.h"
 #include "core/skinning/rigid_skinning.h"
+#include "tests/support/dense_rig.h"
 
 namespace marionette {
 namespace {
@@ -19,6 +24,8 @@ namespace {
 constexpr int kVertices = 100'000;
 constexpr int kInfluences = 4;
 constexpr int kBones = 64;
+constexpr int kDenseBones = 18;                             // influences per vertex of dense18
+constexpr int kDenseRings = 400, kDenseRingVertices = 250;  // 100k vertices
 
 // Deterministic synthetic character: rest positions in [-1, 1]³ (rest space), unit normals,
 // 4 distinct bones per vertex with positive weights summing to 1, rigid bone transforms.
@@ -71,10 +78,32 @@ SkinningData MakeData() {
   return data;
 }
 
-const SkinningData& Data() {
+// The generated dense rig in a random pose (±60° per channel), transforms from FK.
+SkinningData MakeDenseData() {
+  const rig::Rig rig = testing::MakeDenseRig(kDenseBones, kDenseRings, kDenseRingVertices, 1);
+  SkinningData data;
+  data.rest_positions = rig.mesh.vertices;
+  data.rest_normals = rig.mesh.normals;
+  data.weights = rig.weights;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-60.0, 60.0);
+  std::vector<Vec3> xzx(kDenseBones);
+  for (Vec3& a : xzx) a = Vec3(angle(rng), angle(rng), angle(rng));
+  data.transforms = kinematics::PosedTransforms(rig.skeleton, xzx);
+  return data;
+}
+
+const SkinningData& Sparse() {
   static const SkinningData kData = MakeData();
   return kData;
 }
+
+const SkinningData& Dense() {
+  static const SkinningData kData = MakeDenseData();
+  return kData;
+}
+
+using DataFunction = const SkinningData& (*)();
 
 // The baseline: Σ_i w_i (T_i v) and Σ_i w_i (T_i.linear() n) per vertex with Eigen's Affine3d ×
 // Vector3d, then the normal renormalised.
@@ -99,8 +128,8 @@ void NaiveSkinning(const SkinningData& data, MatX3d* positions, MatX3d* normals)
   }
 }
 
-void BM_NaiveSkinning(benchmark::State& state) {
-  const SkinningData& data = Data();
+void BM_NaiveSkinning(benchmark::State& state, DataFunction make) {
+  const SkinningData& data = make();
   MatX3d positions, normals;
   for (auto _ : state) {
     NaiveSkinning(data, &positions, &normals);
@@ -108,14 +137,14 @@ void BM_NaiveSkinning(benchmark::State& state) {
     benchmark::DoNotOptimize(normals.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * kVertices);
+  state.SetItemsProcessed(state.iterations() * data.rest_positions.rows());
 }
 
 // Largest coordinate difference between two #V by 3 results.
 double MaxDifference(const MatX3d& a, const MatX3d& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
-void BM_LinearBlendSkinning(benchmark::State& state) {
-  const SkinningData& data = Data();
+void BM_LinearBlendSkinning(benchmark::State& state, DataFunction make) {
+  const SkinningData& data = make();
   MatX3d positions, normals, naive_positions, naive_normals;
   skinning::LinearBlendSkinning(data.rest_positions, data.rest_normals, data.weights,
                                 data.transforms, &positions, &normals);
@@ -131,12 +160,12 @@ void BM_LinearBlendSkinning(benchmark::State& state) {
     benchmark::DoNotOptimize(normals.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * kVertices);
+  state.SetItemsProcessed(state.iterations() * data.rest_positions.rows());
 }
 
 // For information: each vertex follows only its heaviest bone.
-void BM_RigidSkinning(benchmark::State& state) {
-  const SkinningData& data = Data();
+void BM_RigidSkinning(benchmark::State& state, DataFunction make) {
+  const SkinningData& data = make();
   MatX3d positions, normals;
   for (auto _ : state) {
     skinning::RigidSkinning(data.rest_positions, data.rest_normals, data.weights, data.transforms,
@@ -145,12 +174,34 @@ void BM_RigidSkinning(benchmark::State& state) {
     benchmark::DoNotOptimize(normals.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * kVertices);
+  state.SetItemsProcessed(state.iterations() * data.rest_positions.rows());
 }
 
-BENCHMARK(BM_NaiveSkinning)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LinearBlendSkinning)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RigidSkinning)->Unit(benchmark::kMillisecond);
+// Kavan's dual-quaternion skinning; counters: vertices that fell back to LBS (none: every bone
+// is rigid).
+void BM_DualQuaternionSkinning(benchmark::State& state, DataFunction make) {
+  const SkinningData& data = make();
+  MatX3d positions, normals;
+  int fallbacks = 0;
+  for (auto _ : state) {
+    fallbacks =
+        skinning::DualQuaternionSkinning(data.rest_positions, data.rest_normals, data.weights,
+                                         data.transforms, &positions, &normals);
+    benchmark::DoNotOptimize(positions.data());
+    benchmark::DoNotOptimize(normals.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["lbs_fallbacks"] = fallbacks;
+  state.SetItemsProcessed(state.iterations() * data.rest_positions.rows());
+}
+
+BENCHMARK_CAPTURE(BM_NaiveSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LinearBlendSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DualQuaternionSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RigidSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NaiveSkinning, dense18, &Dense)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LinearBlendSkinning, dense18, &Dense)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DualQuaternionSkinning, dense18, &Dense)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace marionette

@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE MARIONETTE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(marionette_core_tests ${MARIONETTE_CORE_TESTS}
   ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp)
 target_include_directories(marionette_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_core_tests PRIVATE marionette_core GTest::gtest GTest::gtest_main
   nlohmann_json::nlohmann_json)
@@ -28,7 +28,7 @@ if(MARIONETTE_BUILD_APP)
   if(MARIONETTE_APP_TESTS)
     add_executable(marionette_app_tests ${MARIONETTE_APP_TESTS}
       ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
+      ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp)
     target_include_directories(marionette_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(marionette_app_tests PRIVATE marionette_app_lib GTest::gtest
       GTest::gtest_main nlohmann_json::nlohmann_json)

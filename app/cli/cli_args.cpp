@@ -63,4 +63,15 @@ std::optional<int> ParseInt(const std::string& text) {
   return value;
 }
 
+bool ParseSkinningOption(const std::string& value, skinning::SkinningMethod* method,
+                         std::string* error) {
+  const std::optional<skinning::SkinningMethod> parsed = skinning::ParseSkinningMethod(value);
+  if (!parsed) {
+    *error = "--skinning " + value + ": not lbs or dqs";
+    return false;
+  }
+  *method = *parsed;
+  return true;
+}
+
 }  // namespace marionette::cli

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/skinning/skinning_method.h"
+
 namespace marionette::cli {
 
 // Exit codes of every verb (DESIGN §5).
@@ -43,5 +45,9 @@ int UsageError(const std::string& verb, const std::string& message);
 // Parses a whole decimal number (no trailing characters, finite); nullopt otherwise.
 std::optional<double> ParseDouble(const std::string& text);
 std::optional<int> ParseInt(const std::string& text);
+
+// The value of --skinning ("lbs" or "dqs") into *method; false with *error otherwise.
+bool ParseSkinningOption(const std::string& value, skinning::SkinningMethod* method,
+                         std::string* error);
 
 }  // namespace marionette::cli

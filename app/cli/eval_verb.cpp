@@ -14,7 +14,7 @@
 #include "core/io/pose_file_reader.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
-#include "core/skinning/linear_blend_skinning.h"
+#include "core/skinning/skin_mesh.h"
 
 namespace marionette::cli {
 namespace {
@@ -28,6 +28,7 @@ struct EvalOptions {
   std::vector<double> times;
   int stride = 1;
   bool with_vertices = true;
+  skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
 };
 
 bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options,
@@ -38,7 +39,7 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options
     return true;
   }
   if (arg != "--time" && arg != "--pose" && arg != "--anim" && arg != "--stride" && arg != "-o" &&
-      arg != "--clip") {
+      arg != "--clip" && arg != "--skinning") {
     *error = "unknown option " + arg;
     return false;
   }
@@ -51,6 +52,8 @@ bool ParseOption(const std::string& arg, ArgCursor* cursor, EvalOptions* options
     options->anim_file = value;
   } else if (arg == "--clip") {
     options->clip = value;
+  } else if (arg == "--skinning") {
+    return ParseSkinningOption(value, &options->skinning, error);
   } else if (arg == "--time") {
     const std::optional<double> t = ParseDouble(value);
     if (!t) *error = "--time " + value + ": not a finite number of seconds";
@@ -91,6 +94,9 @@ bool ParseEvalArgs(const std::vector<std::string>& args, EvalOptions* options, s
     *error = "--pose and --anim take Marionette rigs; a glTF input plays its own clips (--clip)";
   }
   if (!gltf && !options->clip.empty() && error->empty()) *error = "--clip is for glTF inputs";
+  if (gltf && options->skinning != skinning::SkinningMethod::kLinearBlend && error->empty()) {
+    *error = "--skinning dqs takes Marionette rigs; a glTF input is evaluated as glTF says (LBS)";
+  }
   return error->empty();
 }
 
@@ -100,18 +106,20 @@ MatX3d EveryKthRow(const MatX3d& rows, int k) {
   return out;
 }
 
-// `root_translation`: the clip's at the sample's time (rest-space units).
+// `root_translation`: the clip's at the sample's time (rest-space units). *fallbacks: the most
+// vertices DQS skinned by LBS in one sample so far.
 io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx,
-                        const Vec3& root_translation, int stride, bool with_vertices) {
+                        const Vec3& root_translation, const EvalOptions& options, int* fallbacks) {
   const rig::Rig& rig = input.rig;
   io::EvalSample sample;
   sample.bone_transforms = kinematics::PosedTransforms(rig.skeleton, xzx, root_translation);
   sample.tips = kinematics::TransformedTips(rig.skeleton, sample.bone_transforms);
-  if (with_vertices && rig.has_mesh()) {
+  if (options.with_vertices && rig.has_mesh()) {
     MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
-    skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights, sample.bone_transforms,
-                                  &positions, &unused_normals);
-    sample.positions.push_back(EveryKthRow(positions, stride));
+    *fallbacks = std::max(
+        *fallbacks, skinning::SkinMesh(options.skinning, rig.mesh.vertices, MatX3d(), rig.weights,
+                                       sample.bone_transforms, &positions, &unused_normals));
+    sample.positions.push_back(EveryKthRow(positions, options.stride));
   }
   return sample;
 }
@@ -131,7 +139,9 @@ io::EvalDocument DocumentHeader(const LoadedInput& input, const EvalOptions& opt
 }
 
 // The samples the options ask for: the --pose, the rest pose, or the animation at each --time.
-Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions& options) {
+// *fallbacks: the most vertices DQS skinned by LBS in one sample.
+Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions& options,
+                                     int* fallbacks) {
   io::EvalDocument document = DocumentHeader(input, options);
   const int bone_count = input.rig.skeleton.size();
   if (options.times.empty()) {
@@ -141,16 +151,14 @@ Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions
       if (!pose.ok()) return pose.error();
       xzx = std::move(pose).value();
     }
-    document.samples.push_back(
-        Evaluate(input, xzx, Vec3::Zero(), options.stride, options.with_vertices));
+    document.samples.push_back(Evaluate(input, xzx, Vec3::Zero(), options, fallbacks));
     document.samples.back().rest = options.pose_file.empty();
   }
   for (const double t : options.times) {
     std::vector<Vec3> xzx;
     animation::SampleClip(input.clip, t, bone_count, &xzx);
     const Vec3 translation = animation::SampleRootTranslation(input.clip, t);
-    document.samples.push_back(
-        Evaluate(input, xzx, translation, options.stride, options.with_vertices));
+    document.samples.push_back(Evaluate(input, xzx, translation, options, fallbacks));
     document.samples.back().time = t;
   }
   return document;
@@ -181,7 +189,7 @@ Result<io::EvalDocument> EvaluateGltf(const EvalOptions& options) {
 
 const char* EvalHelp() {
   return "usage: marionette eval INPUT [--time T]... [--anim FILE] [--pose FILE] [--stride K]\n"
-         "                       [--no-vertices] -o OUT|-\n"
+         "                       [--skinning lbs|dqs] [--no-vertices] -o OUT|-\n"
          "       marionette eval --anim FILE [--time T]... [--stride K] [--no-vertices] -o OUT|-\n"
          "Evaluates a rig: bone transforms T_i (3x4 row-major), bone tips, and skinned vertex\n"
          "positions, as JSON (format marionette-eval, version 1).\n"
@@ -194,6 +202,8 @@ const char* EvalHelp() {
          "  --pose FILE    a JSON array of [θ1, θ2, θ3] per bone, degrees (instead of --time and\n"
          "                 --anim)\n"
          "  --clip N|NAME  glTF: the animation to sample, by index or name (default: the first)\n"
+         "  --skinning lbs|dqs  linear blend (default, the lecture's formula) or dual-quaternion\n"
+         "                 skinning of the vertices (Marionette rigs)\n"
          "  --stride K     write every K-th vertex (default 1)\n"
          "  --no-vertices  write no vertex positions\n"
          "  -o OUT         output file, or - for standard output\n"
@@ -222,9 +232,13 @@ int RunEval(const std::vector<std::string>& args) {
     return ReportError("eval", input.error().message);
   }
   for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
-  Result<io::EvalDocument> document = EvaluateAll(*input, options);
+  int fallbacks = 0;
+  Result<io::EvalDocument> document = EvaluateAll(*input, options, &fallbacks);
   if (!document.ok()) {
     return ReportError("eval", document.error().message);
+  }
+  if (fallbacks > 0) {
+    std::cerr << "warning: " << skinning::DqsFallbackWarning(input->rig.name, fallbacks) << "\n";
   }
   return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
 }

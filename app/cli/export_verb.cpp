@@ -10,6 +10,7 @@ namespace {
 
 struct ExportOptions {
   std::string input, output;
+  skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
 };
 
 bool ParseExportArgs(const std::vector<std::string>& args, ExportOptions* options,
@@ -17,8 +18,12 @@ bool ParseExportArgs(const std::vector<std::string>& args, ExportOptions* option
   ArgCursor cursor(args);
   while (!cursor.done()) {
     const std::string arg = cursor.Take();
+    std::string value;
     if (arg == "-o") {
       if (!cursor.TakeValue(arg, &options->output, error)) return false;
+    } else if (arg == "--skinning") {
+      if (!cursor.TakeValue(arg, &value, error)) return false;
+      if (!ParseSkinningOption(value, &options->skinning, error)) return false;
     } else if (arg.size() > 1 && arg[0] == '-') {
       *error = "unknown option " + arg;
       return false;
@@ -40,13 +45,15 @@ bool ParseExportArgs(const std::vector<std::string>& args, ExportOptions* option
 }  // namespace
 
 const char* ExportHelp() {
-  return "usage: marionette export INPUT -o OUT.glb|OUT.gltf\n"
+  return "usage: marionette export INPUT -o OUT.glb|OUT.gltf [--skinning lbs|dqs]\n"
          "Writes INPUT's rig (a node per bone), mesh, skin and keyframes as glTF 2.0: .glb is\n"
          "binary, .gltf is text with the buffer embedded. The animation is baked at every frame\n"
          "of the range (LINEAR rotation keys, slerp between frames), so another tool plays what\n"
          "Marionette plays.\n"
          "  INPUT   a seed rig (.json with bones), BVH motion (.bvh), glTF (.gltf, .glb: its\n"
          "          first skin and animation), or a keyframe file\n"
+         "  --skinning lbs|dqs  glTF skins are linear blend skinning, so the file is LBS either\n"
+         "          way; with dqs a note on stderr says so\n"
          "Exit codes: 0 success, 1 the file could not be written, 2 bad usage or bad input.\n";
 }
 
@@ -65,6 +72,10 @@ int RunExport(const std::vector<std::string>& args) {
     return ReportError("export", opened.error().message);
   }
   for (const std::string& warning : opened->warnings) std::cerr << "warning: " << warning << "\n";
+  if (options.skinning == skinning::SkinningMethod::kDualQuaternion) {
+    std::cerr << "marionette export: note: glTF skins are linear blend skinning (LBS); "
+              << options.output << " is written with LBS, not DQS\n";
+  }
   const Status written = edit::ExportDocument(*opened->document, options.output);
   if (!written.ok()) {
     return ReportError("export", written.error().message, kExitFailure);

@@ -50,8 +50,8 @@ void DescribeWeights(const rig::Rig& rig, std::ostream& out) {
   int unweighted = 0;
   for (int v = 0; v < rig.weights.vertex_count(); ++v)
     unweighted += rig.weights.HeaviestBone(v) < 0;
-  out << "  weights: up to " << Plural(rig.weights.influences_per_vertex(), "influence")
-      << " per vertex, " << Plural(unweighted, "vertex", "vertices") << " without weight\n";
+  out << "  weights: up to " << Plural(rig.weights.max_influences(), "influence") << " per vertex, "
+      << Plural(unweighted, "vertex", "vertices") << " without weight\n";
 }
 
 void DescribeBones(const LoadedInput& input, std::ostream& out) {

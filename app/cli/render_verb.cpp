@@ -14,7 +14,7 @@
 #include "core/animation/sample_track.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
-#include "core/skinning/linear_blend_skinning.h"
+#include "core/skinning/skin_mesh.h"
 #include "core/view/orbit_camera.h"
 
 namespace marionette::cli {
@@ -28,6 +28,7 @@ struct RenderOptions {
   std::optional<double> distance;  // metres; none: framed to fit
   bool bones = false, wireframe = false, grid = true;
   std::string heat_bone;
+  skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
 };
 
 // "A,B" or "A,B,C" as numbers; false when malformed.
@@ -83,6 +84,8 @@ bool ParseValueOption(const std::string& arg, const std::string& value, RenderOp
     if (t) options->time = *t;
   } else if (arg == "--size") {
     return ParseSize(value, options, error);
+  } else if (arg == "--skinning") {
+    return ParseSkinningOption(value, &options->skinning, error);
   } else {
     return ParseCamera(value, options, error);
   }
@@ -102,7 +105,7 @@ bool ParseRenderArgs(const std::vector<std::string>& args, RenderOptions* option
     } else if (arg == "--no-grid") {
       options->grid = false;
     } else if (arg == "-o" || arg == "--anim" || arg == "--heat" || arg == "--time" ||
-               arg == "--size" || arg == "--camera") {
+               arg == "--size" || arg == "--camera" || arg == "--skinning") {
       if (!cursor.TakeValue(arg, &value, error)) return false;
       if (!ParseValueOption(arg, value, options, error)) return false;
     } else if (!arg.empty() && arg[0] == '-') {
@@ -123,7 +126,7 @@ bool ParseRenderArgs(const std::vector<std::string>& args, RenderOptions* option
 const char* RenderHelp() {
   return "usage: marionette render INPUT [--time T] [--anim FILE] -o OUT.png [--size WxH]\n"
          "                         [--camera YAW,PITCH[,DISTANCE]] [--bones] [--wireframe]\n"
-         "                         [--heat BONE] [--no-grid]\n"
+         "                         [--heat BONE] [--no-grid] [--skinning lbs|dqs]\n"
          "Draws one frame offscreen with the editor's renderer (GPU skinning) and writes a PNG.\n"
          "Needs an OpenGL 3.3 display; on a headless machine run it under Xvfb (xvfb-run).\n"
          "  --time T        the animation at T seconds (default 0)\n"
@@ -134,16 +137,18 @@ const char* RenderHelp() {
          "  --bones         draw the bones over the mesh\n"
          "  --wireframe     draw the mesh's wires over its shading\n"
          "  --heat BONE     colour the mesh by BONE's skin weight (blue 0 .. red 1)\n"
-         "  --no-grid       leave out the ground grid\n";
+         "  --no-grid       leave out the ground grid\n"
+         "  --skinning lbs|dqs  linear blend (default) or dual-quaternion skinning\n";
 }
 
 // The box around what is drawn: skinned vertices, or bone tails and tips without a mesh.
-void PosedBox(const rig::Rig& rig, const AffineList& transforms, Vec3* lo, Vec3* hi) {
+void PosedBox(const rig::Rig& rig, const AffineList& transforms, skinning::SkinningMethod method,
+              Vec3* lo, Vec3* hi) {
   MatX3d points;
   if (rig.has_mesh()) {
     MatX3d normals;
-    skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights, transforms, &points,
-                                  &normals);
+    skinning::SkinMesh(method, rig.mesh.vertices, MatX3d(), rig.weights, transforms, &points,
+                       &normals);
   } else {
     const std::vector<Vec3> tips = kinematics::TransformedTips(rig.skeleton, transforms);
     const std::vector<Vec3> tails = kinematics::TransformedTails(rig.skeleton, transforms);
@@ -166,10 +171,11 @@ render::SceneFrame MakeFrame(const LoadedInput& input, const RenderOptions& opti
   frame.grid = options.grid;
   frame.wireframe = options.wireframe;
   frame.heat_bone = options.heat_bone.empty() ? -1 : input.rig.skeleton.FindBone(options.heat_bone);
+  frame.skinning = options.skinning;
   if (options.bones) frame.bones = render::BoneDrawings(input.rig.skeleton, transforms, {}, -1);
   view::OrbitCamera camera(Vec3::Zero(), 1.0, options.yaw, options.pitch);
   Vec3 lo, hi;
-  PosedBox(input.rig, transforms, &lo, &hi);
+  PosedBox(input.rig, transforms, options.skinning, &lo, &hi);
   const double aspect = static_cast<double>(options.width) / options.height;
   camera.Frame(lo, hi, aspect);
   if (options.distance) camera.SetDistance(*options.distance);

@@ -147,7 +147,7 @@ void SceneRenderer::DrawSurface(const SceneFrame& frame, const AffineList& trans
                                 const Color& color, int heat_bone) {
   glUseProgram(surface_.id());
   SetViewProjection(surface_, frame.camera);
-  glUniform1i(surface_.Uniform("u_bone_rows"), skinning::shader_abi::kBoneTextureUnit);
+  SkinnedMeshGpu::SetUniforms(surface_.id(), frame.skinning);
   glUniform1i(surface_.Uniform("u_heat_bone"), heat_bone);
   glUniform3f(surface_.Uniform("u_eye"), static_cast<float>(frame.camera.eye.x()),
               static_cast<float>(frame.camera.eye.y()), static_cast<float>(frame.camera.eye.z()));

@@ -57,6 +57,8 @@ struct SceneFrame {
   bool mesh = true;
   bool wireframe = false;  // wires over the shaded mesh
   int heat_bone = -1;      // ≥ 0: colour the mesh by this bone's weight
+  // How the mesh, its heat map and its ghosts follow the bones.
+  skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
   Color mesh_color{0.74F, 0.66F, 0.58F, 1.0F};
   std::vector<Ghost> ghosts;
   std::vector<BoneDrawing> bones;     // drawn in front of the mesh

@@ -4,14 +4,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/skinning/dual_quaternion.h"
 #include "core/skinning/shader_abi.h"
 
 namespace marionette::render {
 namespace abi = skinning::shader_abi;
 namespace {
 
-constexpr int kFloatsPerVertex = 14;  // position 3, normal 3, weights 8
-constexpr int kIdsPerVertex = 8;
+constexpr int kFloatsPerVertex = 6;  // position 3, normal 3
 
 const void* Offset(size_t floats) { return reinterpret_cast<const void*>(floats * sizeof(float)); }
 
@@ -21,23 +21,37 @@ void FloatAttribute(GLuint location, int size, size_t offset_floats) {
                         Offset(offset_floats));
 }
 
-void IntAttribute(GLuint location, size_t offset_ints) {
-  glEnableVertexAttribArray(location);
-  glVertexAttribIPointer(location, 4, GL_INT, kIdsPerVertex * sizeof(int32_t),
-                         reinterpret_cast<const void*>(offset_ints * sizeof(int32_t)));
+// A texture buffer of `format` over `buffer` holding `bytes` (at least one texel's worth).
+void TextureBuffer(GLuint buffer, GLuint texture, GLenum format, size_t bytes, const void* data,
+                   GLenum usage) {
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(bytes, 16)), data,
+               usage);
+  glBindTexture(GL_TEXTURE_BUFFER, texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
-// Per vertex: the weights and bones of its slots, padded to 8 with weight 0 / bone 0.
-void PackInfluences(const rig::SkinWeights& weights, int v, float* w, int32_t* ids) {
-  for (int k = 0; k < abi::kMaxInfluences; ++k) {
-    w[k] = 0.0F;
-    ids[k] = 0;
+// The influences as (bone, weight) float pairs, in SkinWeights' compressed-row order.
+std::vector<float> InfluencePairs(const rig::SkinWeights& weights) {
+  std::vector<float> pairs(weights.all_bones().size() * 2);
+  for (size_t k = 0; k < weights.all_bones().size(); ++k) {
+    pairs[2 * k] = static_cast<float>(weights.all_bones()[k]);
+    pairs[2 * k + 1] = static_cast<float>(weights.all_weights()[k]);
   }
-  if (weights.empty()) return;
-  const int slots = std::min(weights.influences_per_vertex(), abi::kMaxInfluences);
-  for (int k = 0; k < slots; ++k) {
-    w[k] = static_cast<float>(weights.weights(v)[static_cast<size_t>(k)]);
-    ids[k] = weights.bones(v)[static_cast<size_t>(k)];
+  return pairs;
+}
+
+// T_i's unit dual quaternion (real x, y, z, w, then dual), or zeros when T_i is not rigid.
+void PackDualQuaternion(const Affine& transform, float* out) {
+  for (int c = 0; c < 8; ++c) out[c] = 0.0F;
+  if (!skinning::IsRigid(transform)) return;
+  const skinning::DualQuaternion q = skinning::DualQuaternion::FromRigid(transform);
+  const Eigen::Vector4d real = q.real.coeffs(), dual = q.dual.coeffs();  // (x, y, z, w)
+  for (int c = 0; c < 4; ++c) {
+    out[c] = static_cast<float>(real[c]);
+    out[4 + c] = static_cast<float>(dual[c]);
   }
 }
 
@@ -50,34 +64,35 @@ SkinnedMeshGpu::SkinnedMeshGpu(const rig::Mesh& mesh, const rig::SkinWeights& we
       bone_count_(bone_count) {
   glGenVertexArrays(1, &vertex_array_);
   glGenBuffers(1, &float_buffer_);
-  glGenBuffers(1, &bone_id_buffer_);
+  glGenBuffers(1, &range_buffer_);
   glGenBuffers(1, &index_buffer_);
-  glGenBuffers(1, &bone_buffer_);
-  glGenTextures(1, &bone_texture_);
+  glGenBuffers(3, texture_buffers_);
+  glGenTextures(3, textures_);
   UploadAttributes(mesh, weights);
-  glBindBuffer(GL_TEXTURE_BUFFER, bone_buffer_);
-  glBufferData(GL_TEXTURE_BUFFER,
-               static_cast<GLsizeiptr>(std::max(bone_count, 1)) * abi::kTexelsPerBone * 4 *
-                   static_cast<GLsizeiptr>(sizeof(float)),
-               nullptr, GL_DYNAMIC_DRAW);
-  glBindTexture(GL_TEXTURE_BUFFER, bone_texture_);
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, bone_buffer_);
-  glBindTexture(GL_TEXTURE_BUFFER, 0);
-  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  const std::vector<float> pairs = InfluencePairs(weights);
+  TextureBuffer(texture_buffers_[kInfluenceTexture], textures_[kInfluenceTexture], GL_RG32F,
+                pairs.size() * sizeof(float), pairs.data(), GL_STATIC_DRAW);
+  const size_t bones = static_cast<size_t>(std::max(bone_count, 1));
+  TextureBuffer(texture_buffers_[kBoneTexture], textures_[kBoneTexture], GL_RGBA32F,
+                bones * abi::kTexelsPerBone * 4 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
+  TextureBuffer(texture_buffers_[kDualQuaternionTexture], textures_[kDualQuaternionTexture],
+                GL_RGBA32F, bones * abi::kTexelsPerDualQuaternion * 4 * sizeof(float), nullptr,
+                GL_DYNAMIC_DRAW);
   SetBoneTransforms(AffineList(static_cast<size_t>(bone_count), Affine::Identity()));
 }
 
 SkinnedMeshGpu::~SkinnedMeshGpu() {
-  glDeleteTextures(1, &bone_texture_);
-  const GLuint buffers[] = {float_buffer_, bone_id_buffer_, index_buffer_, bone_buffer_};
-  glDeleteBuffers(4, buffers);
+  glDeleteTextures(3, textures_);
+  glDeleteBuffers(3, texture_buffers_);
+  const GLuint buffers[] = {float_buffer_, range_buffer_, index_buffer_};
+  glDeleteBuffers(3, buffers);
   glDeleteVertexArrays(1, &vertex_array_);
 }
 
 void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeights& weights) {
   const size_t n = static_cast<size_t>(vertex_count_);
   std::vector<float> floats(n * kFloatsPerVertex);
-  std::vector<int32_t> ids(n * kIdsPerVertex);
+  std::vector<int32_t> ranges(n * 2, 0);  // per vertex: offset, count
   const bool has_normals = mesh.normals.rows() == mesh.vertices.rows();
   for (size_t v = 0; v < n; ++v) {
     float* f = &floats[v * kFloatsPerVertex];
@@ -86,7 +101,9 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
       f[3 + c] =
           has_normals ? static_cast<float>(mesh.normals(static_cast<Eigen::Index>(v), c)) : 0.0F;
     }
-    PackInfluences(weights, static_cast<int>(v), f + 6, &ids[v * kIdsPerVertex]);
+    if (weights.empty()) continue;
+    ranges[2 * v] = weights.offsets()[v];
+    ranges[2 * v + 1] = weights.influence_count(static_cast<int>(v));
   }
   std::vector<uint32_t> indices(static_cast<size_t>(triangle_count_) * 3);
   for (size_t i = 0; i < indices.size(); ++i) {
@@ -98,13 +115,11 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
                floats.data(), GL_STATIC_DRAW);
   FloatAttribute(abi::kPositionLocation, 3, 0);
   FloatAttribute(abi::kNormalLocation, 3, 3);
-  FloatAttribute(abi::kWeights0Location, 4, 6);
-  FloatAttribute(abi::kWeights1Location, 4, 10);
-  glBindBuffer(GL_ARRAY_BUFFER, bone_id_buffer_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ids.size() * sizeof(int32_t)), ids.data(),
-               GL_STATIC_DRAW);
-  IntAttribute(abi::kBones0Location, 0);
-  IntAttribute(abi::kBones1Location, 4);
+  glBindBuffer(GL_ARRAY_BUFFER, range_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ranges.size() * sizeof(int32_t)),
+               ranges.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(abi::kInfluencesLocation);
+  glVertexAttribIPointer(abi::kInfluencesLocation, 2, GL_INT, 2 * sizeof(int32_t), nullptr);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
                indices.data(), GL_STATIC_DRAW);
@@ -113,26 +128,47 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
 }
 
 void SkinnedMeshGpu::SetBoneTransforms(const AffineList& transforms) {
-  std::vector<float> rows(static_cast<size_t>(bone_count_) * abi::kTexelsPerBone * 4);
-  for (int b = 0; b < bone_count_ && b < static_cast<int>(transforms.size()); ++b) {
-    const Eigen::Matrix4d& m = transforms[static_cast<size_t>(b)].matrix();
+  const size_t bones = static_cast<size_t>(bone_count_);
+  std::vector<float> rows(bones * abi::kTexelsPerBone * 4, 0.0F);
+  std::vector<float> dual_quaternions(bones * abi::kTexelsPerDualQuaternion * 4, 0.0F);
+  for (size_t b = 0; b < bones && b < transforms.size(); ++b) {
+    const Eigen::Matrix4d& m = transforms[b].matrix();
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 4; ++c) {
-        rows[(static_cast<size_t>(b) * 3 + static_cast<size_t>(r)) * 4 + static_cast<size_t>(c)] =
+      for (int c = 0; c < 4; ++c)
+        rows[(b * 3 + static_cast<size_t>(r)) * 4 + static_cast<size_t>(c)] =
             static_cast<float>(m(r, c));
-      }
     }
+    PackDualQuaternion(transforms[b], &dual_quaternions[b * 8]);
   }
-  glBindBuffer(GL_TEXTURE_BUFFER, bone_buffer_);
+  glBindBuffer(GL_TEXTURE_BUFFER, texture_buffers_[kBoneTexture]);
   glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(rows.size() * sizeof(float)),
                   rows.data());
+  glBindBuffer(GL_TEXTURE_BUFFER, texture_buffers_[kDualQuaternionTexture]);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0,
+                  static_cast<GLsizeiptr>(dual_quaternions.size() * sizeof(float)),
+                  dual_quaternions.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void SkinnedMeshGpu::SetUniforms(GLuint program, skinning::SkinningMethod method) {
+  glUniform1i(glGetUniformLocation(program, "u_bone_rows"), abi::kBoneTextureUnit);
+  glUniform1i(glGetUniformLocation(program, "u_influences"), abi::kInfluenceTextureUnit);
+  glUniform1i(glGetUniformLocation(program, "u_bone_dual_quaternions"),
+              abi::kDualQuaternionTextureUnit);
+  glUniform1i(glGetUniformLocation(program, "u_skinning"),
+              method == skinning::SkinningMethod::kDualQuaternion ? abi::kDualQuaternionSkinning
+                                                                  : abi::kLinearBlendSkinning);
 }
 
 void SkinnedMeshGpu::Bind() const {
   glBindVertexArray(vertex_array_);
   glActiveTexture(GL_TEXTURE0 + abi::kBoneTextureUnit);
-  glBindTexture(GL_TEXTURE_BUFFER, bone_texture_);
+  glBindTexture(GL_TEXTURE_BUFFER, textures_[kBoneTexture]);
+  glActiveTexture(GL_TEXTURE0 + abi::kInfluenceTextureUnit);
+  glBindTexture(GL_TEXTURE_BUFFER, textures_[kInfluenceTexture]);
+  glActiveTexture(GL_TEXTURE0 + abi::kDualQuaternionTextureUnit);
+  glBindTexture(GL_TEXTURE_BUFFER, textures_[kDualQuaternionTexture]);
+  glActiveTexture(GL_TEXTURE0);
 }
 
 void SkinnedMeshGpu::DrawTriangles() const {

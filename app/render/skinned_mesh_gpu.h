@@ -1,6 +1,7 @@
-// A skinned mesh on the GPU: its rest-space vertex attributes and skin weights in buffers laid out
-// as core/skinning/shader_abi.h says, and the bone matrices in a texture buffer, for
-// shaders/skin.vert to deform every frame. Needs a current OpenGL 3.3 core context.
+// A skinned mesh on the GPU: its rest-space vertex attributes, every skin weight (compressed
+// rows in a texture buffer) and the bones' matrices and dual quaternions in texture buffers, laid
+// out as core/skinning/shader_abi.h says, for shaders/skin.vert to deform every frame by LBS or
+// DQS. Needs a current OpenGL 3.3 core context.
 #pragma once
 
 #include <glad/gl.h>
@@ -8,6 +9,7 @@
 #include "core/base/math_types.h"
 #include "core/rig/mesh.h"
 #include "core/rig/skin_weights.h"
+#include "core/skinning/skinning_method.h"
 
 namespace marionette::render {
 
@@ -20,11 +22,16 @@ class SkinnedMeshGpu {
   SkinnedMeshGpu(const SkinnedMeshGpu&) = delete;
   SkinnedMeshGpu& operator=(const SkinnedMeshGpu&) = delete;
 
-  // The bone matrices T_i (rest -> posed space), #bones of them, as float rows in the buffer.
+  // The bone matrices T_i (rest -> posed space), #bones of them, as float rows in the buffer,
+  // and their unit dual quaternions (zeros for a T_i that is not rigid).
   void SetBoneTransforms(const AffineList& transforms);
 
-  // Binds the vertex array and the bone texture (unit shader_abi::kBoneTextureUnit); the caller
-  // has the program bound with u_bone_rows set to that unit.
+  // Sets the skinning uniforms of `program` (bound): its three texture-buffer samplers to the
+  // units Bind uses, and u_skinning to `method`.
+  static void SetUniforms(GLuint program, skinning::SkinningMethod method);
+
+  // Binds the vertex array and the three texture buffers (units of shader_abi); the caller has
+  // the program bound with SetUniforms.
   void Bind() const;
   // Draws the triangles (after Bind).
   void DrawTriangles() const;
@@ -43,11 +50,14 @@ class SkinnedMeshGpu {
   int triangle_count_ = 0;
   int bone_count_ = 0;
   GLuint vertex_array_ = 0;
-  GLuint float_buffer_ = 0;    // per vertex: position, normal, weights0, weights1 (14 floats)
-  GLuint bone_id_buffer_ = 0;  // per vertex: bones0, bones1 (8 ints)
-  GLuint index_buffer_ = 0;    // #F × 3 unsigned ints
-  GLuint bone_buffer_ = 0;     // texture buffer storage: #bones × 3 RGBA32F texels
-  GLuint bone_texture_ = 0;
+  enum Texture { kBoneTexture = 0, kInfluenceTexture = 1, kDualQuaternionTexture = 2 };
+  GLuint float_buffer_ = 0;  // per vertex: position, normal (6 floats)
+  GLuint range_buffer_ = 0;  // per vertex: offset and count of its influences (2 ints)
+  GLuint index_buffer_ = 0;  // #F × 3 unsigned ints
+  // Texture buffer storage and textures: #bones × 3 RGBA32F texels (bone rows), #influences RG32F
+  // texels (bone, weight), #bones × 2 RGBA32F texels (dual quaternions).
+  GLuint texture_buffers_[3] = {0, 0, 0};
+  GLuint textures_[3] = {0, 0, 0};
 };
 
 }  // namespace marionette::render

@@ -38,6 +38,7 @@ enum class Action {
   kToggleHeatMap,
   kToggleOnionSkin,
   kToggleMotionTrail,
+  kToggleSkinning,  // LBS <-> DQS
   kShowShortcuts,
 };
 

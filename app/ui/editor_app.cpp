@@ -206,6 +206,19 @@ void EditorApp::DrawMenuBar() {
     ImGui::MenuItem("Motion Trail", "Alt+T", &view_.motion_trail);
     ImGui::MenuItem("Bones", nullptr, &view_.bones);
     ImGui::MenuItem("Grid", nullptr, &view_.grid);
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Skinning")) {
+      using skinning::SkinningMethod;
+      if (ImGui::MenuItem("Linear Blend (LBS)", "Alt+K",
+                          editor_->skinning == SkinningMethod::kLinearBlend)) {
+        editor_->skinning = SkinningMethod::kLinearBlend;
+      }
+      if (ImGui::MenuItem("Dual Quaternion (DQS)", "Alt+K",
+                          editor_->skinning == SkinningMethod::kDualQuaternion)) {
+        editor_->skinning = SkinningMethod::kDualQuaternion;
+      }
+      ImGui::EndMenu();
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -350,6 +363,11 @@ void EditorApp::DispatchView(Action action) {
       break;
     case Action::kToggleMotionTrail:
       view_.motion_trail = !view_.motion_trail;
+      break;
+    case Action::kToggleSkinning:
+      editor_->skinning = editor_->skinning == skinning::SkinningMethod::kLinearBlend
+                              ? skinning::SkinningMethod::kDualQuaternion
+                              : skinning::SkinningMethod::kLinearBlend;
       break;
     case Action::kShowShortcuts:
       show_shortcuts_ = true;

@@ -15,7 +15,7 @@ struct Binding {
   Action action;
 };
 
-constexpr std::array<Shortcut, 34> kShortcuts = {{
+constexpr std::array<Shortcut, 35> kShortcuts = {{
     {"I", "insert keys for the selected bones (all without a selection)", Action::kInsertKey},
     {"Alt+I", "delete the keys at the current frame", Action::kDeleteKey},
     {"Space", "play / pause", Action::kPlayPause},
@@ -40,6 +40,7 @@ constexpr std::array<Shortcut, 34> kShortcuts = {{
     {"Alt+W", "weight heat map of the active bone on / off", Action::kToggleHeatMap},
     {"Alt+O", "onion skin on / off", Action::kToggleOnionSkin},
     {"Alt+T", "motion trail on / off", Action::kToggleMotionTrail},
+    {"Alt+K", "skinning: linear blend (LBS) / dual quaternion (DQS)", Action::kToggleSkinning},
     {"F1", "this list", Action::kShowShortcuts},
     {"Left click", "select a bone (Shift: add or remove)", Action::kNone},
     {"R", "rotate the active bone about the view axis, following the mouse", Action::kNone},
@@ -55,7 +56,7 @@ constexpr std::array<Shortcut, 34> kShortcuts = {{
     {"Esc / right click", "cancel the drag or the rotate", Action::kNone},
 }};
 
-constexpr std::array<Binding, 31> kBindings = {{
+constexpr std::array<Binding, 32> kBindings = {{
     {GLFW_KEY_I, false, false, false, Action::kInsertKey},
     {GLFW_KEY_I, false, false, true, Action::kDeleteKey},
     {GLFW_KEY_SPACE, false, false, false, Action::kPlayPause},
@@ -85,6 +86,7 @@ constexpr std::array<Binding, 31> kBindings = {{
     {GLFW_KEY_W, false, false, true, Action::kToggleHeatMap},
     {GLFW_KEY_O, false, false, true, Action::kToggleOnionSkin},
     {GLFW_KEY_T, false, false, true, Action::kToggleMotionTrail},
+    {GLFW_KEY_K, false, false, true, Action::kToggleSkinning},
     {GLFW_KEY_F1, false, false, false, Action::kShowShortcuts},
     {GLFW_KEY_HOME, false, false, false, Action::kFrameSelection},
 }};

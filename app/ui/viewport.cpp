@@ -269,6 +269,7 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   frame.wireframe = options.wireframe;
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
+  frame.skinning = editor.skinning;
   if (options.bones) {
     // While an IK handle is dragged, the bones its chain may move are highlighted.
     const std::vector<int> chain = editor.IkDragChain();

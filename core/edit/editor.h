@@ -17,6 +17,7 @@
 #include "core/edit/undo_stack.h"
 #include "core/ik/ik_problem.h"
 #include "core/ik/ik_result.h"
+#include "core/skinning/skinning_method.h"
 
 namespace marionette::edit {
 
@@ -38,6 +39,9 @@ class Editor {
   const Selection& selection() const { return selection_; }
 
   bool auto_key = false;  // when on, a committed pose drag keys the changed bones at the playhead
+  // How this document's mesh follows its bones in the viewport (View ▸ Skinning): LBS, the
+  // lecture's formula, unless the animator picks DQS. A view setting: not undoable, not saved.
+  skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
 
   // The pose shown now (#bones xzx degrees): the unkeyed edit, else the clip at the playhead.
   std::vector<Vec3> CurrentPose() const;

@@ -1,6 +1,8 @@
 #include "core/gltf/rig_gltf_scene.h"
 
 #include <algorithm>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "core/animation/sample_track.h"
@@ -34,20 +36,28 @@ void AddBoneNodes(const rig::Skeleton& skeleton, io::GltfScene* scene) {
   }
 }
 
-// Weights of vertex v over 8 slots, renormalised; a vertex without influences: bone 0, 1.
+// Weights of vertex v over glTF's 8 slots (two JOINTS/WEIGHTS sets): the 8 largest positive
+// influences (ties: lower bone first), renormalised, since glTF weights are non-negative and sum
+// to 1. A dense seed rig loses its small and negative weights here (docs/ARCHITECTURE.md);
+// a vertex without positive influences: bone 0, weight 1.
 void VertexInfluences(const rig::SkinWeights& weights, int v, io::GltfPrimitive* primitive) {
   const std::span<const int32_t> bones = weights.bones(v);
   const std::span<const double> w = weights.weights(v);
-  double sum = 0;
-  for (double x : w) sum += std::max(x, 0.0);
-  int slot = 0;
-  for (size_t k = 0; k < w.size() && sum > 0; ++k) {
-    if (w[k] <= 0) continue;
-    primitive->joints(v, slot) = bones[k];
-    primitive->weights(v, slot) = w[k] / sum;
-    ++slot;
+  std::vector<std::pair<double, int32_t>> kept;
+  for (size_t k = 0; k < w.size(); ++k) {
+    if (w[k] > 0) kept.emplace_back(w[k], bones[k]);
   }
-  if (slot == 0) primitive->weights(v, 0) = 1.0;
+  std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  if (kept.size() > 8) kept.resize(8);
+  double sum = 0;
+  for (const auto& [weight, bone] : kept) sum += weight;
+  for (size_t slot = 0; slot < kept.size(); ++slot) {
+    primitive->joints(v, static_cast<Eigen::Index>(slot)) = kept[slot].second;
+    primitive->weights(v, static_cast<Eigen::Index>(slot)) = kept[slot].first / sum;
+  }
+  if (kept.empty()) primitive->weights(v, 0) = 1.0;
 }
 
 io::GltfPrimitive MeshPrimitive(const rig::Rig& rig) {

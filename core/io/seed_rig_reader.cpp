@@ -139,7 +139,7 @@ Status ReadWeights(const JsonValue& root, const fs::path& folder, SeedRig* seed)
                          " vertices (one row per vertex needed)");
   }
   Result<rig::SkinWeights> weights =
-      rig::SkinWeights::FromDense(*dense, seed->rig.skeleton, dmat_file);
+      rig::SkinWeights::FromDense(*dense, seed->rig.skeleton, dmat_file, &seed->warnings);
   if (!weights.ok()) return weights.error();
   seed->rig.weights = std::move(weights).value();
   return Status::Ok();

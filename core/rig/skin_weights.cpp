@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -11,28 +12,24 @@
 namespace marionette::rig {
 namespace {
 
-using Influence = std::pair<int32_t, double>;  // (bone, weight)
-
-// The largest `limit` influences of `all`, by weight descending then bone ascending.
-void KeepLargest(std::vector<Influence>* all, int limit) {
-  std::sort(all->begin(), all->end(), [](const Influence& a, const Influence& b) {
-    return a.second != b.second ? a.second > b.second : a.first < b.first;
-  });
-  if (static_cast<int>(all->size()) > limit) all->resize(static_cast<size_t>(limit));
+// The error for a non-finite entry, or none; `column` is the DMAT column of bone `b`.
+std::optional<Error> CheckFinite(double w, std::string_view file, int row, int column) {
+  if (std::isfinite(w)) return std::nullopt;
+  return MakeError(file, "row " + std::to_string(row) + ", column " + std::to_string(column),
+                   "weight is not a finite number");
 }
 
-void NormaliseRow(double* weights, int slots) {
-  double sum = 0;
-  for (int k = 0; k < slots; ++k) sum += weights[k];
-  if (sum <= 0) return;
-  for (int k = 0; k < slots; ++k) weights[k] /= sum;
+std::string SumWarning(std::string_view file, int row, double sum, int rows_off) {
+  return std::string(file) + ": row " + std::to_string(row) + ": weights sum to " +
+         std::to_string(sum) + ", not 1 (" + std::to_string(rows_off) +
+         " rows differ by more than " + std::to_string(kWeightSumTolerance) + "); used as written";
 }
 
 }  // namespace
 
 Result<SkinWeights> SkinWeights::FromDense(const Eigen::MatrixXd& dense, const Skeleton& skeleton,
-                                           std::string_view file, int max_influences) {
-  assert(max_influences >= 1 && max_influences <= kMaxInfluences);
+                                           std::string_view file,
+                                           std::vector<std::string>* warnings) {
   const Eigen::Index columns = dense.cols();
   for (int b = 0; b < skeleton.size(); ++b) {
     const int c = skeleton.bone(b).weight_column;
@@ -42,47 +39,57 @@ Result<SkinWeights> SkinWeights::FromDense(const Eigen::MatrixXd& dense, const S
                            std::to_string(columns) + " columns");
     }
   }
+  SkinWeights result;
   const int vertex_count = static_cast<int>(dense.rows());
-  std::vector<std::vector<Influence>> per_vertex(static_cast<size_t>(vertex_count));
-  int slots = 1;
+  result.offsets_.reserve(static_cast<size_t>(vertex_count) + 1);
+  result.offsets_.push_back(0);
+  int first_off = -1, rows_off = 0;
+  double first_sum = 0;
   for (int v = 0; v < vertex_count; ++v) {
+    double sum = 0;
     for (int b = 0; b < skeleton.size(); ++b) {
       const int c = skeleton.bone(b).weight_column;
       if (c < 0) continue;
       const double w = dense(v, c);
-      if (!std::isfinite(w) || w < 0) {
-        return MakeError(file, "row " + std::to_string(v) + ", column " + std::to_string(c),
-                         std::isfinite(w) ? "negative weight" : "weight is not a finite number");
-      }
-      if (w > 0) per_vertex[static_cast<size_t>(v)].emplace_back(b, w);
+      if (std::optional<Error> bad = CheckFinite(w, file, v, c)) return *bad;
+      sum += w;
+      if (w == 0) continue;
+      result.bones_.push_back(b);
+      result.weights_.push_back(w);
     }
-    KeepLargest(&per_vertex[static_cast<size_t>(v)], max_influences);
-    slots = std::max(slots, static_cast<int>(per_vertex[static_cast<size_t>(v)].size()));
-  }
-  std::vector<int32_t> bones(static_cast<size_t>(vertex_count) * static_cast<size_t>(slots), 0);
-  std::vector<double> weights(bones.size(), 0.0);
-  for (size_t v = 0; v < per_vertex.size(); ++v) {
-    for (size_t k = 0; k < per_vertex[v].size(); ++k) {
-      bones[v * static_cast<size_t>(slots) + k] = per_vertex[v][k].first;
-      weights[v * static_cast<size_t>(slots) + k] = per_vertex[v][k].second;
+    result.offsets_.push_back(static_cast<int32_t>(result.bones_.size()));
+    result.max_influences_ = std::max(result.max_influences_, result.influence_count(v));
+    if (std::abs(sum - 1.0) > kWeightSumTolerance && result.influence_count(v) > 0) {
+      if (rows_off++ == 0) first_off = v, first_sum = sum;
     }
   }
-  return FromSparse(vertex_count, slots, std::move(bones), std::move(weights));
+  if (rows_off > 0 && warnings != nullptr) {
+    warnings->push_back(SumWarning(file, first_off, first_sum, rows_off));
+  }
+  return result;
 }
 
-SkinWeights SkinWeights::FromSparse(int vertex_count, int slots, std::vector<int32_t> bones,
-                                    std::vector<double> weights) {
-  assert(slots >= 1 && slots <= kMaxInfluences);
+SkinWeights SkinWeights::FromSparse(int vertex_count, int slots, const std::vector<int32_t>& bones,
+                                    const std::vector<double>& weights) {
+  assert(slots >= 1);
   assert(bones.size() == static_cast<size_t>(vertex_count) * static_cast<size_t>(slots));
   assert(weights.size() == bones.size());
   SkinWeights result;
-  result.vertex_count_ = vertex_count;
-  result.slots_ = slots;
-  result.bones_ = std::move(bones);
-  result.weights_ = std::move(weights);
+  result.offsets_.reserve(static_cast<size_t>(vertex_count) + 1);
+  result.offsets_.push_back(0);
   for (int v = 0; v < vertex_count; ++v) {
-    NormaliseRow(result.weights_.data() + static_cast<size_t>(v) * static_cast<size_t>(slots),
-                 slots);
+    const size_t row = static_cast<size_t>(v) * static_cast<size_t>(slots);
+    double sum = 0;
+    for (int k = 0; k < slots; ++k) sum += weights[row + static_cast<size_t>(k)];
+    for (int k = 0; k < slots && sum > 0; ++k) {
+      const double w = weights[row + static_cast<size_t>(k)];
+      if (w == 0) continue;
+      assert(w > 0 && bones[row + static_cast<size_t>(k)] >= 0);
+      result.bones_.push_back(bones[row + static_cast<size_t>(k)]);
+      result.weights_.push_back(w / sum);
+    }
+    result.offsets_.push_back(static_cast<int32_t>(result.bones_.size()));
+    result.max_influences_ = std::max(result.max_influences_, result.influence_count(v));
   }
   return result;
 }
@@ -97,13 +104,11 @@ int SkinWeights::HeaviestBone(int v) const {
 Eigen::MatrixXd SkinWeights::ToDense(const Skeleton& skeleton) const {
   int columns = 0;
   for (const Bone& bone : skeleton.bones()) columns = std::max(columns, bone.weight_column + 1);
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(vertex_count_, columns);
-  for (int v = 0; v < vertex_count_; ++v) {
-    for (int k = 0; k < slots_; ++k) {
-      const double w = weights(v)[static_cast<size_t>(k)];
-      if (w == 0) continue;  // unused slot
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(vertex_count(), columns);
+  for (int v = 0; v < vertex_count(); ++v) {
+    for (int k = 0; k < influence_count(v); ++k) {
       const int c = skeleton.bone(bones(v)[static_cast<size_t>(k)]).weight_column;
-      if (c >= 0) dense(v, c) += w;
+      if (c >= 0) dense(v, c) += weights(v)[static_cast<size_t>(k)];
     }
   }
   return dense;

@@ -12,29 +12,27 @@ namespace {
 // blending instead of stalling every vertex (bench/skinning_bench.cpp, docs/PERFORMANCE.md).
 constexpr int kBlock = 64;
 
-// True when all `Slots` weights of a vertex are 0 (weights are never negative).
-template <int Slots>
-bool NoInfluence(const double* w) {
-  double total = 0.0;
-  for (int k = 0; k < Slots; ++k) total += w[k];
-  return total == 0.0;
-}
-
-// Skins `count` vertices with a compile-time slot count, so the slot loop unrolls into
-// straight-line vector code. M = Σ_k w_k T_k is blended on Affine3d's own 4x4 column-major
-// storage (no repacking; two 512-bit or four 256-bit FMAs per influence), then the columns of M
-// transform the position and normal with broadcast FMAs.
-// Inputs: ids, w: count by Slots; p, rn: count by 3 (rest space; rn null for no normals).
+// Skins `count` vertices starting at `first`: M = Σ_k w_k T_k over the vertex's influences
+// (every stored weight, as written), blended on Affine3d's own 4x4 column-major storage (no
+// repacking; two 512-bit or four 256-bit FMAs per influence), then the columns of M transform
+// the position and normal with broadcast FMAs. A vertex without influences keeps its rest pose.
+// Inputs: p, rn: count by 3 (rest space; rn null for no normals).
 // Outputs: out_p count by 3 (posed space); normals[0, count) unnormalised (with rn only).
-template <int Slots>
-void SkinBlock(const AffineList& bones, const int32_t* ids, const double* w, const double* p,
+void SkinBlock(const AffineList& bones, const rig::SkinWeights& weights, int first, const double* p,
                const double* rn, int count, double* out_p, Eigen::Vector4d* normals) {
-  for (int v = 0; v < count; ++v, ids += Slots, w += Slots, p += 3, out_p += 3) {
-    Eigen::Matrix4d m = w[0] * bones[static_cast<size_t>(ids[0])].matrix();
-    for (int k = 1; k < Slots; ++k) m += w[k] * bones[static_cast<size_t>(ids[k])].matrix();
-    // The last row of an Affine3d is (0, 0, 0, 1), so m(3, 3) is Σ_k w_k: testing it first keeps
-    // the weight sum (a scalar dependency before every blend) off the common path.
-    if (m(3, 3) == 0.0 && NoInfluence<Slots>(w)) m.setIdentity();  // keeps the rest pose
+  const int32_t* offsets = weights.offsets().data() + first;
+  const int32_t* ids = weights.all_bones().data();
+  const double* w = weights.all_weights().data();
+  for (int v = 0; v < count; ++v, p += 3, out_p += 3) {
+    Eigen::Matrix4d m;
+    if (offsets[v] == offsets[v + 1]) {
+      m.setIdentity();
+    } else {
+      m = w[offsets[v]] * bones[static_cast<size_t>(ids[offsets[v]])].matrix();
+      for (int32_t k = offsets[v] + 1; k < offsets[v + 1]; ++k) {
+        m += w[k] * bones[static_cast<size_t>(ids[k])].matrix();
+      }
+    }
     const Eigen::Vector4d pos = m.col(3) + m.col(0) * p[0] + m.col(1) * p[1] + m.col(2) * p[2];
     out_p[0] = pos[0];
     out_p[1] = pos[1];
@@ -66,7 +64,6 @@ void NormaliseBlock(const Eigen::Vector4d* normals, int count, double* out_n) {
   }
 }
 
-template <int Slots>
 void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const MatX3d& rest_p,
              const MatX3d& rest_n, MatX3d* positions, MatX3d* normals) {
   const bool with_normals = rest_n.rows() > 0;
@@ -75,20 +72,13 @@ void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const Mat
   for (Eigen::Vector4d& normal : block_normals) normal.setZero();
   for (Eigen::Index begin = 0; begin < n; begin += kBlock) {
     const int count = static_cast<int>(std::min<Eigen::Index>(kBlock, n - begin));
-    const Eigen::Index slot = begin * Slots;  // first weight slot of the block
-    const Eigen::Index xyz = 3 * begin;       // first coordinate of the block in #V by 3 arrays
-    SkinBlock<Slots>(bones, weights.all_bones().data() + slot, weights.all_weights().data() + slot,
-                     rest_p.data() + xyz, with_normals ? rest_n.data() + xyz : nullptr, count,
-                     positions->data() + xyz, block_normals);
+    const Eigen::Index xyz = 3 * begin;  // first coordinate of the block in #V by 3 arrays
+    SkinBlock(bones, weights, static_cast<int>(begin), rest_p.data() + xyz,
+              with_normals ? rest_n.data() + xyz : nullptr, count, positions->data() + xyz,
+              block_normals);
     if (with_normals) NormaliseBlock(block_normals, count, normals->data() + xyz);
   }
 }
-
-using SkinFunction = void (*)(const AffineList&, const rig::SkinWeights&, const MatX3d&,
-                              const MatX3d&, MatX3d*, MatX3d*);
-constexpr SkinFunction kSkinBySlots[rig::kMaxInfluences + 1] = {
-    nullptr,     &SkinAll<1>, &SkinAll<2>, &SkinAll<3>, &SkinAll<4>,
-    &SkinAll<5>, &SkinAll<6>, &SkinAll<7>, &SkinAll<8>};
 
 }  // namespace
 
@@ -107,9 +97,7 @@ void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normal
   positions->resize(n, 3);
   if (with_normals) normals->resize(n, 3);
   if (n == 0) return;
-  const int slots = weights.influences_per_vertex();
-  assert(slots >= 1 && slots <= rig::kMaxInfluences && "SkinWeights keeps 1..8 slots");
-  kSkinBySlots[slots](transforms, weights, rest_positions, rest_normals, positions, normals);
+  SkinAll(transforms, weights, rest_positions, rest_normals, positions, normals);
 }
 
 }  // namespace marionette::skinning

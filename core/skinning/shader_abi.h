@@ -1,27 +1,34 @@
-// The interface between the CPU and shaders/skin.vert (DESIGN §4): attribute locations, the bone
-// matrix layout and the influence count. shaders/skin_abi.glsl mirrors these numbers as #defines;
-// a test (tests/core/skinning/shader_abi_test.cpp) checks the two agree.
+// The interface between the CPU and shaders/skin.vert (DESIGN §4): attribute locations, the
+// layouts of the three texture buffers and the skinning methods. shaders/skin_abi.glsl mirrors
+// these numbers as #defines; a test (tests/core/skinning/shader_abi_test.cpp) checks the two
+// agree.
 //
 // Vertex attributes (one vertex per mesh vertex, rest space):
-//   position  vec3  float, metres
-//   normal    vec3  float, unit
-//   bones0/1  ivec4 int, bone indices of influences 0–3 and 4–7 (unused slots: bone 0, weight 0)
-//   weights0/1 vec4 float, their weights (sum 1, or all 0: the vertex stays at rest)
-// Bone matrices: a texture buffer (GL_RGBA32F) with 3 texels per bone, the rows of T_i's top 3x4
-// (rest space -> posed space): texel 3i + r = row r of bone i's matrix. One texture buffer serves
-// skeletons of any size (no uniform block limit).
+//   position   vec3   float, metres
+//   normal     vec3   float, unit
+//   influences ivec2  int: (offset, count) of the vertex's entries in the influence buffer
+// Texture buffers (one serves meshes and skeletons of any size, no uniform block limit):
+//   bone rows   GL_RGBA32F, 3 texels per bone: the rows of T_i's top 3x4 (rest space -> posed
+//               space), texel 3i + r = row r of bone i's matrix;
+//   influences  GL_RG32F, 1 texel per influence: (bone index, weight), the compressed rows of
+//               rig::SkinWeights, every stored weight as written (any count, negative ones too);
+//   bone dual quaternions  GL_RGBA32F, 2 texels per bone: the unit dual quaternion of T_i, real
+//               part (x, y, z, w) then dual part; a bone whose T_i is not rigid (scale or shear)
+//               has an all-zero real part, and vertices it influences are skinned by LBS.
+// u_skinning selects the method: kLinearBlendSkinning or kDualQuaternionSkinning.
 #pragma once
 
 namespace marionette::skinning::shader_abi {
 
 inline constexpr int kPositionLocation = 0;
 inline constexpr int kNormalLocation = 1;
-inline constexpr int kBones0Location = 2;
-inline constexpr int kBones1Location = 3;
-inline constexpr int kWeights0Location = 4;
-inline constexpr int kWeights1Location = 5;
-inline constexpr int kMaxInfluences = 8;
+inline constexpr int kInfluencesLocation = 2;
 inline constexpr int kTexelsPerBone = 3;
-inline constexpr int kBoneTextureUnit = 0;  // texture unit of the bone matrix buffer
+inline constexpr int kTexelsPerDualQuaternion = 2;
+inline constexpr int kBoneTextureUnit = 0;            // texture unit of the bone rows
+inline constexpr int kInfluenceTextureUnit = 1;       // texture unit of the influences
+inline constexpr int kDualQuaternionTextureUnit = 2;  // texture unit of the dual quaternions
+inline constexpr int kLinearBlendSkinning = 0;
+inline constexpr int kDualQuaternionSkinning = 1;
 
 }  // namespace marionette::skinning::shader_abi

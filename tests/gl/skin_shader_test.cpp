@@ -1,6 +1,7 @@
-// shaders/skin.vert on real OpenGL against the CPU reference (core/skinning/linear_blend_skinning):
-// the skinned positions and normals captured by transform feedback, on the default character and
-// the seed rigs, in several poses. Needs a display (the test script starts Xvfb); skips without.
+// shaders/skin.vert on real OpenGL against the CPU references (core/skinning/skin_mesh.h: LBS
+// and DQS): the skinned positions and normals captured by transform feedback, on a generated
+// dense rig (20 influences per vertex, some negative), the default character and the seed rigs,
+// in several poses. Needs a display (the test script starts Xvfb); skips without.
 #include <GLFW/glfw3.h>  // GLFW_INCLUDE_NONE (set by marionette_gui_deps): no <GL/gl.h>
 #include <glad/gl.h>
 #include <gtest/gtest.h>
@@ -17,8 +18,8 @@
 #include "core/animation/sample_track.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/pose.h"
-#include "core/skinning/linear_blend_skinning.h"
-#include "core/skinning/shader_abi.h"
+#include "core/skinning/skin_mesh.h"
+#include "tests/support/dense_rig.h"
 #include "tests/support/test_data.h"
 
 namespace marionette {
@@ -44,14 +45,21 @@ class SkinShaderTest : public ::testing::Test {
   }
 
   // Largest |GPU − CPU| over positions (divided by the rest mesh's box diagonal) and normals, for
-  // each pose (#bones xzx degrees) of `rig`.
+  // each pose (#bones xzx degrees) of `rig`, by both skinning methods.
   void ExpectGpuMatchesCpu(const rig::Rig& rig, const std::vector<std::vector<Vec3>>& poses) {
+    for (const skinning::SkinningMethod method :
+         {skinning::SkinningMethod::kLinearBlend, skinning::SkinningMethod::kDualQuaternion}) {
+      ExpectGpuMatchesCpu(rig, poses, method);
+    }
+  }
+  void ExpectGpuMatchesCpu(const rig::Rig& rig, const std::vector<std::vector<Vec3>>& poses,
+                           skinning::SkinningMethod method) {
     Result<render::GlProgram> program =
         render::BuildProgram("skin.vert", "", {"v_position", "v_normal"});
     ASSERT_TRUE(program.ok()) << program.error().message;
     render::SkinnedMeshGpu gpu(rig.mesh, rig.weights, rig.skeleton.size());
     glUseProgram(program->id());
-    glUniform1i(program->Uniform("u_bone_rows"), skinning::shader_abi::kBoneTextureUnit);
+    render::SkinnedMeshGpu::SetUniforms(program->id(), method);
     glUniform1i(program->Uniform("u_heat_bone"), -1);
     const double diagonal =
         (rig.mesh.vertices.colwise().maxCoeff() - rig.mesh.vertices.colwise().minCoeff()).norm();
@@ -60,15 +68,16 @@ class SkinShaderTest : public ::testing::Test {
       kinematics::ForwardKinematics(rig.skeleton, kinematics::PoseFromEulerAngles(xzx),
                                     &transforms);
       MatX3d cpu_positions, cpu_normals, gpu_positions, gpu_normals;
-      skinning::LinearBlendSkinning(rig.mesh.vertices, rig.mesh.normals, rig.weights, transforms,
-                                    &cpu_positions, &cpu_normals);
+      skinning::SkinMesh(method, rig.mesh.vertices, rig.mesh.normals, rig.weights, transforms,
+                         &cpu_positions, &cpu_normals);
       gpu.SetBoneTransforms(transforms);
       gpu.Capture(&gpu_positions, &gpu_normals);
       ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
       const double position_error = (gpu_positions - cpu_positions).cwiseAbs().maxCoeff();
       const double normal_error = (gpu_normals - cpu_normals).cwiseAbs().maxCoeff();
-      std::printf("%s: max position error %.3g (%.3g x diagonal), normal error %.3g\n",
-                  rig.name.c_str(), position_error, position_error / diagonal, normal_error);
+      std::printf("%s %s: max position error %.3g (%.3g x diagonal), normal error %.3g\n",
+                  rig.name.c_str(), std::string(skinning::SkinningMethodName(method)).c_str(),
+                  position_error, position_error / diagonal, normal_error);
       EXPECT_LE(position_error, 1e-5 * diagonal) << rig.name;
       EXPECT_LE(normal_error, 1e-5) << rig.name;  // measured at most 3.6e-7 (llvmpipe)
     }
@@ -99,6 +108,22 @@ std::vector<std::vector<Vec3>> Poses(const cli::LoadedInput& input, int count) {
     poses.push_back(xzx);
   }
   return poses;
+}
+
+// 20 bones, every one on every vertex, weights down to about −1e-4: the rest pose and 4 random
+// poses (±60° per channel).
+TEST_F(SkinShaderTest, DenseNegativeWeightsMatchTheCpuReference) {
+  const rig::Rig rig = testing::MakeDenseRig(20, 41, 24, 7);
+  ASSERT_GE(rig.weights.max_influences(), 18);
+  std::vector<std::vector<Vec3>> poses = {std::vector<Vec3>(20, Vec3::Zero())};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-60, 60);
+  for (int p = 0; p < 4; ++p) {
+    std::vector<Vec3> xzx(20);
+    for (Vec3& a : xzx) a = Vec3(angle(rng), angle(rng), angle(rng));
+    poses.push_back(xzx);
+  }
+  ExpectGpuMatchesCpu(rig, poses);
 }
 
 TEST_F(SkinShaderTest, DefaultCharacterMatchesTheCpuReference) {

@@ -1,12 +1,19 @@
 // `marionette eval` run as a real process on the shared robot arm; values recomputed here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "core/io/seed_rig_reader.h"
+#include "core/io/seed_rig_writer.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
+#include "core/skinning/dual_quaternion_skinning.h"
+#include "tests/support/dense_rig.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
 
@@ -112,6 +119,63 @@ TEST(EvalVerb, PoseFileStrideAndNoVertices) {
   }
 }
 
+// The lecture's formula written out: v'_j = Σ_i w_ij T_i v_j over every column of the dense
+// weight matrix (#V by #bones, bone i in column i), posed space.
+MatX3d PlainLinearBlend(const rig::Rig& rig, const AffineList& transforms) {
+  const Eigen::MatrixXd w = rig.weights.ToDense(rig.skeleton);
+  MatX3d out = MatX3d::Zero(rig.mesh.vertex_count(), 3);
+  for (Eigen::Index v = 0; v < out.rows(); ++v) {
+    const Vec3 rest = rig.mesh.vertices.row(v).transpose();
+    Vec3 sum = Vec3::Zero();
+    for (int i = 0; i < rig.skeleton.size(); ++i) sum += w(v, i) * (transforms[i] * rest);
+    out.row(v) = sum.transpose();
+  }
+  return out;
+}
+
+// A generated rig with 20 influences per vertex, some slightly negative (bounded biharmonic
+// weights), written as a seed rig and evaluated by the real process in a random pose: every
+// weight counts, none is pruned or renormalised. --skinning dqs gives the CPU DQS.
+TEST(EvalVerb, DenseNegativeWeightsFollowTheLecturesFormulaExactly) {
+  const rig::Rig rig = testing::MakeDenseRig(20, 21, 12, 5);
+  const std::string dir = testing::MakeTempDir("eval-dense");
+  ASSERT_TRUE(io::WriteSeedRig(rig, {}, dir + "/dense.json").ok());
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> angle(-70, 70);
+  std::vector<Vec3> xzx(20);
+  json pose = json::array();
+  for (Vec3& a : xzx) {
+    a = Vec3(angle(rng), angle(rng), angle(rng));
+    pose.push_back({a.x(), a.y(), a.z()});
+  }
+  std::ofstream(dir + "/pose.json") << pose.dump();
+  const AffineList transforms = kinematics::PosedTransforms(rig.skeleton, xzx);
+  const MatX3d plain = PlainLinearBlend(rig, transforms);
+  MatX3d dqs, unused;
+  skinning::DualQuaternionSkinning(rig.mesh.vertices, MatX3d(), rig.weights, transforms, &dqs,
+                                   &unused);
+  for (const char* method : {"lbs", "dqs"}) {
+    const testing::CommandResult run =
+        testing::RunMarionette("eval '" + dir + "/dense.json' --pose '" + dir +
+                               "/pose.json' --skinning " + method + " -o -");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.err, "");  // rows sum to 1: no warning
+    const json positions = json::parse(run.out)["samples"][0]["positions"][0];
+    const MatX3d& expected = std::string(method) == "lbs" ? plain : dqs;
+    ASSERT_EQ(positions.size(), 3u * static_cast<size_t>(expected.rows()));
+    double worst = 0;
+    for (Eigen::Index v = 0; v < expected.rows(); ++v) {
+      for (int c = 0; c < 3; ++c) {
+        const double got = positions[static_cast<size_t>(3 * v + c)].get<double>();
+        worst = std::max(worst,
+                         std::abs(got - expected(v, c)) / std::max(1.0, std::abs(expected(v, c))));
+      }
+    }
+    std::printf("dense rig, %s: worst relative difference %.3g\n", method, worst);
+    EXPECT_LE(worst, 1e-12) << method;
+  }
+}
+
 TEST(EvalVerb, ExitCodesAndMessages) {
   testing::CommandResult run = testing::RunMarionette("eval");
   EXPECT_EQ(run.exit_code, 2);
@@ -122,6 +186,13 @@ TEST(EvalVerb, ExitCodesAndMessages) {
   run = testing::RunMarionette("eval x.json --time abc -o -");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("--time abc"), std::string::npos) << run.err;
+  run = testing::RunMarionette("eval x.json --skinning cubic -o -");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--skinning cubic: not lbs or dqs"), std::string::npos) << run.err;
+  run = testing::RunMarionette("eval x.glb --skinning dqs -o -");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("a glTF input is evaluated as glTF says (LBS)"), std::string::npos)
+      << run.err;
   run = testing::RunMarionette("eval --help");
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_NE(run.out.find("usage: marionette eval"), std::string::npos);

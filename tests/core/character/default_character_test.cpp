@@ -76,7 +76,7 @@ TEST(DefaultCharacter, PositionsNormalsAndWeightsAreFiniteAndNormalsPointOut) {
 TEST(DefaultCharacter, WeightsArePartitionsOfUnityWithAtMostEightInfluences) {
   const rig::SkinWeights& weights = Rig().weights;
   ASSERT_EQ(weights.vertex_count(), Rig().mesh.vertex_count());
-  EXPECT_LE(weights.influences_per_vertex(), 8);
+  EXPECT_LE(weights.max_influences(), 8);
   for (int v = 0; v < weights.vertex_count(); ++v) {
     double sum = 0;
     for (double w : weights.weights(v)) {

@@ -14,7 +14,7 @@ namespace {
 void ExpectRigidWeights(const rig::Rig& rig) {
   ASSERT_TRUE(rig.has_weights());
   ASSERT_EQ(rig.weights.vertex_count(), rig.mesh.vertex_count());
-  ASSERT_EQ(rig.weights.influences_per_vertex(), 1);
+  ASSERT_EQ(rig.weights.max_influences(), 1);
   for (int v = 0; v < rig.weights.vertex_count(); ++v) {
     ASSERT_EQ(rig.weights.weights(v)[0], 1.0) << "vertex " << v;
     const int bone = rig.weights.bones(v)[0];

@@ -107,14 +107,15 @@ TEST_F(SeedRigReaderTest, ReadsEveryPart) {
 
   const rig::SkinWeights& weights = seed->rig.weights;
   ASSERT_EQ(weights.vertex_count(), 4);
-  ASSERT_EQ(weights.influences_per_vertex(), 2);
+  ASSERT_EQ(weights.max_influences(), 2);
+  ASSERT_EQ(weights.influence_count(0), 1);  // zeros are not stored
   EXPECT_EQ(weights.bones(0)[0], 1);
   EXPECT_EQ(weights.weights(0)[0], 1.0);
-  EXPECT_EQ(weights.weights(0)[1], 0.0);
-  EXPECT_EQ(weights.bones(2)[0], 2);
-  EXPECT_EQ(weights.weights(2)[0], 0.75);
-  EXPECT_EQ(weights.bones(2)[1], 1);
-  EXPECT_EQ(weights.weights(2)[1], 0.25);
+  ASSERT_EQ(weights.influence_count(2), 2);  // in bone order, as written
+  EXPECT_EQ(weights.bones(2)[0], 1);
+  EXPECT_EQ(weights.weights(2)[0], 0.25);
+  EXPECT_EQ(weights.bones(2)[1], 2);
+  EXPECT_EQ(weights.weights(2)[1], 0.75);
   EXPECT_EQ(weights.HeaviestBone(3), 2);
 
   const animation::Clip& clip = seed->clip;
@@ -350,11 +351,16 @@ std::vector<BadSeed> BadSeeds() {
        {},
        {{"rig.dmat", "2 4\n1\n1\nzero\n"}},
        "rig.dmat: line 4: value 'zero' is not a number"},
-      {"dmat_negative_weight",
+      {"dmat_nan_weight",
        none,
        {},
-       {{"rig.dmat", "2 4\n1\n1\n-1\n0\n0\n0\n0.75\n1\n"}},
-       "rig.dmat: row 2, column 0: negative weight"},
+       {{"rig.dmat", "2 4\n1\n1\nnan\n0\n0\n0\n0.75\n1\n"}},
+       "rig.dmat: line 4: value 'nan' is not finite"},
+      {"dmat_infinite_weight",
+       none,
+       {},
+       {{"rig.dmat", "2 4\n1\n1\n0\n0\n0\n0\n-inf\n1\n"}},
+       "rig.dmat: line 8: value '-inf' is not finite"},
       {"model_file_missing",
        [](Json& j) { j["model"]["file"] = "nothere.ply"; },
        {},

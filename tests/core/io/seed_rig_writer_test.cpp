@@ -72,14 +72,16 @@ void ExpectSameSkeleton(const rig::Skeleton& actual, const rig::Skeleton& expect
   }
 }
 
-// Slot by slot: the same bones, weights within `tolerance` (the reader renormalises them).
+// The same dense weight matrix (bone order and slots may differ: FromSparse keeps its slots'
+// order, the reader the bones'), entries within `tolerance`.
 void ExpectSameWeights(const rig::SkinWeights& actual, const rig::SkinWeights& expected,
-                       double tolerance) {
+                       const rig::Skeleton& skeleton, double tolerance) {
   ASSERT_EQ(actual.vertex_count(), expected.vertex_count());
-  ASSERT_EQ(actual.influences_per_vertex(), expected.influences_per_vertex());
-  for (size_t k = 0; k < expected.all_weights().size(); ++k) {
-    ASSERT_EQ(actual.all_bones()[k], expected.all_bones()[k]) << "slot " << k;
-    ASSERT_NEAR(actual.all_weights()[k], expected.all_weights()[k], tolerance) << "slot " << k;
+  const Eigen::MatrixXd a = actual.ToDense(skeleton), e = expected.ToDense(skeleton);
+  ASSERT_EQ(a.rows(), e.rows());
+  ASSERT_EQ(a.cols(), e.cols());
+  if (a.size() > 0) {
+    EXPECT_LE((a - e).cwiseAbs().maxCoeff(), tolerance);
   }
 }
 
@@ -104,7 +106,9 @@ TEST_F(SeedRigWriterTest, HandBuiltRigReadsBackEqual) {
 
   const Result<SeedRig> seed = ReadSeedRig(json_path);
   ASSERT_TRUE(seed.ok()) << seed.error().message;
-  EXPECT_TRUE(seed->warnings.empty());
+  ASSERT_EQ(seed->warnings.size(), 1u);  // row 4 sums to 0.3, written and read as it is
+  EXPECT_EQ(seed->warnings[0].rfind("rig.dmat: row 4: weights sum to 0.3", 0), 0u)
+      << seed->warnings[0];
   EXPECT_EQ(seed->rig.name, "rig");
   EXPECT_EQ(seed->ik_handle_bones, (std::vector<int>{2, 1}));
   ExpectSameSkeleton(seed->rig.skeleton, rig.skeleton);
@@ -114,9 +118,9 @@ TEST_F(SeedRigWriterTest, HandBuiltRigReadsBackEqual) {
   EXPECT_EQ(seed->rig.mesh.vertices, rig.mesh.vertices);
   EXPECT_EQ(seed->rig.mesh.normals, rig.mesh.normals);
   EXPECT_EQ(seed->rig.mesh.triangles, rig.mesh.triangles);
-  ExpectSameWeights(seed->rig.weights, rig.weights, 1e-15);
-  EXPECT_EQ(seed->rig.weights.HeaviestBone(2), 1);                 // 2/3 on column 1 = bone 1
-  EXPECT_NEAR(seed->rig.weights.weights(4)[0], 2.0 / 3.0, 1e-15);  // 0.2 / (0.1 + 0.2)
+  ExpectSameWeights(seed->rig.weights, rig.weights, rig.skeleton, 1e-15);
+  EXPECT_EQ(seed->rig.weights.HeaviestBone(2), 1);  // 2/3 on column 1 = bone 1
+  EXPECT_EQ(seed->rig.weights.ToDense(seed->rig.skeleton).row(4).maxCoeff(), 0.2);  // as written
 }
 
 // Stiffness and preferred bends are written only where a bone has them, and read back exactly.
@@ -226,7 +230,7 @@ void ExpectSharedRoundTrip(const std::string& name, const std::string& dir) {
   EXPECT_EQ(second->rig.mesh.triangles, first->rig.mesh.triangles);
   EXPECT_LE(MaxDifference(second->rig.mesh.normals, first->rig.mesh.normals), 1e-15);
   EXPECT_EQ(second->rig.has_weights(), first->rig.has_weights());
-  ExpectSameWeights(second->rig.weights, first->rig.weights, 1e-15);
+  ExpectSameWeights(second->rig.weights, first->rig.weights, first->rig.skeleton, 1e-15);
   EXPECT_EQ(second->ik_handle_bones, first->ik_handle_bones);
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "tests/support/rig_builders.h"
 
@@ -18,45 +20,68 @@ Skeleton ThreeBonesWithColumns() {
   return std::move(Skeleton::Create(bones, "t").value());
 }
 
-TEST(SkinWeights, FromDenseMapsColumnsToBonesAndNormalises) {
+TEST(SkinWeights, FromDenseKeepsEveryNonzeroWeightAsWritten) {
   Eigen::MatrixXd dense(2, 3);
-  dense << 1, 1, 2,  // vertex 0: column 2 (bone 0) has weight 2, columns 0/1 weight 1
+  dense << 1, 1, 2,  // vertex 0: column 2 (bone 0) has weight 2, columns 0/1 weight 1: sum 4
       0, 0, 0;       // vertex 1: no influence
-  Result<SkinWeights> w = SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w.dmat");
+  std::vector<std::string> warnings;
+  Result<SkinWeights> w =
+      SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w.dmat", &warnings);
   ASSERT_TRUE(w.ok()) << w.error().message;
-  EXPECT_EQ(w->influences_per_vertex(), 3);
-  EXPECT_EQ(w->bones(0)[0], 0);
-  EXPECT_DOUBLE_EQ(w->weights(0)[0], 0.5);
-  EXPECT_EQ(w->bones(0)[1], 1);  // tie between bones 1 and 2: lower index first
-  EXPECT_DOUBLE_EQ(w->weights(0)[1], 0.25);
-  EXPECT_DOUBLE_EQ(w->weights(0)[2], 0.25);
+  EXPECT_EQ(w->max_influences(), 3);
+  ASSERT_EQ(w->influence_count(0), 3);
+  EXPECT_EQ(w->influence_count(1), 0);
+  EXPECT_EQ(w->bones(0)[0], 0);  // bone order, not weight order
+  EXPECT_EQ(w->weights(0)[0], 2.0);
+  EXPECT_EQ(w->bones(0)[1], 1);
+  EXPECT_EQ(w->weights(0)[1], 1.0);
+  EXPECT_EQ(w->bones(0)[2], 2);
+  EXPECT_EQ(w->weights(0)[2], 1.0);
   EXPECT_EQ(w->HeaviestBone(0), 0);
   EXPECT_EQ(w->HeaviestBone(1), -1);
-  EXPECT_DOUBLE_EQ(w->weights(1)[0] + w->weights(1)[1] + w->weights(1)[2], 0.0);
+  ASSERT_EQ(warnings.size(), 1U);
+  EXPECT_EQ(warnings[0].rfind("w.dmat: row 0: weights sum to 4", 0), 0U) << warnings[0];
 }
 
-TEST(SkinWeights, PrunesToTheLargestInfluencesAndRenormalises) {
+TEST(SkinWeights, DenseAndSlightlyNegativeRowsAreKeptWithoutPruning) {
   std::vector<Bone> bones;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < 20; ++i) {
     bones.push_back(testing::MakeBone(i - 1, Vec3(i, 0, 0), 1));
     bones.back().weight_column = i;
   }
   const Skeleton skeleton = std::move(Skeleton::Create(bones, "t").value());
-  Eigen::MatrixXd dense(1, 10);
-  dense << 1, 2, 3, 4, 5, 6, 7, 8, 9, 10;
-  Result<SkinWeights> w = SkinWeights::FromDense(dense, skeleton, "w.dmat");
-  ASSERT_TRUE(w.ok());
-  ASSERT_EQ(w->influences_per_vertex(), kMaxInfluences);
-  double sum = 0;
-  for (int k = 0; k < kMaxInfluences; ++k) {
-    EXPECT_EQ(w->bones(0)[static_cast<size_t>(k)], 9 - k);  // bones 9..2 kept, 1 and 0 pruned
-    sum += w->weights(0)[static_cast<size_t>(k)];
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Constant(2, 20, -1e-4);
+  dense(0, 3) = 1 + 19e-4;  // sums to 1 exactly as bounded biharmonic weights do
+  dense(1, 7) = 0.5;        // sums to 0.4981: off by more than the tolerance
+  std::vector<std::string> warnings;
+  Result<SkinWeights> w = SkinWeights::FromDense(dense, skeleton, "bbw.dmat", &warnings);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  EXPECT_EQ(w->max_influences(), 20);
+  for (int v = 0; v < 2; ++v) {
+    ASSERT_EQ(w->influence_count(v), 20);
+    for (int k = 0; k < 20; ++k) {
+      EXPECT_EQ(w->bones(v)[static_cast<size_t>(k)], k);
+      EXPECT_EQ(w->weights(v)[static_cast<size_t>(k)], dense(v, k));  // bit for bit
+    }
   }
-  EXPECT_NEAR(sum, 1.0, 1e-15);
-  EXPECT_DOUBLE_EQ(w->weights(0)[0], 10.0 / 52.0);  // 52 = 10 + 9 + ... + 3
+  EXPECT_EQ(w->ToDense(skeleton), dense);
+  ASSERT_EQ(warnings.size(), 1U);  // one warning, naming the first row off
+  EXPECT_EQ(warnings[0].rfind("bbw.dmat: row 1: weights sum to 0.498", 0), 0U) << warnings[0];
+  EXPECT_NE(warnings[0].find("1 rows differ"), std::string::npos) << warnings[0];
 }
 
-TEST(SkinWeights, RejectsMissingColumnNegativeAndNaN) {
+TEST(SkinWeights, FromSparseRenormalisesAndDropsEmptySlots) {
+  const SkinWeights w = SkinWeights::FromSparse(2, 3, {4, 2, 0, 1, 0, 0}, {3, 1, 0, 0, 0, 0});
+  ASSERT_EQ(w.influence_count(0), 2);
+  EXPECT_EQ(w.bones(0)[0], 4);
+  EXPECT_EQ(w.weights(0)[0], 0.75);
+  EXPECT_EQ(w.weights(0)[1], 0.25);
+  EXPECT_EQ(w.influence_count(1), 0);  // all zero: no influence
+  EXPECT_EQ(w.max_influences(), 2);
+  EXPECT_EQ(w.offsets(), (std::vector<int32_t>{0, 2, 2}));
+}
+
+TEST(SkinWeights, RejectsMissingColumnNaNAndInfinity) {
   Eigen::MatrixXd two_columns = Eigen::MatrixXd::Ones(1, 2);
   Result<SkinWeights> missing =
       SkinWeights::FromDense(two_columns, ThreeBonesWithColumns(), "w.dmat");
@@ -66,16 +91,16 @@ TEST(SkinWeights, RejectsMissingColumnNegativeAndNaN) {
             std::string::npos)
       << missing.error().message;
 
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Ones(2, 3);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Ones(2, 3) / 3;
   dense(1, 1) = -0.5;
-  Result<SkinWeights> negative = SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w.dmat");
-  ASSERT_FALSE(negative.ok());
-  EXPECT_NE(negative.error().message.find("row 1, column 1: negative weight"), std::string::npos);
-
-  dense(1, 1) = std::numeric_limits<double>::quiet_NaN();
-  Result<SkinWeights> nan = SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w.dmat");
-  ASSERT_FALSE(nan.ok());
-  EXPECT_NE(nan.error().message.find("not a finite number"), std::string::npos);
+  EXPECT_TRUE(SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w.dmat").ok());
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    dense(1, 1) = bad;
+    Result<SkinWeights> r = SkinWeights::FromDense(dense, ThreeBonesWithColumns(), "w.dmat");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message, "w.dmat: row 1, column 1: weight is not a finite number");
+  }
 }
 
 TEST(SkinWeights, ToDensePutsEachBoneWeightInItsColumn) {

@@ -50,7 +50,7 @@ rig::Skeleton WeightedChain() {
 
 double WeightOf(const rig::SkinWeights& w, int v, int bone) {
   double total = 0;
-  for (int k = 0; k < w.influences_per_vertex(); ++k) {
+  for (int k = 0; k < w.influence_count(v); ++k) {
     if (w.bones(v)[static_cast<size_t>(k)] == bone) total += w.weights(v)[static_cast<size_t>(k)];
   }
   return total;
@@ -58,7 +58,7 @@ double WeightOf(const rig::SkinWeights& w, int v, int bone) {
 
 void ExpectValidWeights(const rig::SkinWeights& w, int vertex_count) {
   ASSERT_EQ(w.vertex_count(), vertex_count);
-  ASSERT_LE(w.influences_per_vertex(), rig::kMaxInfluences);
+  ASSERT_LE(w.max_influences(), rig::kMaxInfluences);
   for (int v = 0; v < vertex_count; ++v) {
     double sum = 0;
     for (double x : w.weights(v)) {

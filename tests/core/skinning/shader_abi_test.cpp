@@ -7,8 +7,6 @@
 #include <sstream>
 #include <string>
 
-#include "core/rig/skin_weights.h"
-
 namespace marionette::skinning::shader_abi {
 namespace {
 
@@ -31,20 +29,25 @@ TEST(ShaderAbi, GlslIncludeMirrorsTheHeader) {
   const std::map<std::string, int> expected = {
       {"MARIONETTE_POSITION_LOCATION", kPositionLocation},
       {"MARIONETTE_NORMAL_LOCATION", kNormalLocation},
-      {"MARIONETTE_BONES0_LOCATION", kBones0Location},
-      {"MARIONETTE_BONES1_LOCATION", kBones1Location},
-      {"MARIONETTE_WEIGHTS0_LOCATION", kWeights0Location},
-      {"MARIONETTE_WEIGHTS1_LOCATION", kWeights1Location},
-      {"MARIONETTE_MAX_INFLUENCES", kMaxInfluences},
+      {"MARIONETTE_INFLUENCES_LOCATION", kInfluencesLocation},
       {"MARIONETTE_TEXELS_PER_BONE", kTexelsPerBone},
+      {"MARIONETTE_TEXELS_PER_DUAL_QUATERNION", kTexelsPerDualQuaternion},
       {"MARIONETTE_BONE_TEXTURE_UNIT", kBoneTextureUnit},
+      {"MARIONETTE_INFLUENCE_TEXTURE_UNIT", kInfluenceTextureUnit},
+      {"MARIONETTE_DUAL_QUATERNION_TEXTURE_UNIT", kDualQuaternionTextureUnit},
+      {"MARIONETTE_LINEAR_BLEND_SKINNING", kLinearBlendSkinning},
+      {"MARIONETTE_DUAL_QUATERNION_SKINNING", kDualQuaternionSkinning},
   };
   EXPECT_EQ(GlslDefines(), expected);
 }
 
-TEST(ShaderAbi, ShaderTakesEveryInfluenceTheWeightsCanHold) {
-  EXPECT_EQ(kMaxInfluences, rig::kMaxInfluences);
-  EXPECT_EQ(kMaxInfluences, 8);  // two ivec4 + two vec4 attributes
+TEST(ShaderAbi, TextureUnitsAndMethodsAreDistinct) {
+  EXPECT_NE(kBoneTextureUnit, kInfluenceTextureUnit);
+  EXPECT_NE(kBoneTextureUnit, kDualQuaternionTextureUnit);
+  EXPECT_NE(kInfluenceTextureUnit, kDualQuaternionTextureUnit);
+  EXPECT_NE(kLinearBlendSkinning, kDualQuaternionSkinning);
+  EXPECT_EQ(kTexelsPerBone, 3);            // the rows of a 3x4 matrix
+  EXPECT_EQ(kTexelsPerDualQuaternion, 2);  // real and dual parts
 }
 
 }  // namespace
