@@ -147,6 +147,10 @@ void EditorApp::DrawStatusBar(float y, float width, float height) {
     ImGui::TextDisabled("IK idle");
   }
   ImGui::SameLine(0, 24);
+  ImGui::TextDisabled(editor_->skinning == skinning::SkinningMethod::kDualQuaternion
+                          ? "DQS skinning (Alt+K)"
+                          : "LBS skinning");
+  ImGui::SameLine(0, 24);
   ImGui::Text("%s", BaseName(editor_->document().path()).c_str());
   if (editor_->dirty()) {
     ImGui::SameLine();

@@ -386,12 +386,40 @@ IkResult ResultOf(const Context& c, const Descent& best, int iterations) {
   return result;
 }
 
+// Whether some residual tip's target lies beyond the farthest its bone's tip can get: from the
+// tail of its topmost ancestor that can move (posed space; nothing above it moves, so it stays
+// put), at most the sum of the rigid offsets down the chain (rest-space tail-to-tail distances,
+// which rotations keep) plus the bone's length. No pose reaches such a target.
+bool SomeTargetOutOfReach(const rig::Skeleton& s, const IkSetup& setup,
+                          const AffineList& transforms) {
+  for (size_t k = 0; k < setup.bones.size(); ++k) {
+    int top = -1;
+    double reach = s.bone(setup.bones[k]).length;
+    for (int b = setup.bones[k]; b >= 0; b = s.bone(b).parent) {
+      if ((setup.lower.segment<3>(3 * b).array() < setup.upper.segment<3>(3 * b).array()).any()) {
+        top = b;
+      }
+    }
+    if (top < 0) continue;
+    for (int b = setup.bones[k]; b != top; b = s.bone(b).parent) {
+      const int parent = s.bone(b).parent;
+      reach += (s.bone(b).rest_T.translation() - s.bone(parent).rest_T.translation()).norm();
+    }
+    const Vec3 pivot = transforms[static_cast<size_t>(top)] * s.bone(top).rest_T.translation();
+    if ((setup.targets[k] - pivot).norm() > reach * (1 + 1e-9)) return true;
+  }
+  return false;
+}
+
 // A capped solve that ended short: the same problem solved without the cap, with restarts, from
 // `start`. When that reaches the targets, the step straight toward it (every channel scaled
 // alike) that changes no channel by more than the cap; otherwise none. The step may raise the
 // residual for a few calls: it leaves the basin that held the solve short.
+// *iterations: the search's, added whether or not it reached.
 std::optional<Descent> TowardReachingPose(const Context& c, const IkProblem& problem,
-                                          const Eigen::VectorXd& start) {
+                                          const Eigen::VectorXd& start, int* iterations) {
+  // Any pose's transforms serve: the pivots depend only on bones that do not move.
+  if (SomeTargetOutOfReach(c.skeleton, c.setup, c.objective.last_transforms())) return std::nullopt;
   FastSolverOptions search = c.options;
   search.max_change_degrees = 0;
   search.max_restarts = c.options.reach_search_restarts;
@@ -400,6 +428,7 @@ std::optional<Descent> TowardReachingPose(const Context& c, const IkProblem& pro
         std::max(1.0, c.options.max_microseconds - c.budget.ElapsedSeconds() * 1e6);
   }
   const IkResult reaching = SolveFast(c.skeleton, problem, UnflattenAngles(start), search);
+  *iterations += reaching.iterations;
   if (reaching.stop_reason != StopReason::kConverged) return std::nullopt;
   const Eigen::VectorXd step = FlattenAngles(reaching.xzx) - start;
   const double largest = step.cwiseAbs().maxCoeff();
@@ -407,7 +436,6 @@ std::optional<Descent> TowardReachingPose(const Context& c, const IkProblem& pro
       largest > c.options.max_change_degrees ? c.options.max_change_degrees / largest : 1.0;
   Descent d;
   d.state = Evaluate(c, Clamped(c, start + scale * step));
-  d.iterations = reaching.iterations;
   d.reason =
       WorstDistance(c, d.state) <= c.tolerance ? StopReason::kConverged : StopReason::kBudget;
   return d;
@@ -444,7 +472,7 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
   const Context context{skeleton, setup, objective, all, options, budget, tolerance, size};
   if (options.max_change_degrees > 0 && options.reach_search_restarts > 0 &&
       best.reason != StopReason::kConverged && !budget.Exceeded()) {
-    std::optional<Descent> toward = TowardReachingPose(context, problem, start_theta);
+    std::optional<Descent> toward = TowardReachingPose(context, problem, start_theta, &iterations);
     if (toward) best = std::move(*toward);
   }
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&

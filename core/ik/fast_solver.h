@@ -47,7 +47,7 @@ struct FastSolverOptions {
   // restarts; when that reaches, the result moves straight toward it by at most
   // max_change_degrees, so over the next calls the limb slides into a pose that reaches instead
   // of staying short. 0 turns it off.
-  int reach_search_restarts = 16;
+  int reach_search_restarts = 4;
   // Least change: once every residual is within the tolerance, up to max_settle_iterations
   // steps that move β = least_change_rate of the way back toward the reference pose in the
   // stiffness metric, projected so the residual is unchanged to first order, each kept only if

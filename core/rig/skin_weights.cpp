@@ -58,11 +58,11 @@ Result<SkinWeights> SkinWeights::FromDense(const Eigen::MatrixXd& dense, const S
       result.weights_.push_back(w);
     }
     result.offsets_.push_back(static_cast<int32_t>(result.bones_.size()));
-    result.max_influences_ = std::max(result.max_influences_, result.influence_count(v));
     if (std::abs(sum - 1.0) > kWeightSumTolerance && result.influence_count(v) > 0) {
       if (rows_off++ == 0) first_off = v, first_sum = sum;
     }
   }
+  result.Finish();
   if (rows_off > 0 && warnings != nullptr) {
     warnings->push_back(SumWarning(file, first_off, first_sum, rows_off));
   }
@@ -89,9 +89,19 @@ SkinWeights SkinWeights::FromSparse(int vertex_count, int slots, const std::vect
       result.weights_.push_back(w / sum);
     }
     result.offsets_.push_back(static_cast<int32_t>(result.bones_.size()));
-    result.max_influences_ = std::max(result.max_influences_, result.influence_count(v));
   }
+  result.Finish();
   return result;
+}
+
+void SkinWeights::Finish() {
+  max_influences_ = 0;
+  int fewest = vertex_count() > 0 ? influence_count(0) : 0;
+  for (int v = 0; v < vertex_count(); ++v) {
+    max_influences_ = std::max(max_influences_, influence_count(v));
+    fewest = std::min(fewest, influence_count(v));
+  }
+  uniform_influences_ = fewest == max_influences_ ? max_influences_ : 0;
 }
 
 int SkinWeights::HeaviestBone(int v) const {

@@ -54,6 +54,9 @@ class SkinWeights {
                             offsets_[static_cast<size_t>(v)]);
   }
   int max_influences() const { return max_influences_; }
+  // k when every vertex has exactly k ≥ 1 influences (then vertex v's are entries [k·v, k·v + k)),
+  // else 0. Skinning takes a fixed-stride path then.
+  int uniform_influences() const { return uniform_influences_; }
 
   // Influences of vertex v: bone indices and their weights, influence_count(v) entries each.
   std::span<const int32_t> bones(int v) const {
@@ -83,6 +86,9 @@ class SkinWeights {
   std::vector<int32_t> bones_;
   std::vector<double> weights_;
   int max_influences_ = 0;
+  int uniform_influences_ = 0;
+
+  void Finish();  // sets max_influences_ and uniform_influences_ from offsets_
 };
 
 }  // namespace marionette::rig

@@ -12,27 +12,35 @@ namespace {
 // blending instead of stalling every vertex (bench/skinning_bench.cpp, docs/PERFORMANCE.md).
 constexpr int kBlock = 64;
 
-// Skins `count` vertices starting at `first`: M = Σ_k w_k T_k over the vertex's influences
-// (every stored weight, as written), blended on Affine3d's own 4x4 column-major storage (no
-// repacking; two 512-bit or four 256-bit FMAs per influence), then the columns of M transform
-// the position and normal with broadcast FMAs. A vertex without influences keeps its rest pose.
+// Σ_k w[k] T_ids[k] over `count` influences (the identity for none: the rest pose). With
+// Slots > 0 the count is Slots, known at compile time, so the loop unrolls into straight-line
+// vector code.
+template <int Slots>
+Eigen::Matrix4d Blend(const AffineList& bones, const int32_t* ids, const double* w, int count) {
+  const int n = Slots > 0 ? Slots : count;
+  if (Slots == 0 && n == 0) return Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d m = w[0] * bones[static_cast<size_t>(ids[0])].matrix();
+  for (int k = 1; k < n; ++k) m += w[k] * bones[static_cast<size_t>(ids[k])].matrix();
+  return m;
+}
+
+// Skins `count` vertices starting at vertex `first`: M = Σ_k w_k T_k over the vertex's
+// influences (every stored weight, as written), blended on Affine3d's own 4x4 column-major
+// storage (no repacking; two 512-bit or four 256-bit FMAs per influence), then the columns of M
+// transform the position and normal with broadcast FMAs. Slots > 0: every vertex has exactly
+// Slots influences (SkinWeights::uniform_influences), so no offsets are read; 0: any count.
 // Inputs: p, rn: count by 3 (rest space; rn null for no normals).
 // Outputs: out_p count by 3 (posed space); normals[0, count) unnormalised (with rn only).
+template <int Slots>
 void SkinBlock(const AffineList& bones, const rig::SkinWeights& weights, int first, const double* p,
                const double* rn, int count, double* out_p, Eigen::Vector4d* normals) {
   const int32_t* offsets = weights.offsets().data() + first;
   const int32_t* ids = weights.all_bones().data();
   const double* w = weights.all_weights().data();
   for (int v = 0; v < count; ++v, p += 3, out_p += 3) {
-    Eigen::Matrix4d m;
-    if (offsets[v] == offsets[v + 1]) {
-      m.setIdentity();
-    } else {
-      m = w[offsets[v]] * bones[static_cast<size_t>(ids[offsets[v]])].matrix();
-      for (int32_t k = offsets[v] + 1; k < offsets[v + 1]; ++k) {
-        m += w[k] * bones[static_cast<size_t>(ids[k])].matrix();
-      }
-    }
+    const int32_t begin = Slots > 0 ? (first + v) * Slots : offsets[v];
+    const Eigen::Matrix4d m =
+        Blend<Slots>(bones, ids + begin, w + begin, Slots > 0 ? Slots : offsets[v + 1] - begin);
     const Eigen::Vector4d pos = m.col(3) + m.col(0) * p[0] + m.col(1) * p[1] + m.col(2) * p[2];
     out_p[0] = pos[0];
     out_p[1] = pos[1];
@@ -64,6 +72,7 @@ void NormaliseBlock(const Eigen::Vector4d* normals, int count, double* out_n) {
   }
 }
 
+template <int Slots>
 void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const MatX3d& rest_p,
              const MatX3d& rest_n, MatX3d* positions, MatX3d* normals) {
   const bool with_normals = rest_n.rows() > 0;
@@ -73,12 +82,20 @@ void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const Mat
   for (Eigen::Index begin = 0; begin < n; begin += kBlock) {
     const int count = static_cast<int>(std::min<Eigen::Index>(kBlock, n - begin));
     const Eigen::Index xyz = 3 * begin;  // first coordinate of the block in #V by 3 arrays
-    SkinBlock(bones, weights, static_cast<int>(begin), rest_p.data() + xyz,
-              with_normals ? rest_n.data() + xyz : nullptr, count, positions->data() + xyz,
-              block_normals);
+    SkinBlock<Slots>(bones, weights, static_cast<int>(begin), rest_p.data() + xyz,
+                     with_normals ? rest_n.data() + xyz : nullptr, count, positions->data() + xyz,
+                     block_normals);
     if (with_normals) NormaliseBlock(block_normals, count, normals->data() + xyz);
   }
 }
+
+using SkinFunction = void (*)(const AffineList&, const rig::SkinWeights&, const MatX3d&,
+                              const MatX3d&, MatX3d*, MatX3d*);
+// By SkinWeights::uniform_influences: 0 (counts differ) reads each vertex's offsets; 1 to 8 a
+// fixed stride (measured in bench/skinning_bench.cpp, docs/PERFORMANCE.md).
+constexpr SkinFunction kSkinByUniformCount[9] = {&SkinAll<0>, &SkinAll<1>, &SkinAll<2>,
+                                                 &SkinAll<3>, &SkinAll<4>, &SkinAll<5>,
+                                                 &SkinAll<6>, &SkinAll<7>, &SkinAll<8>};
 
 }  // namespace
 
@@ -97,7 +114,9 @@ void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normal
   positions->resize(n, 3);
   if (with_normals) normals->resize(n, 3);
   if (n == 0) return;
-  SkinAll(transforms, weights, rest_positions, rest_normals, positions, normals);
+  const int uniform = weights.uniform_influences();
+  kSkinByUniformCount[uniform <= 8 ? uniform : 0](transforms, weights, rest_positions, rest_normals,
+                                                  positions, normals);
 }
 
 }  // namespace marionette::skinning

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "app/cli/default_character_path.h"
+#include "app/cli/load_input.h"
 #include "core/io/seed_rig_reader.h"
 #include "core/io/seed_rig_writer.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -119,15 +121,18 @@ TEST(EvalVerb, PoseFileStrideAndNoVertices) {
   }
 }
 
-// The lecture's formula written out: v'_j = Σ_i w_ij T_i v_j over every column of the dense
-// weight matrix (#V by #bones, bone i in column i), posed space.
+// The lecture's formula written out: v'_j = Σ_i w_ij T_i v_j over every bone with a weight
+// column (w_ij: the dense weight matrix's entry in bone i's column), posed space.
 MatX3d PlainLinearBlend(const rig::Rig& rig, const AffineList& transforms) {
   const Eigen::MatrixXd w = rig.weights.ToDense(rig.skeleton);
   MatX3d out = MatX3d::Zero(rig.mesh.vertex_count(), 3);
   for (Eigen::Index v = 0; v < out.rows(); ++v) {
     const Vec3 rest = rig.mesh.vertices.row(v).transpose();
     Vec3 sum = Vec3::Zero();
-    for (int i = 0; i < rig.skeleton.size(); ++i) sum += w(v, i) * (transforms[i] * rest);
+    for (int i = 0; i < rig.skeleton.size(); ++i) {
+      const int c = rig.skeleton.bone(i).weight_column;
+      if (c >= 0) sum += w(v, c) * (transforms[static_cast<size_t>(i)] * rest);
+    }
     out.row(v) = sum.transpose();
   }
   return out;
@@ -173,6 +178,50 @@ TEST(EvalVerb, DenseNegativeWeightsFollowTheLecturesFormulaExactly) {
     }
     std::printf("dense rig, %s: worst relative difference %.3g\n", method, worst);
     EXPECT_LE(worst, 1e-12) << method;
+  }
+}
+
+// The same on the default character and the shared seed rigs (the beast gets its automatic
+// weights, as the process does): a random in-limit pose, the plain sum written above.
+TEST(EvalVerb, EveryRigFollowsThePlainWeightedSum) {
+  std::vector<std::string> inputs = {cli::DefaultCharacterPath()};
+  for (const char* name : {"robot-arm", "ikea-lamp", "beast"}) {
+    const std::string file = std::string("seed-rigs/") + name + ".json";
+    if (testing::HasSharedData(file)) inputs.push_back(testing::SharedDataPath(file));
+  }
+  std::mt19937 rng(29);
+  for (const std::string& input : inputs) {
+    Result<cli::LoadedInput> loaded = cli::LoadInput(input);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    const rig::Rig& rig = loaded->rig;
+    std::vector<Vec3> xzx(static_cast<size_t>(rig.skeleton.size()));
+    json pose = json::array();
+    for (int b = 0; b < rig.skeleton.size(); ++b) {
+      for (int c = 0; c < 3; ++c) {
+        const double lo = std::max(rig.skeleton.bone(b).xzx_min[c], -90.0);
+        const double hi = std::min(rig.skeleton.bone(b).xzx_max[c], 90.0);
+        xzx[static_cast<size_t>(b)][c] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      }
+      const Vec3& a = xzx[static_cast<size_t>(b)];
+      pose.push_back({a.x(), a.y(), a.z()});
+    }
+    const std::string dir = testing::MakeTempDir("eval-plain");
+    std::ofstream(dir + "/pose.json") << pose.dump();
+    const testing::CommandResult run =
+        testing::RunMarionette("eval '" + input + "' --pose '" + dir + "/pose.json' -o -");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json positions = json::parse(run.out)["samples"][0]["positions"][0];
+    const MatX3d plain = PlainLinearBlend(rig, kinematics::PosedTransforms(rig.skeleton, xzx));
+    ASSERT_EQ(positions.size(), 3u * static_cast<size_t>(plain.rows()));
+    double worst = 0;
+    for (Eigen::Index v = 0; v < plain.rows(); ++v) {
+      for (int c = 0; c < 3; ++c) {
+        const double got = positions[static_cast<size_t>(3 * v + c)].get<double>();
+        worst = std::max(worst, std::abs(got - plain(v, c)) / std::max(1.0, std::abs(plain(v, c))));
+      }
+    }
+    std::printf("%s: worst relative difference from the plain sum %.3g\n", rig.name.c_str(), worst);
+    EXPECT_LE(worst, 1e-12) << input;
   }
 }
 

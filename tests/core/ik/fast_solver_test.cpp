@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "core/io/seed_rig_reader.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -231,6 +232,16 @@ TEST(FastSolver, ACappedDragStuckOnAStopSlidesToAPoseThatReaches) {
   EXPECT_NEAR(pose[0].y(), -160.0, 1e-4);
   EXPECT_EQ(calls, 32);  // 320° at 10° per call
   EXPECT_LE(largest, 10.0 + 1e-9);
+
+  // A target beyond the bone's length: no pose reaches it, so there is nothing to search for
+  // (a search would cost every restart's iterations in every frame of the drag).
+  IkProblem far = problem;
+  far.handles[0].target *= 3;
+  const IkResult beyond = SolveFast(hinge, far, {Vec3(0, 160, 0)}, drag);
+  std::printf("beyond reach: %d iterations, %s\n", beyond.iterations,
+              std::string(StopReasonName(beyond.stop_reason)).c_str());
+  EXPECT_NE(beyond.stop_reason, StopReason::kConverged);
+  EXPECT_LE(beyond.iterations, 10);
 
   drag.reach_search_restarts = 0;
   const IkResult held = SolveFast(hinge, problem, {Vec3(0, 160, 0)}, drag);

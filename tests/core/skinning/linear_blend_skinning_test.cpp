@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "core/io/seed_rig_reader.h"
@@ -116,6 +117,37 @@ TEST(LinearBlendSkinning, EqualsWeightedSumOfTransformedVerticesAndNormalsStayUn
     EXPECT_NEAR((Vec3(out.row(v)) - expected).norm(), 0, 1e-13) << "vertex " << v;
     EXPECT_NEAR(out_normals.row(v).norm(), 1.0, 1e-13);
   }
+}
+
+// Rows of different lengths (0 to 5 influences, negative weights, sums off 1) take the variable
+// path; each vertex must still be exactly Σ w T v as written (and a vertex without influences
+// its rest position).
+TEST(LinearBlendSkinning, EveryStoredWeightCountsWhateverTheRowLength) {
+  std::mt19937 rng(21);
+  RandomSkin skin = MakeRandomSkin(200, 1, &rng);
+  std::vector<rig::Bone> bones(skin.skeleton.bones().begin(), skin.skeleton.bones().end());
+  for (int i = 0; i < 5; ++i) bones[static_cast<size_t>(i)].weight_column = i;
+  skin.skeleton = std::move(rig::Skeleton::Create(std::move(bones), "chain").value());
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(200, 5);
+  std::uniform_real_distribution<double> weight(-0.2, 1.0);
+  for (int v = 0; v < 200; ++v) {
+    for (int b = 0; b < v % 6; ++b) dense(v, (v + b) % 5) = weight(rng);
+  }
+  const Result<rig::SkinWeights> w = rig::SkinWeights::FromDense(dense, skin.skeleton, "mixed");
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  ASSERT_EQ(w->uniform_influences(), 0);
+  const AffineList t = Transforms(skin.skeleton, RandomAngles(5, &rng));
+  MatX3d out, out_normals;
+  LinearBlendSkinning(skin.positions, skin.normals, *w, t, &out, &out_normals);
+  double worst = 0;
+  for (int v = 0; v < 200; ++v) {
+    const Vec3 rest = skin.positions.row(v).transpose();
+    Vec3 expected = w->influence_count(v) == 0 ? rest : Vec3::Zero();
+    for (int b = 0; b < 5; ++b) expected += dense(v, b) * (t[static_cast<size_t>(b)] * rest);
+    worst = std::max(worst, (Vec3(out.row(v)) - expected).norm());
+  }
+  std::printf("rows of 0 to 5 influences: worst |LBS - sum| %.3g\n", worst);
+  EXPECT_LE(worst, 1e-13);
 }
 
 TEST(LinearBlendSkinning, RigidWeightsMoveVerticesRigidly) {
