@@ -26,10 +26,10 @@ std::string InfoLog(GLuint object, bool is_program) {
   return log;
 }
 
-Result<GLuint> Compile(GLenum stage, std::string_view file) {
+Result<GLuint> Compile(GLenum stage, std::string_view file, std::string_view defines) {
   const std::string_view body = shaders::ShaderSource(file);
   if (body.empty()) return Error{std::string(file) + ": no such embedded shader"};
-  const std::string source = "#version 330 core\n" +
+  const std::string source = "#version 330 core\n" + std::string(defines) +
                              std::string(shaders::ShaderSource("skin_abi.glsl")) + "#line 1\n" +
                              std::string(body);
   const GLuint shader = glCreateShader(stage);
@@ -62,12 +62,13 @@ GlProgram::~GlProgram() {
 }
 
 Result<GlProgram> BuildProgram(std::string_view vertex_file, std::string_view fragment_file,
-                               const std::vector<const char*>& feedback_varyings) {
-  Result<GLuint> vertex = Compile(GL_VERTEX_SHADER, vertex_file);
+                               const std::vector<const char*>& feedback_varyings,
+                               std::string_view defines) {
+  Result<GLuint> vertex = Compile(GL_VERTEX_SHADER, vertex_file, defines);
   if (!vertex.ok()) return vertex.error();
   GLuint fragment = 0;
   if (!fragment_file.empty()) {
-    Result<GLuint> compiled = Compile(GL_FRAGMENT_SHADER, fragment_file);
+    Result<GLuint> compiled = Compile(GL_FRAGMENT_SHADER, fragment_file, defines);
     if (!compiled.ok()) {
       glDeleteShader(*vertex);
       return compiled.error();

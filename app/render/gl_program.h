@@ -29,10 +29,12 @@ class GlProgram {
 };
 
 // Compiles shaders/<vertex_file> and, unless empty, shaders/<fragment_file>, each as
-// "#version 330 core" + shaders/skin_abi.glsl + the file, and links them. With
-// `feedback_varyings`, those vertex outputs are captured interleaved by transform feedback.
+// "#version 330 core" + `defines` (lines such as "#define NAME 1\n") + shaders/skin_abi.glsl +
+// the file, and links them. With `feedback_varyings`, those vertex outputs are captured
+// interleaved by transform feedback.
 // Errors name the file and quote the driver's log ("skin.vert: compile error: 0:12(3): ...").
 Result<GlProgram> BuildProgram(std::string_view vertex_file, std::string_view fragment_file,
-                               const std::vector<const char*>& feedback_varyings = {});
+                               const std::vector<const char*>& feedback_varyings = {},
+                               std::string_view defines = "");
 
 }  // namespace marionette::render

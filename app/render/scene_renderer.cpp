@@ -74,11 +74,15 @@ void AddStrip(ColoredGeometry* g, const StripDrawing& strip, const Vec3& eye) {
 
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const rig::Rig& rig) {
   std::unique_ptr<SceneRenderer> renderer(new SceneRenderer());
-  Result<GlProgram> surface = BuildProgram("skin.vert", "surface.frag");
-  if (!surface.ok()) return surface.error();
+  for (const skinning::SkinningMethod method :
+       {skinning::SkinningMethod::kLinearBlend, skinning::SkinningMethod::kDualQuaternion}) {
+    Result<GlProgram> surface =
+        BuildProgram("skin.vert", "surface.frag", {}, SkinnedMeshGpu::ProgramDefines(method));
+    if (!surface.ok()) return surface.error();
+    renderer->surfaces_[static_cast<size_t>(method)] = std::move(surface).value();
+  }
   Result<GlProgram> lines = BuildProgram("lines.vert", "lines.frag");
   if (!lines.ok()) return lines.error();
-  renderer->surface_ = std::move(surface).value();
   renderer->lines_ = std::move(lines).value();
   renderer->bone_count_ = rig.skeleton.size();
   if (rig.has_mesh()) {
@@ -145,14 +149,15 @@ void SceneRenderer::Draw(const SceneFrame& frame) {
 
 void SceneRenderer::DrawSurface(const SceneFrame& frame, const AffineList& transforms,
                                 const Color& color, int heat_bone) {
-  glUseProgram(surface_.id());
-  SetViewProjection(surface_, frame.camera);
-  SkinnedMeshGpu::SetUniforms(surface_.id(), frame.skinning);
-  glUniform1i(surface_.Uniform("u_heat_bone"), heat_bone);
-  glUniform3f(surface_.Uniform("u_eye"), static_cast<float>(frame.camera.eye.x()),
+  const GlProgram& surface = surfaces_[static_cast<size_t>(frame.skinning)];
+  glUseProgram(surface.id());
+  SetViewProjection(surface, frame.camera);
+  mesh_->SetUniforms(surface.id());
+  glUniform1i(surface.Uniform("u_heat_bone"), heat_bone);
+  glUniform3f(surface.Uniform("u_eye"), static_cast<float>(frame.camera.eye.x()),
               static_cast<float>(frame.camera.eye.y()), static_cast<float>(frame.camera.eye.z()));
-  glUniform3f(surface_.Uniform("u_base_color"), color[0], color[1], color[2]);
-  glUniform1f(surface_.Uniform("u_alpha"), color[3]);
+  glUniform3f(surface.Uniform("u_base_color"), color[0], color[1], color[2]);
+  glUniform1f(surface.Uniform("u_alpha"), color[3]);
   mesh_->SetBoneTransforms(transforms);
   mesh_->Bind();
   mesh_->DrawTriangles();

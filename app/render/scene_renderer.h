@@ -85,7 +85,7 @@ class SceneRenderer {
   void BuildGrid();
 
   int bone_count_ = 0;
-  GlProgram surface_;
+  GlProgram surfaces_[2];  // the mesh's program, by skinning::SkinningMethod (LBS, DQS)
   GlProgram lines_;
   std::unique_ptr<SkinnedMeshGpu> mesh_;
   std::unique_ptr<ColoredGeometry> grid_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/skinning/dual_quaternion.h"
@@ -11,7 +12,8 @@ namespace marionette::render {
 namespace abi = skinning::shader_abi;
 namespace {
 
-constexpr int kFloatsPerVertex = 6;  // position 3, normal 3
+constexpr int kFloatsPerVertex = 14;  // position 3, normal 3, attribute-slot weights 8
+constexpr int kIntsPerVertex = 10;    // influence offset and count, attribute-slot bones 8
 
 const void* Offset(size_t floats) { return reinterpret_cast<const void*>(floats * sizeof(float)); }
 
@@ -19,6 +21,12 @@ void FloatAttribute(GLuint location, int size, size_t offset_floats) {
   glEnableVertexAttribArray(location);
   glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, kFloatsPerVertex * sizeof(float),
                         Offset(offset_floats));
+}
+
+void IntAttribute(GLuint location, int size, size_t offset_ints) {
+  glEnableVertexAttribArray(location);
+  glVertexAttribIPointer(location, size, GL_INT, kIntsPerVertex * sizeof(int32_t),
+                         reinterpret_cast<const void*>(offset_ints * sizeof(int32_t)));
 }
 
 // A texture buffer of `format` over `buffer` holding `bytes` (at least one texel's worth).
@@ -58,10 +66,12 @@ void PackDualQuaternion(const Affine& transform, float* out) {
 }  // namespace
 
 SkinnedMeshGpu::SkinnedMeshGpu(const rig::Mesh& mesh, const rig::SkinWeights& weights,
-                               int bone_count)
+                               int bone_count, bool attribute_influences)
     : vertex_count_(mesh.vertex_count()),
       triangle_count_(mesh.triangle_count()),
-      bone_count_(bone_count) {
+      bone_count_(bone_count),
+      fixed_influences_(attribute_influences &&
+                        weights.max_influences() <= abi::kMaxAttributeInfluences) {
   glGenVertexArrays(1, &vertex_array_);
   glGenBuffers(1, &float_buffer_);
   glGenBuffers(1, &range_buffer_);
@@ -91,8 +101,8 @@ SkinnedMeshGpu::~SkinnedMeshGpu() {
 
 void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeights& weights) {
   const size_t n = static_cast<size_t>(vertex_count_);
-  std::vector<float> floats(n * kFloatsPerVertex);
-  std::vector<int32_t> ranges(n * 2, 0);  // per vertex: offset, count
+  std::vector<float> floats(n * kFloatsPerVertex, 0.0F);
+  std::vector<int32_t> ranges(n * kIntsPerVertex, 0);  // per vertex: offset, count, 8 bones
   const bool has_normals = mesh.normals.rows() == mesh.vertices.rows();
   for (size_t v = 0; v < n; ++v) {
     float* f = &floats[v * kFloatsPerVertex];
@@ -102,8 +112,13 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
           has_normals ? static_cast<float>(mesh.normals(static_cast<Eigen::Index>(v), c)) : 0.0F;
     }
     if (weights.empty()) continue;
-    ranges[2 * v] = weights.offsets()[v];
-    ranges[2 * v + 1] = weights.influence_count(static_cast<int>(v));
+    int32_t* r = &ranges[v * kIntsPerVertex];
+    r[0] = weights.offsets()[v];
+    r[1] = weights.influence_count(static_cast<int>(v));
+    for (int k = 0; fixed_influences_ && k < r[1]; ++k) {  // the attribute slots
+      r[2 + k] = weights.bones(static_cast<int>(v))[static_cast<size_t>(k)];
+      f[6 + k] = static_cast<float>(weights.weights(static_cast<int>(v))[static_cast<size_t>(k)]);
+    }
   }
   std::vector<uint32_t> indices(static_cast<size_t>(triangle_count_) * 3);
   for (size_t i = 0; i < indices.size(); ++i) {
@@ -115,11 +130,14 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
                floats.data(), GL_STATIC_DRAW);
   FloatAttribute(abi::kPositionLocation, 3, 0);
   FloatAttribute(abi::kNormalLocation, 3, 3);
+  FloatAttribute(abi::kWeights0Location, 4, 6);
+  FloatAttribute(abi::kWeights1Location, 4, 10);
   glBindBuffer(GL_ARRAY_BUFFER, range_buffer_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ranges.size() * sizeof(int32_t)),
                ranges.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(abi::kInfluencesLocation);
-  glVertexAttribIPointer(abi::kInfluencesLocation, 2, GL_INT, 2 * sizeof(int32_t), nullptr);
+  IntAttribute(abi::kInfluencesLocation, 2, 0);
+  IntAttribute(abi::kBones0Location, 4, 2);
+  IntAttribute(abi::kBones1Location, 4, 6);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
                indices.data(), GL_STATIC_DRAW);
@@ -150,14 +168,19 @@ void SkinnedMeshGpu::SetBoneTransforms(const AffineList& transforms) {
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
-void SkinnedMeshGpu::SetUniforms(GLuint program, skinning::SkinningMethod method) {
+std::string SkinnedMeshGpu::ProgramDefines(skinning::SkinningMethod method) {
+  const int value = method == skinning::SkinningMethod::kDualQuaternion
+                        ? abi::kDualQuaternionSkinning
+                        : abi::kLinearBlendSkinning;
+  return "#define MARIONETTE_SKINNING " + std::to_string(value) + "\n";
+}
+
+void SkinnedMeshGpu::SetUniforms(GLuint program) const {
+  glUniform1i(glGetUniformLocation(program, "u_fixed_influences"), fixed_influences_ ? 1 : 0);
   glUniform1i(glGetUniformLocation(program, "u_bone_rows"), abi::kBoneTextureUnit);
   glUniform1i(glGetUniformLocation(program, "u_influences"), abi::kInfluenceTextureUnit);
   glUniform1i(glGetUniformLocation(program, "u_bone_dual_quaternions"),
               abi::kDualQuaternionTextureUnit);
-  glUniform1i(glGetUniformLocation(program, "u_skinning"),
-              method == skinning::SkinningMethod::kDualQuaternion ? abi::kDualQuaternionSkinning
-                                                                  : abi::kLinearBlendSkinning);
 }
 
 void SkinnedMeshGpu::Bind() const {

@@ -6,6 +6,8 @@
 
 #include <glad/gl.h>
 
+#include <string>
+
 #include "core/base/math_types.h"
 #include "core/rig/mesh.h"
 #include "core/rig/skin_weights.h"
@@ -17,7 +19,10 @@ class SkinnedMeshGpu {
  public:
   // Uploads `mesh` (positions, normals, triangles; float on the GPU) and `weights` (#V entries,
   // or empty: every vertex stays at rest) for a skeleton of `bone_count` bones.
-  SkinnedMeshGpu(const rig::Mesh& mesh, const rig::SkinWeights& weights, int bone_count);
+  // `attribute_influences`: false keeps a mesh with few influences in the buffer path too (tests
+  // check the two paths agree).
+  SkinnedMeshGpu(const rig::Mesh& mesh, const rig::SkinWeights& weights, int bone_count,
+                 bool attribute_influences = true);
   ~SkinnedMeshGpu();
   SkinnedMeshGpu(const SkinnedMeshGpu&) = delete;
   SkinnedMeshGpu& operator=(const SkinnedMeshGpu&) = delete;
@@ -26,9 +31,16 @@ class SkinnedMeshGpu {
   // and their unit dual quaternions (zeros for a T_i that is not rigid).
   void SetBoneTransforms(const AffineList& transforms);
 
-  // Sets the skinning uniforms of `program` (bound): its three texture-buffer samplers to the
-  // units Bind uses, and u_skinning to `method`.
-  static void SetUniforms(GLuint program, skinning::SkinningMethod method);
+  // The defines a program of shaders/skin.vert is built with (BuildProgram) to skin by `method`.
+  static std::string ProgramDefines(skinning::SkinningMethod method);
+
+  // Sets the skinning uniforms of `program` (bound) for this mesh: its three texture-buffer
+  // samplers to the units Bind uses, and u_fixed_influences.
+  void SetUniforms(GLuint program) const;
+
+  // Whether the influences ride in the vertex attributes (every vertex has at most
+  // shader_abi::kMaxAttributeInfluences) rather than only in the influence buffer.
+  bool fixed_influences() const { return fixed_influences_; }
 
   // Binds the vertex array and the three texture buffers (units of shader_abi); the caller has
   // the program bound with SetUniforms.
@@ -49,10 +61,11 @@ class SkinnedMeshGpu {
   int vertex_count_ = 0;
   int triangle_count_ = 0;
   int bone_count_ = 0;
+  bool fixed_influences_ = true;
   GLuint vertex_array_ = 0;
   enum Texture { kBoneTexture = 0, kInfluenceTexture = 1, kDualQuaternionTexture = 2 };
-  GLuint float_buffer_ = 0;  // per vertex: position, normal (6 floats)
-  GLuint range_buffer_ = 0;  // per vertex: offset and count of its influences (2 ints)
+  GLuint float_buffer_ = 0;  // per vertex: position, normal, weights0, weights1 (14 floats)
+  GLuint range_buffer_ = 0;  // per vertex: influence offset and count, bones0, bones1 (10 ints)
   GLuint index_buffer_ = 0;  // #F × 3 unsigned ints
   // Texture buffer storage and textures: #bones × 3 RGBA32F texels (bone rows), #influences RG32F
   // texels (bone, weight), #bones × 2 RGBA32F texels (dual quaternions).

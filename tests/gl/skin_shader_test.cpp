@@ -45,21 +45,26 @@ class SkinShaderTest : public ::testing::Test {
   }
 
   // Largest |GPU − CPU| over positions (divided by the rest mesh's box diagonal) and normals, for
-  // each pose (#bones xzx degrees) of `rig`, by both skinning methods.
+  // each pose (#bones xzx degrees) of `rig`, by both skinning methods, with the influences in
+  // the vertex attributes where the mesh allows it and in the buffer.
   void ExpectGpuMatchesCpu(const rig::Rig& rig, const std::vector<std::vector<Vec3>>& poses) {
-    for (const skinning::SkinningMethod method :
-         {skinning::SkinningMethod::kLinearBlend, skinning::SkinningMethod::kDualQuaternion}) {
-      ExpectGpuMatchesCpu(rig, poses, method);
+    for (const bool attributes : {true, false}) {
+      for (const skinning::SkinningMethod method :
+           {skinning::SkinningMethod::kLinearBlend, skinning::SkinningMethod::kDualQuaternion}) {
+        ExpectGpuMatchesCpu(rig, poses, method, attributes);
+      }
     }
   }
   void ExpectGpuMatchesCpu(const rig::Rig& rig, const std::vector<std::vector<Vec3>>& poses,
-                           skinning::SkinningMethod method) {
+                           skinning::SkinningMethod method, bool attributes) {
     Result<render::GlProgram> program =
-        render::BuildProgram("skin.vert", "", {"v_position", "v_normal"});
+        render::BuildProgram("skin.vert", "", {"v_position", "v_normal"},
+                             render::SkinnedMeshGpu::ProgramDefines(method));
     ASSERT_TRUE(program.ok()) << program.error().message;
-    render::SkinnedMeshGpu gpu(rig.mesh, rig.weights, rig.skeleton.size());
+    render::SkinnedMeshGpu gpu(rig.mesh, rig.weights, rig.skeleton.size(), attributes);
+    const char* path = gpu.fixed_influences() ? "attributes" : "buffer";
     glUseProgram(program->id());
-    render::SkinnedMeshGpu::SetUniforms(program->id(), method);
+    gpu.SetUniforms(program->id());
     glUniform1i(program->Uniform("u_heat_bone"), -1);
     const double diagonal =
         (rig.mesh.vertices.colwise().maxCoeff() - rig.mesh.vertices.colwise().minCoeff()).norm();
@@ -75,8 +80,8 @@ class SkinShaderTest : public ::testing::Test {
       ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
       const double position_error = (gpu_positions - cpu_positions).cwiseAbs().maxCoeff();
       const double normal_error = (gpu_normals - cpu_normals).cwiseAbs().maxCoeff();
-      std::printf("%s %s: max position error %.3g (%.3g x diagonal), normal error %.3g\n",
-                  rig.name.c_str(), std::string(skinning::SkinningMethodName(method)).c_str(),
+      std::printf("%s %s %s: max position error %.3g (%.3g x diagonal), normal error %.3g\n",
+                  rig.name.c_str(), std::string(skinning::SkinningMethodName(method)).c_str(), path,
                   position_error, position_error / diagonal, normal_error);
       EXPECT_LE(position_error, 1e-5 * diagonal) << rig.name;
       EXPECT_LE(normal_error, 1e-5) << rig.name;  // measured at most 3.6e-7 (llvmpipe)

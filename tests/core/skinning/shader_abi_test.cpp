@@ -30,6 +30,11 @@ TEST(ShaderAbi, GlslIncludeMirrorsTheHeader) {
       {"MARIONETTE_POSITION_LOCATION", kPositionLocation},
       {"MARIONETTE_NORMAL_LOCATION", kNormalLocation},
       {"MARIONETTE_INFLUENCES_LOCATION", kInfluencesLocation},
+      {"MARIONETTE_BONES0_LOCATION", kBones0Location},
+      {"MARIONETTE_BONES1_LOCATION", kBones1Location},
+      {"MARIONETTE_WEIGHTS0_LOCATION", kWeights0Location},
+      {"MARIONETTE_WEIGHTS1_LOCATION", kWeights1Location},
+      {"MARIONETTE_MAX_ATTRIBUTE_INFLUENCES", kMaxAttributeInfluences},
       {"MARIONETTE_TEXELS_PER_BONE", kTexelsPerBone},
       {"MARIONETTE_TEXELS_PER_DUAL_QUATERNION", kTexelsPerDualQuaternion},
       {"MARIONETTE_BONE_TEXTURE_UNIT", kBoneTextureUnit},
@@ -48,6 +53,7 @@ TEST(ShaderAbi, TextureUnitsAndMethodsAreDistinct) {
   EXPECT_NE(kLinearBlendSkinning, kDualQuaternionSkinning);
   EXPECT_EQ(kTexelsPerBone, 3);            // the rows of a 3x4 matrix
   EXPECT_EQ(kTexelsPerDualQuaternion, 2);  // real and dual parts
+  EXPECT_EQ(kMaxAttributeInfluences, 8);   // two ivec4 + two vec4 attributes
 }
 
 }  // namespace
