@@ -1,6 +1,8 @@
 # Google Benchmark programs, one per subject; results in docs/PERFORMANCE.md.
 find_package(benchmark REQUIRED)
 file(GLOB MARIONETTE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+# The GPU benchmark needs the app's renderer (and a display); the others only the core.
+list(REMOVE_ITEM MARIONETTE_BENCHES ${CMAKE_CURRENT_SOURCE_DIR}/gpu_skinning_bench.cpp)
 foreach(src ${MARIONETTE_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -11,3 +13,11 @@ endforeach()
 target_sources(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/dense_rig.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
 target_include_directories(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
+if(TARGET marionette_app_lib)
+  add_executable(gpu_skinning_bench gpu_skinning_bench.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/dense_rig.cpp ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
+  target_link_libraries(gpu_skinning_bench PRIVATE marionette_app_lib benchmark::benchmark)
+  target_include_directories(gpu_skinning_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(gpu_skinning_bench PRIVATE ${MARIONETTE_WARNINGS})
+endif()

@@ -147,8 +147,12 @@ void PosedBox(const rig::Rig& rig, const AffineList& transforms, skinning::Skinn
   MatX3d points;
   if (rig.has_mesh()) {
     MatX3d normals;
-    skinning::SkinMesh(method, rig.mesh.vertices, MatX3d(), rig.weights, transforms, &points,
-                       &normals);
+    const int fallbacks = skinning::SkinMesh(method, rig.mesh.vertices, MatX3d(), rig.weights,
+                                             transforms, &points, &normals);
+    if (fallbacks > 0) {
+      std::cerr << "marionette render: warning: "
+                << skinning::DqsFallbackWarning(rig.name, fallbacks) << "\n";
+    }
   } else {
     const std::vector<Vec3> tips = kinematics::TransformedTips(rig.skeleton, transforms);
     const std::vector<Vec3> tails = kinematics::TransformedTails(rig.skeleton, transforms);

@@ -48,6 +48,8 @@ std::string ReportMembers(EditorApp& app) {
   const edit::Document& document = editor.document();
   std::string out = "\"file\": " + io::JsonString(document.path());
   out += std::string(", \"dirty\": ") + (editor.dirty() ? "true" : "false");
+  out += ", \"skinning\": " +
+         io::JsonString(std::string(skinning::SkinningMethodName(editor.skinning)));
   out += ", \"modal\": " + io::JsonString(app.OpenModal());
   out += ", \"playhead\": " + FormatNumber(editor.timeline().playhead());
   out += ", \"frame_number\": " +

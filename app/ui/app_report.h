@@ -12,7 +12,8 @@
 
 namespace marionette::app {
 
-// The report's JSON: {"frame": N, "file": "...", "dirty": bool, "modal": "...",
+// The report's JSON: {"frame": N, "file": "...", "dirty": bool, "skinning": "lbs" | "dqs",
+// "modal": "...",
 // "playhead": seconds, "frame_number": k,
 // "camera": {"right": [x, y, z], "up": [x, y, z]} (the image's axes in world space),
 // "ruler": {"y": px, "frame0_x": px, "pixels_per_frame": px} (timeline_panel.h),

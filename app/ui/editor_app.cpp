@@ -147,9 +147,15 @@ void EditorApp::DrawStatusBar(float y, float width, float height) {
     ImGui::TextDisabled("IK idle");
   }
   ImGui::SameLine(0, 24);
-  ImGui::TextDisabled(editor_->skinning == skinning::SkinningMethod::kDualQuaternion
-                          ? "DQS skinning (Alt+K)"
-                          : "LBS skinning");
+  if (editor_->skinning == skinning::SkinningMethod::kLinearBlend) {
+    ImGui::TextDisabled("LBS skinning");
+  } else if (viewport_->nonrigid_bones() == 0) {
+    ImGui::TextDisabled("DQS skinning (Alt+K)");
+  } else {  // the warning, once for the rig, where the animator looks
+    ImGui::TextColored(ImVec4(1.0F, 0.7F, 0.2F, 1.0F),
+                       "DQS skinning: %d bones with scale or shear skin their vertices by LBS",
+                       viewport_->nonrigid_bones());
+  }
   ImGui::SameLine(0, 24);
   ImGui::Text("%s", BaseName(editor_->document().path()).c_str());
   if (editor_->dirty()) {

@@ -12,6 +12,7 @@
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/kinematics/world_rotation_to_angles.h"
+#include "core/skinning/dual_quaternion.h"
 #include "core/view/picking.h"
 #include "core/view/trackball.h"
 
@@ -270,6 +271,8 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
   frame.skinning = editor.skinning;
+  nonrigid_bones_ = 0;
+  for (const Affine& t : frame.transforms) nonrigid_bones_ += skinning::IsRigid(t) ? 0 : 1;
   if (options.bones) {
     // While an IK handle is dragged, the bones its chain may move are highlighted.
     const std::vector<int> chain = editor.IkDragChain();

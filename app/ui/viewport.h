@@ -71,6 +71,9 @@ class Viewport {
   // The last IK solve of the current IK drag, or of the last committed one (the status bar keeps
   // showing it); nothing before the first IK drag or after a cancelled one.
   const std::optional<ik::IkResult>& last_ik() const { return last_ik_; }
+  // Bones whose transform in the last drawn pose has scale or shear (their vertices are skinned
+  // by LBS under DQS).
+  int nonrigid_bones() const { return nonrigid_bones_; }
   view::OrbitCamera& camera() { return camera_; }
 
  private:
@@ -107,6 +110,7 @@ class Viewport {
   Mat3 parent_frame_ = Mat3::Identity();  // rotate: rotation of T_parent · rest_T at drag begin
   Vec3 start_angles_ = Vec3::Zero();
   std::optional<ik::IkResult> last_ik_;
+  int nonrigid_bones_ = 0;
   RotateTool rotate_;
 
   struct Overlays {

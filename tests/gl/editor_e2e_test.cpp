@@ -66,6 +66,38 @@ TEST_F(EditorEndToEnd, ScrubbingTheRulerChangesWhatIsDrawn) {
   EXPECT_GT(changed, 2000);
 }
 
+// View ▸ Skinning by its shortcut: with the arm raised (frame 34 of the wave) DQS draws the
+// shoulder differently; Alt+K again gives back the LBS image. A view setting: not an edit.
+TEST_F(EditorEndToEnd, AltKSwitchesTheSkinToDualQuaternionsAndBack) {
+  const json ruler = Report()["ruler"];
+  const double x34 = ruler["frame0_x"].get<double>() + 34 * ruler["pixels_per_frame"].get<double>();
+  Drag(ruler["frame0_x"].get<double>() + 2, ruler["y"].get<double>(), x34, ruler["y"], 8);
+  ASSERT_TRUE(WaitFor([](const json& r) { return r["frame_number"] == 34; })) << Report().dump();
+  EXPECT_EQ(Report()["skinning"], "lbs");
+  const std::string lbs = dir_ + "/lbs.png", dqs = dir_ + "/dqs.png", back = dir_ + "/back.png";
+  const auto shoot = [](const std::string& file) {
+    Sleep(300);
+    return std::system(("import -window root '" + file + "'").c_str());
+  };
+  ASSERT_EQ(shoot(lbs), 0);
+  Xdo("key alt+k");
+  ASSERT_TRUE(WaitFor([](const json& r) { return r["skinning"] == "dqs"; })) << Report().dump();
+  ASSERT_EQ(shoot(dqs), 0);
+  Xdo("key alt+k");
+  ASSERT_TRUE(WaitFor([](const json& r) { return r["skinning"] == "lbs"; })) << Report().dump();
+  ASSERT_EQ(shoot(back), 0);
+  const auto changed = [this](const std::string& a, const std::string& b) {
+    return std::atof(Output("compare -metric AE -fuzz 5% -crop 700x500+260+40 '" + a + "' '" + b +
+                            "' null: 2>&1")
+                         .c_str());
+  };
+  const double to_dqs = changed(lbs, dqs), to_lbs = changed(lbs, back);
+  std::printf("LBS -> DQS changed %.0f viewport pixels, back to LBS %.0f\n", to_dqs, to_lbs);
+  EXPECT_GT(to_dqs, 30);
+  EXPECT_LE(to_lbs, 5);
+  EXPECT_EQ(Report()["dirty"], false);
+}
+
 TEST_F(EditorEndToEnd, QuittingWithUnsavedChangesAsksFirst) {
   Xdo("key i");  // a key: the document is now dirty
   ASSERT_TRUE(WaitFor([](const json& r) { return r["dirty"] == true; }));

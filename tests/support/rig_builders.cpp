@@ -1,6 +1,7 @@
 #include "tests/support/rig_builders.h"
 
 #include <cassert>
+#include <numbers>
 
 namespace marionette::testing {
 
@@ -14,6 +15,19 @@ rig::Bone MakeBone(int parent, const Vec3& tail, double length, const Mat3& rota
   bone.xzx_min = Vec3::Constant(-180);
   bone.xzx_max = Vec3::Constant(180);
   return bone;
+}
+
+Affine RigidTransform(const Vec3& axis, double degrees, const Vec3& translation) {
+  Affine t = Affine::Identity();
+  t.linear() =
+      Eigen::AngleAxisd(degrees * std::numbers::pi / 180, axis.normalized()).toRotationMatrix();
+  t.translation() = translation;
+  return t;
+}
+
+Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot) {
+  return Eigen::Translation3d(pivot) * RigidTransform(axis, degrees, Vec3::Zero()) *
+         Eigen::Translation3d(-pivot);
 }
 
 rig::Skeleton MakeChain(int count, double length) {

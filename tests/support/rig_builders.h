@@ -11,6 +11,12 @@ namespace marionette::testing {
 rig::Bone MakeBone(int parent, const Vec3& tail, double length,
                    const Mat3& rotation = Mat3::Identity());
 
+// The rigid map: rotation by `degrees` about `axis` (through the origin), then `translation`.
+Affine RigidTransform(const Vec3& axis, double degrees, const Vec3& translation);
+
+// Rotation by `degrees` about the line through `pivot` along `axis`.
+Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot);
+
 // A straight chain of `count` bones along +x, each of length `length`, bone 0 at the origin.
 rig::Skeleton MakeChain(int count, double length);
 

@@ -18,19 +18,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Affine Rigid(const Vec3& axis, double degrees, const Vec3& translation) {
-  Affine t = Affine::Identity();
-  t.linear() = Eigen::AngleAxisd(degrees * kPi / 180, axis.normalized()).toRotationMatrix();
-  t.translation() = translation;
-  return t;
-}
-
-// Rotation by `degrees` about the line through `pivot` along `axis`.
-Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot) {
-  return Eigen::Translation3d(pivot) * Rigid(axis, degrees, Vec3::Zero()) *
-         Eigen::Translation3d(-pivot);
-}
-
 // The 180° twist about x, written out exactly: diag(1, −1, −1).
 Affine HalfTurnAboutX() {
   Affine t = Affine::Identity();
@@ -85,9 +72,9 @@ double StoredWeightSum(const rig::SkinWeights& weights, int v) {
 TEST(DualQuaternionSkinning, OneBoneWithWeightOneIsItsTransform) {
   // Bone 1 = Rz(90°) then translation (1, 2, 3): (1,0,0) -> (0,1,0) + (1,2,3) = (1,3,3), and the
   // normal (1,0,0) -> (0,1,0). The other vertices are checked against T v and R n.
-  const AffineList t = {Rigid(Vec3(1, 1, 0), 50, Vec3(5, 5, 5)),
-                        Rigid(Vec3::UnitZ(), 90, Vec3(1, 2, 3)),
-                        RotationAbout(Vec3(1, 2, 3), 70, Vec3(0.5, -1, 2))};
+  const AffineList t = {testing::RigidTransform(Vec3(1, 1, 0), 50, Vec3(5, 5, 5)),
+                        testing::RigidTransform(Vec3::UnitZ(), 90, Vec3(1, 2, 3)),
+                        testing::RotationAbout(Vec3(1, 2, 3), 70, Vec3(0.5, -1, 2))};
   MatX3d rest(3, 3), normals(3, 3);
   rest << 1, 0, 0, 0.3, -0.7, 2.1, -1.5, 0.25, 0.8;
   normals << 1, 0, 0, 0, 0.6, 0.8, -0.48, 0.6, 0.64;
@@ -208,10 +195,10 @@ TEST(DualQuaternionSkinning, AntipodalPairBlendsToTheirRotation) {
   normals << 0, 0.6, 0.8, 0, 0.6, 0.8;
   const rig::SkinWeights weights =
       rig::SkinWeights::FromSparse(2, 2, {0, 1, 1, 0}, {0.5, 0.5, 0.5, 0.5});
-  const Affine expected = RotationAbout(Axis(45), 180, pivot);
+  const Affine expected = testing::RotationAbout(Axis(45), 180, pivot);
   for (double delta : {1e-7, 10.0}) {
-    const AffineList t = {RotationAbout(Axis(45 - delta), 180, pivot),
-                          RotationAbout(Axis(45 + delta), 180, pivot)};
+    const AffineList t = {testing::RotationAbout(Axis(45 - delta), 180, pivot),
+                          testing::RotationAbout(Axis(45 + delta), 180, pivot)};
     const DualQuaternion q0 = DualQuaternion::FromRigid(t[0]);
     const DualQuaternion q1 = DualQuaternion::FromRigid(t[1]);
     ASSERT_LT(q0.RealDot(q1), 0) << "the pair must come out antipodal";
@@ -241,9 +228,10 @@ TEST(DualQuaternionSkinning, NonRigidBoneFallsBackToLbs) {
   //   v2: bones 0, 1 at .3, .7 -> LBS
   //   v3: bone 1 only          -> LBS = T_1 v
   //   v4: bone 2, and bone 1 with weight exactly 0 (unused) -> Rz(80°) v (DQS)
-  const AffineList t = {Rigid(Vec3::UnitZ(), 40, Vec3::Zero()),
-                        Rigid(Vec3::UnitZ(), 30, Vec3(0.5, 0, 0)) * Eigen::Scaling(2.0, 1.0, 1.0),
-                        Rigid(Vec3::UnitZ(), 80, Vec3::Zero())};
+  const AffineList t = {
+      testing::RigidTransform(Vec3::UnitZ(), 40, Vec3::Zero()),
+      testing::RigidTransform(Vec3::UnitZ(), 30, Vec3(0.5, 0, 0)) * Eigen::Scaling(2.0, 1.0, 1.0),
+      testing::RigidTransform(Vec3::UnitZ(), 80, Vec3::Zero())};
   MatX3d rest(5, 3), normals(5, 3);
   for (int v = 0; v < 5; ++v) {
     rest.row(v) << 1 + 0.1 * v, 0.2, -0.3 * v;
@@ -255,7 +243,7 @@ TEST(DualQuaternionSkinning, NonRigidBoneFallsBackToLbs) {
   const Skinned lbs = Lbs(rest, normals, weights, t);
   std::printf("non-rigid bone: %d of 5 vertices fell back to LBS\n", dqs.fallbacks);
   EXPECT_EQ(dqs.fallbacks, 2);
-  const Affine rz60 = Rigid(Vec3::UnitZ(), 60, Vec3::Zero());
+  const Affine rz60 = testing::RigidTransform(Vec3::UnitZ(), 60, Vec3::Zero());
   const Affine expected_dqs[] = {t[0], rz60, Affine::Identity(), Affine::Identity(), t[2]};
   for (int v : {0, 1, 4}) {
     const Affine& e = expected_dqs[v];
@@ -326,8 +314,8 @@ AffineList RandomRigid(int bones, std::mt19937* rng) {
   std::uniform_real_distribution<double> unit(-1, 1), angle(-180, 180);
   AffineList t;
   for (int i = 0; i < bones; ++i) {
-    t.push_back(Rigid(Vec3(unit(*rng), unit(*rng), unit(*rng)), angle(*rng),
-                      Vec3(unit(*rng), unit(*rng), unit(*rng))));
+    t.push_back(testing::RigidTransform(Vec3(unit(*rng), unit(*rng), unit(*rng)), angle(*rng),
+                                        Vec3(unit(*rng), unit(*rng), unit(*rng))));
   }
   return t;
 }
@@ -367,7 +355,7 @@ TEST(DualQuaternionSkinning, OnlyWeightRatiosMatterNegativeWeightsIncluded) {
   // All three bones share one rigid T: every blend is (Σ w) q, which normalises to ±q, the same
   // transform, so DQS gives T v for any row with Σ w ≠ 0. LBS gives (Σ w) T v instead (the
   // affine blend keeps the weight sum), equal only where the stored row sums to 1.
-  const Affine one = RotationAbout(Vec3(0.2, -1, 0.7), 123, Vec3(0.3, 0.1, -2));
+  const Affine one = testing::RotationAbout(Vec3(0.2, -1, 0.7), 123, Vec3(0.3, 0.1, -2));
   const AffineList t(3, one);
   const int count = 5;
   MatX3d rest(count, 3), normals(count, 3);
@@ -401,7 +389,7 @@ TEST(DualQuaternionSkinning, OnlyWeightRatiosMatterNegativeWeightsIncluded) {
 
 TEST(DualQuaternionSkinning, VertexWithoutInfluenceStaysAtRest) {
   // Vertex 0 has no nonzero weight; vertex 1's only entry is a zero weight on a scaled bone.
-  const AffineList t = {Rigid(Vec3(1, 2, 3), 60, Vec3(1, 1, 1)),
+  const AffineList t = {testing::RigidTransform(Vec3(1, 2, 3), 60, Vec3(1, 1, 1)),
                         Affine(Eigen::Scaling(3.0, 1.0, 1.0))};
   MatX3d rest(2, 3), normals(2, 3);
   rest << 0.3, 0.2, 0.1, -1, 2, 0.5;
@@ -417,8 +405,8 @@ TEST(DualQuaternionSkinning, WithoutWeightsTheMeshStaysAtRest) {
   MatX3d rest(2, 3), normals(2, 3);
   rest << 0.3, 0.2, 0.1, 1.5, 0, 0;
   normals << 0, 0, 1, 0, 1, 0;
-  const Skinned out =
-      Dqs(rest, normals, rig::SkinWeights(), {Rigid(Vec3::UnitX(), 10, Vec3::Zero())});
+  const Skinned out = Dqs(rest, normals, rig::SkinWeights(),
+                          {testing::RigidTransform(Vec3::UnitX(), 10, Vec3::Zero())});
   EXPECT_EQ(out.fallbacks, 0);
   EXPECT_EQ(out.positions, rest);
   EXPECT_EQ(out.normals, normals);
@@ -429,7 +417,8 @@ TEST(DualQuaternionSkinning, WithoutRestNormalsWritesNoNormals) {
   rest << 1, 0, 0;
   const rig::SkinWeights weights = rig::SkinWeights::FromSparse(1, 1, {0}, {1});
   EXPECT_EQ(DualQuaternionSkinning(rest, MatX3d(), weights,
-                                   {Rigid(Vec3::UnitZ(), 90, Vec3(1, 2, 3))}, &out, &out_normals),
+                                   {testing::RigidTransform(Vec3::UnitZ(), 90, Vec3(1, 2, 3))},
+                                   &out, &out_normals),
             0);
   EXPECT_NEAR((Row(out, 0) - Vec3(1, 3, 3)).norm(), 0, 1e-15);
   EXPECT_EQ(out_normals.rows(), 0);

@@ -8,23 +8,10 @@
 #include <limits>
 #include <random>
 
+#include "tests/support/rig_builders.h"
+
 namespace marionette::skinning {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-Affine Rigid(const Vec3& axis, double degrees, const Vec3& translation) {
-  Affine t = Affine::Identity();
-  t.linear() = Eigen::AngleAxisd(degrees * kPi / 180, axis.normalized()).toRotationMatrix();
-  t.translation() = translation;
-  return t;
-}
-
-// Rotation by `degrees` about the line through `pivot` along `axis`.
-Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot) {
-  return Eigen::Translation3d(pivot) * Rigid(axis, degrees, Vec3::Zero()) *
-         Eigen::Translation3d(-pivot);
-}
 
 double MaxDifference(const Affine& a, const Affine& b) {
   // The 3x4 part entry by entry (GCC 12's AVX-512 reduction of a 4x4 maxCoeff warns falsely).
@@ -41,7 +28,8 @@ TEST(DualQuaternion, FromRigidByHand) {
   // (w, x, y, z), c = √½. d = ½ (0, t) r = ½ (−t·(0,0,c), c t + t × (0,0,c))
   //   = ½ (−3c, c (1,2,3) + c (2,−1,0)) = (−1.5c, 1.5c, 0.5c, 1.5c).
   const double c = std::sqrt(0.5);
-  const DualQuaternion q = DualQuaternion::FromRigid(Rigid(Vec3::UnitZ(), 90, Vec3(1, 2, 3)));
+  const DualQuaternion q =
+      DualQuaternion::FromRigid(testing::RigidTransform(Vec3::UnitZ(), 90, Vec3(1, 2, 3)));
   EXPECT_NEAR((q.real.coeffs() - Eigen::Vector4d(0, 0, c, c)).norm(), 0, 1e-15);
   EXPECT_NEAR((q.dual.coeffs() - Eigen::Vector4d(1.5 * c, 0.5 * c, 1.5 * c, -1.5 * c)).norm(), 0,
               1e-15);
@@ -63,8 +51,8 @@ TEST(DualQuaternion, RandomRigidTransformsRoundTrip) {
   std::uniform_real_distribution<double> unit(-1, 1), angle(-180, 180);
   double worst = 0;
   for (int i = 0; i < 1000; ++i) {
-    const Affine t = Rigid(Vec3(unit(rng), unit(rng), unit(rng)), angle(rng),
-                           Vec3(unit(rng), unit(rng), unit(rng)) * 3);
+    const Affine t = testing::RigidTransform(Vec3(unit(rng), unit(rng), unit(rng)), angle(rng),
+                                             Vec3(unit(rng), unit(rng), unit(rng)) * 3);
     const DualQuaternion q = DualQuaternion::FromRigid(t);
     const Vec3 p(unit(rng), unit(rng), unit(rng));
     worst = std::max(worst, MaxDifference(q.ToAffine(), t));
@@ -77,7 +65,7 @@ TEST(DualQuaternion, RandomRigidTransformsRoundTrip) {
 }
 
 TEST(DualQuaternion, NegatedQuaternionIsTheSameTransform) {
-  const Affine t = Rigid(Vec3(1, -2, 0.5), 130, Vec3(0.2, 0.4, -1));
+  const Affine t = testing::RigidTransform(Vec3(1, -2, 0.5), 130, Vec3(0.2, 0.4, -1));
   DualQuaternion minus = DualQuaternion::Zero();
   minus.AddScaled(-1.0, DualQuaternion::FromRigid(t));
   EXPECT_LE(MaxDifference(minus.ToAffine(), t), 1e-15);
@@ -85,7 +73,7 @@ TEST(DualQuaternion, NegatedQuaternionIsTheSameTransform) {
 
 TEST(DualQuaternion, NormalizedDividesOutTheWeightScale) {
   // 3q and −2q are q (up to sign) after normalisation.
-  const Affine t = Rigid(Vec3(0.3, 1, -1), -75, Vec3(-1, 0.5, 2));
+  const Affine t = testing::RigidTransform(Vec3(0.3, 1, -1), -75, Vec3(-1, 0.5, 2));
   const DualQuaternion q = DualQuaternion::FromRigid(t);
   for (double scale : {3.0, -2.0, 1e-3}) {
     DualQuaternion scaled = DualQuaternion::Zero();
@@ -101,7 +89,8 @@ TEST(DualQuaternion, HalfwayBlendOfAScrewIsHalfTheScrew) {
   // vec(2 d r*)/|r|² = 2 (1+c)/4 / ((1+c)/2) = 1 along z: half the screw.
   DualQuaternion blend = DualQuaternion::Zero();
   blend.AddScaled(0.5, DualQuaternion::Identity());
-  blend.AddScaled(0.5, DualQuaternion::FromRigid(Rigid(Vec3::UnitZ(), 90, Vec3(0, 0, 2))));
+  blend.AddScaled(
+      0.5, DualQuaternion::FromRigid(testing::RigidTransform(Vec3::UnitZ(), 90, Vec3(0, 0, 2))));
   const double c = std::sqrt(0.5);
   EXPECT_NEAR(blend.RealDot(DualQuaternion{blend.dual, blend.real}), -c / 4, 1e-16);
   const DualQuaternion unit = blend.Normalized();
@@ -109,7 +98,9 @@ TEST(DualQuaternion, HalfwayBlendOfAScrewIsHalfTheScrew) {
               unit.RealDot(DualQuaternion{unit.dual, unit.real}));
   EXPECT_NEAR(unit.RealDot(DualQuaternion{unit.dual, unit.real}), 0.0, 1e-16);
   EXPECT_NEAR(unit.RealNorm(), 1.0, 1e-15);
-  EXPECT_LE(MaxDifference(unit.ToAffine(), Rigid(Vec3::UnitZ(), 45, Vec3(0, 0, 1))), 1e-15);
+  EXPECT_LE(
+      MaxDifference(unit.ToAffine(), testing::RigidTransform(Vec3::UnitZ(), 45, Vec3(0, 0, 1))),
+      1e-15);
   // The raw blend converts to the same transform: the 1/|r|² is folded into the conversion.
   EXPECT_LE(MaxDifference(blend.ToAffine(), unit.ToAffine()), 1e-15);
 }
@@ -119,15 +110,16 @@ TEST(DualQuaternion, BlendOfRotationsAboutOnePivotRotatesAboutIt) {
   // circle, so the blend is exactly Rz(60°) about the same pivot.
   const Vec3 pivot(2, -1, 0.5);
   DualQuaternion blend = DualQuaternion::Zero();
-  blend.AddScaled(0.5, DualQuaternion::FromRigid(RotationAbout(Vec3::UnitZ(), 20, pivot)));
-  blend.AddScaled(0.5, DualQuaternion::FromRigid(RotationAbout(Vec3::UnitZ(), 100, pivot)));
-  const Affine expected = RotationAbout(Vec3::UnitZ(), 60, pivot);
+  blend.AddScaled(0.5, DualQuaternion::FromRigid(testing::RotationAbout(Vec3::UnitZ(), 20, pivot)));
+  blend.AddScaled(0.5,
+                  DualQuaternion::FromRigid(testing::RotationAbout(Vec3::UnitZ(), 100, pivot)));
+  const Affine expected = testing::RotationAbout(Vec3::UnitZ(), 60, pivot);
   EXPECT_LE(MaxDifference(blend.Normalized().ToAffine(), expected), 1e-15);
 }
 
 TEST(DualQuaternion, NormalizedRemovesTheDualPartAlongTheRealPart) {
   // Adding k r to d changes only the scalar part of d r*, which Kavan's conversion ignores.
-  const Affine t = Rigid(Vec3(2, 1, 1), 40, Vec3(0.5, -0.5, 1.5));
+  const Affine t = testing::RigidTransform(Vec3(2, 1, 1), 40, Vec3(0.5, -0.5, 1.5));
   DualQuaternion q = DualQuaternion::FromRigid(t);
   q.dual.coeffs() += 0.3 * q.real.coeffs();
   const DualQuaternion unit = q.Normalized();
@@ -136,7 +128,7 @@ TEST(DualQuaternion, NormalizedRemovesTheDualPartAlongTheRealPart) {
 }
 
 TEST(DualQuaternion, IsRigid) {
-  const Affine rotation = Rigid(Vec3(1, 2, 3), 77, Vec3(10, -20, 30));
+  const Affine rotation = testing::RigidTransform(Vec3(1, 2, 3), 77, Vec3(10, -20, 30));
   EXPECT_TRUE(IsRigid(rotation));
   EXPECT_TRUE(IsRigid(Affine::Identity()));
   Affine noisy = rotation;
