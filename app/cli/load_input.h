@@ -26,7 +26,8 @@ struct LoadedInput {
 
 // Reads `path` by its kind: a keyframe file (a name ending in ".keys.json", or a ".json" whose
 // "format" is "marionette-keys") as LoadKeyframeInput does; another ".json" as a seed rig; a
-// ".bvh" as BVH motion (io::BvhRig). Other kinds give an error naming the file.
+// ".bvh" as BVH motion (io::BvhRig); a ".gltf" or ".glb" as its first skin's rig and first
+// animation (gltf::GltfRig). Other kinds give an error naming the file.
 Result<LoadedInput> LoadInput(const std::string& path);
 
 // Reads the keyframe file at `path` and the rig it names (rig.path, relative to the file): the

@@ -9,12 +9,6 @@
 namespace marionette::app {
 namespace {
 
-struct Binding {
-  int key;  // GLFW key code
-  bool ctrl, shift, alt;
-  Action action;
-};
-
 constexpr std::array<Shortcut, 35> kShortcuts = {{
     {"I", "insert keys for the selected bones (all without a selection)", Action::kInsertKey},
     {"Alt+I", "delete the keys at the current frame", Action::kDeleteKey},
@@ -56,7 +50,7 @@ constexpr std::array<Shortcut, 35> kShortcuts = {{
     {"Esc / right click", "cancel the drag or the rotate", Action::kNone},
 }};
 
-constexpr std::array<Binding, 32> kBindings = {{
+constexpr std::array<KeyBinding, 32> kBindings = {{
     {GLFW_KEY_I, false, false, false, Action::kInsertKey},
     {GLFW_KEY_I, false, false, true, Action::kDeleteKey},
     {GLFW_KEY_SPACE, false, false, false, Action::kPlayPause},
@@ -95,8 +89,10 @@ constexpr std::array<Binding, 32> kBindings = {{
 
 std::span<const Shortcut> AllShortcuts() { return kShortcuts; }
 
+std::span<const KeyBinding> AllBindings() { return kBindings; }
+
 Action ShortcutFor(const KeyPress& press) {
-  for (const Binding& b : kBindings) {
+  for (const KeyBinding& b : kBindings) {
     if (press.key == b.key && press.ctrl == b.ctrl && press.shift == b.shift &&
         press.alt == b.alt &&
         (!press.repeat || b.action == Action::kNextFrame || b.action == Action::kPreviousFrame)) {

@@ -17,6 +17,16 @@ struct Shortcut {
 // Every shortcut, in the order Help ▸ Shortcuts lists them.
 std::span<const Shortcut> AllShortcuts();
 
+// A key and its modifiers bound to an action.
+struct KeyBinding {
+  int key;  // GLFW key code
+  bool ctrl, shift, alt;
+  Action action;
+};
+
+// Every binding ShortcutFor looks up.
+std::span<const KeyBinding> AllBindings();
+
 struct KeyPress;
 
 // The action bound to a key press (GLFW key code and modifiers), or kNone. Auto-repeat only

@@ -226,12 +226,6 @@ bool Editor::DeleteKeysAtPlayhead() {
   return true;
 }
 
-bool Editor::SetSelectedInterpolation(animation::Interpolation interpolation) {
-  const std::vector<KeyRef> keys = selection_.keys;
-  return Apply("Set interpolation",
-               [&](DocumentState* s) { SetInterpolation(s, keys, interpolation); });
-}
-
 bool Editor::ResetBone(int bone) {
   std::vector<Vec3> pose = CurrentPose();
   pose[static_cast<size_t>(bone)] =

@@ -91,7 +91,6 @@ class Editor {
   // The keys within half a frame of the playhead on the selected bones (all bones when none is
   // selected); selected keys elsewhere stay selected.
   bool DeleteKeysAtPlayhead();
-  bool SetSelectedInterpolation(animation::Interpolation interpolation);
   // The active bone's rotation back to rest (in the shown pose).
   bool ResetBone(int bone);
   bool ToggleHandle(int bone);

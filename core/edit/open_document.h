@@ -21,10 +21,10 @@ struct OpenedDocument {
 // a rig with its own range (BVH) keeps it.
 std::unique_ptr<Document> DocumentFromSeedRig(io::SeedRig seed, const std::string& path);
 
-// Opens a seed rig (.json with bones), BVH motion (.bvh, io::BvhRig) or a keyframe file (with the
-// rig it names; tracks are matched by bone name and the warnings say what did not match). Errors
-// name the file and the place. Nothing else is touched: a failed open leaves the caller's document
-// as it was.
+// Opens a seed rig (.json with bones), BVH motion (.bvh, io::BvhRig), glTF (.gltf, .glb: its first
+// skin's rig and first animation, gltf::GltfRig) or a keyframe file (with the rig it names; tracks
+// are matched by bone name and the warnings say what did not match). Errors name the file and the
+// place. Nothing else is touched: a failed open leaves the caller's document as it was.
 Result<OpenedDocument> OpenDocument(const std::string& path);
 
 // Saves the document's keys, range and IK handles as a keyframe file at `path` (atomically),

@@ -151,10 +151,8 @@ JsonValue JsonValue::Child(const void* node, std::string step) const {
 
 Error JsonValue::ErrorAt(std::string_view what) const { return MakeError(*file_, path_, what); }
 
-bool JsonValue::IsNull() const { return AsJson(node_).is_null(); }
 bool JsonValue::IsObject() const { return AsJson(node_).is_object(); }
 bool JsonValue::IsArray() const { return AsJson(node_).is_array(); }
-bool JsonValue::IsNumber() const { return AsJson(node_).is_number(); }
 bool JsonValue::IsString() const { return AsJson(node_).is_string(); }
 
 std::string_view JsonValue::TypeName() const {

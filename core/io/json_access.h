@@ -53,10 +53,8 @@ class JsonValue {
   // "<file>: <path>: <what>" (no path part for the root).
   Error ErrorAt(std::string_view what) const;
 
-  bool IsNull() const;
   bool IsObject() const;
   bool IsArray() const;
-  bool IsNumber() const;
   bool IsString() const;
   // "null", "a boolean", "a number", "a string", "an array", "an object".
   std::string_view TypeName() const;

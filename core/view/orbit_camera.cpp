@@ -43,11 +43,6 @@ void OrbitCamera::SetAngles(double yaw_degrees, double pitch_degrees) {
   pitch_degrees_ = ClampPitch(pitch_degrees);
 }
 
-void OrbitCamera::SetFovY(double fov_y_degrees) {
-  assert(fov_y_degrees > 0.0 && fov_y_degrees < 180.0 && "field of view must be in (0, 180)");
-  fov_y_degrees_ = fov_y_degrees;
-}
-
 Mat3 OrbitCamera::Orientation() const {
   // Ry(yaw) · Rx(−pitch): maps (0, 0, 1) to (sin yaw cos pitch, sin pitch, cos yaw cos pitch).
   const Eigen::AngleAxisd yaw(Radians(yaw_degrees_), Vec3::UnitY());

@@ -49,13 +49,10 @@ class OrbitCamera {
   double Near() const { return kNearPerDistance * distance_; }
   double Far() const { return kFarPerDistance * distance_; }
 
-  void SetTarget(const Vec3& target) { target_ = target; }
   // Clamped to [kMinDistance, kMaxDistance].
   void SetDistance(double distance);
   // Yaw is kept in [−180, 180] (the same direction), pitch clamped to [−89, 89].
   void SetAngles(double yaw_degrees, double pitch_degrees);
-  // Vertical field of view, degrees in (0, 180).
-  void SetFovY(double fov_y_degrees);
 
   // Camera position, world space.
   Vec3 Eye() const;

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "app/ui/key_queue.h"
 
@@ -44,8 +45,13 @@ TEST(Shortcuts, KeysMapToTheirActions) {
 }
 
 TEST(Shortcuts, NoTwoBindingsShareAKeyAndModifiers) {
-  std::set<std::string> keys;
-  for (const Shortcut& s : AllShortcuts()) EXPECT_TRUE(keys.insert(s.keys).second) << s.keys;
+  std::set<std::tuple<int, bool, bool, bool>> keys;
+  for (const KeyBinding& b : AllBindings()) {
+    EXPECT_TRUE(keys.insert({b.key, b.ctrl, b.shift, b.alt}).second)
+        << "key " << b.key << " ctrl " << b.ctrl << " shift " << b.shift << " alt " << b.alt;
+  }
+  std::set<std::string> shown;  // and the list shows each key once
+  for (const Shortcut& s : AllShortcuts()) EXPECT_TRUE(shown.insert(s.keys).second) << s.keys;
 }
 
 }  // namespace
