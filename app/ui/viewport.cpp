@@ -271,8 +271,12 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
   frame.skinning = editor.skinning;
-  nonrigid_bones_ = 0;
-  for (const Affine& t : frame.transforms) nonrigid_bones_ += skinning::IsRigid(t) ? 0 : 1;
+  nonrigid_bones_ = 0;  // only DQS cares (its LBS fallback), so LBS frames skip the check
+  for (size_t b = 0;
+       editor.skinning == skinning::SkinningMethod::kDualQuaternion && b < frame.transforms.size();
+       ++b) {
+    nonrigid_bones_ += skinning::IsRigid(frame.transforms[b]) ? 0 : 1;
+  }
   if (options.bones) {
     // While an IK handle is dragged, the bones its chain may move are highlighted.
     const std::vector<int> chain = editor.IkDragChain();
