@@ -42,7 +42,7 @@ const Subject& Beast() {
       s.error = "shared data (seed-rigs/beast.json) not found";
       return s;
     }
-    Result<io::SeedRig> loaded = io::ReadSeedRig((*data / "seed-rigs" / "beast.json").string());
+    Result<io::RigFile> loaded = io::ReadSeedRig((*data / "seed-rigs" / "beast.json").string());
     if (!loaded.ok()) {
       s.error = loaded.error().message;
       return s;

@@ -200,14 +200,14 @@ BenchRig SharedRig(const std::optional<std::filesystem::path>& data, const std::
     r.error = "shared data not found";
     return r;
   }
-  Result<io::SeedRig> loaded = io::ReadSeedRig((*data / "seed-rigs" / (name + ".json")).string());
+  Result<io::RigFile> loaded = io::ReadSeedRig((*data / "seed-rigs" / (name + ".json")).string());
   if (!loaded.ok()) {
     r.error = loaded.error().message;
     return r;
   }
   r.skeleton = loaded->rig.skeleton;
-  if (use_ik_constraints && !loaded->ik_handle_bones.empty()) {
-    r.handle_bones = {loaded->ik_handle_bones.front()};
+  if (use_ik_constraints && !loaded->ik_handles.empty()) {
+    r.handle_bones = {loaded->ik_handles.front().bone};
   } else {
     r.handle_bones = {r.skeleton.size() - 1};
   }

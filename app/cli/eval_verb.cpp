@@ -4,9 +4,9 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
-#include "app/cli/load_input.h"
 #include "core/animation/sample_track.h"
 #include "core/base/error_location.h"
+#include "core/edit/open_rig_file.h"
 #include "core/gltf/gltf_eval_document.h"
 #include "core/io/eval_json_writer.h"
 #include "core/io/file_kind.h"
@@ -108,7 +108,7 @@ MatX3d EveryKthRow(const MatX3d& rows, int k) {
 
 // `root_translation`: the clip's at the sample's time (rest-space units). *fallbacks: the most
 // vertices DQS skinned by LBS in one sample so far.
-io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx,
+io::EvalSample Evaluate(const io::RigFile& input, const std::vector<Vec3>& xzx,
                         const Vec3& root_translation, const EvalOptions& options, int* fallbacks) {
   const rig::Rig& rig = input.rig;
   io::EvalSample sample;
@@ -124,7 +124,7 @@ io::EvalSample Evaluate(const LoadedInput& input, const std::vector<Vec3>& xzx,
   return sample;
 }
 
-io::EvalDocument DocumentHeader(const LoadedInput& input, const EvalOptions& options) {
+io::EvalDocument DocumentHeader(const io::RigFile& input, const EvalOptions& options) {
   io::EvalDocument document;
   document.input = BaseName(input.path);
   document.stride = options.stride;
@@ -140,7 +140,7 @@ io::EvalDocument DocumentHeader(const LoadedInput& input, const EvalOptions& opt
 
 // The samples the options ask for: the --pose, the rest pose, or the animation at each --time.
 // *fallbacks: the most vertices DQS skinned by LBS in one sample.
-Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions& options,
+Result<io::EvalDocument> EvaluateAll(const io::RigFile& input, const EvalOptions& options,
                                      int* fallbacks) {
   io::EvalDocument document = DocumentHeader(input, options);
   const int bone_count = input.rig.skeleton.size();
@@ -166,11 +166,12 @@ Result<io::EvalDocument> EvaluateAll(const LoadedInput& input, const EvalOptions
 
 // INPUT with its own animation; with --anim, the keyframe file's keys instead (and without INPUT,
 // the rig that file names).
-Result<LoadedInput> LoadEvalInput(const EvalOptions& options) {
-  if (options.input.empty()) return LoadKeyframeInput(options.anim_file);
-  Result<LoadedInput> input = LoadInput(options.input);
+Result<io::RigFile> LoadEvalInput(const EvalOptions& options) {
+  const edit::OpenRigFileOptions open{.automatic_weights = options.with_vertices};
+  if (options.input.empty()) return edit::OpenKeyframeFile(options.anim_file, open);
+  Result<io::RigFile> input = edit::OpenRigFile(options.input, open);
   if (!input.ok() || options.anim_file.empty()) return input;
-  const Status keys = ApplyKeyframeFile(options.anim_file, &*input);
+  const Status keys = edit::ApplyKeyframeFile(options.anim_file, &*input);
   if (!keys.ok()) return keys.error();
   return input;
 }
@@ -227,7 +228,7 @@ int RunEval(const std::vector<std::string>& args) {
     }
     return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
   }
-  Result<LoadedInput> input = LoadEvalInput(options);
+  Result<io::RigFile> input = LoadEvalInput(options);
   if (!input.ok()) {
     return ReportError("eval", input.error().message);
   }

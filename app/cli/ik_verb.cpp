@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "app/cli/cli_args.h"
-#include "app/cli/load_input.h"
 #include "core/base/error_location.h"
 #include "core/base/format_number.h"
+#include "core/edit/open_rig_file.h"
 #include "core/ik/fast_solver.h"
 #include "core/ik/seed_solver.h"
 #include "core/io/eval_json_writer.h"
@@ -153,7 +153,7 @@ int ResolveBone(const rig::Skeleton& skeleton, const std::string& text) {
 
 // The chain length of `bone`: the last --chain for it, else the input's handle set-up on it,
 // else 0 (up to the root).
-int ChainOf(const rig::Skeleton& skeleton, const LoadedInput& input, const IkOptions& options,
+int ChainOf(const rig::Skeleton& skeleton, const io::RigFile& input, const IkOptions& options,
             int bone) {
   int length = 0;
   if (const rig::IkHandleSetup* h = rig::FindHandle(input.ik_handles, bone)) length = h->chain;
@@ -163,7 +163,7 @@ int ChainOf(const rig::Skeleton& skeleton, const LoadedInput& input, const IkOpt
   return length;
 }
 
-Result<ik::IkProblem> BuildProblem(const LoadedInput& input, const IkOptions& options) {
+Result<ik::IkProblem> BuildProblem(const io::RigFile& input, const IkOptions& options) {
   const rig::Skeleton& skeleton = input.rig.skeleton;
   ik::IkProblem problem;
   auto resolve = [&](const std::string& text, const char* what) -> Result<int> {
@@ -226,7 +226,7 @@ void AppendTriples(const std::vector<Vec3>& values, std::string* out) {
   out->push_back(']');
 }
 
-std::string IkJson(const LoadedInput& input, const IkOptions& options, const ik::IkResult& r) {
+std::string IkJson(const io::RigFile& input, const IkOptions& options, const ik::IkResult& r) {
   const AffineList transforms = kinematics::PosedTransforms(input.rig.skeleton, r.xzx);
   std::string out = "{\"format\": \"marionette-ik\", \"version\": 1, \"input\": " +
                     io::JsonString(BaseName(input.path)) + ", \"solver\": \"" + options.solver +
@@ -282,7 +282,7 @@ int RunIk(const std::vector<std::string>& args) {
   if (!ParseIkArgs(args, &options, &error)) {
     return Fail(kExitBadInput, error + " (see marionette ik --help)");
   }
-  Result<LoadedInput> input = LoadInput(options.input);
+  Result<io::RigFile> input = edit::OpenRigFile(options.input);
   if (!input.ok()) return Fail(kExitBadInput, input.error().message);
   for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
   const rig::Skeleton& skeleton = input->rig.skeleton;

@@ -7,8 +7,8 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
-#include "app/cli/load_input.h"
 #include "core/base/error_location.h"
+#include "core/edit/open_rig_file.h"
 #include "core/io/file_kind.h"
 #include "core/io/gltf_reader.h"
 
@@ -54,7 +54,7 @@ void DescribeWeights(const rig::Rig& rig, std::ostream& out) {
       << Plural(unweighted, "vertex", "vertices") << " without weight\n";
 }
 
-void DescribeBones(const LoadedInput& input, std::ostream& out) {
+void DescribeBones(const io::RigFile& input, std::ostream& out) {
   const rig::Skeleton& s = input.rig.skeleton;
   out << "  bones:\n";
   for (int i = 0; i < s.size(); ++i) {
@@ -75,12 +75,13 @@ std::string HandleText(const rig::Skeleton& s, const rig::IkHandleSetup& h) {
   return notes.empty() ? text : text + ")";
 }
 
-void Describe(const LoadedInput& input, std::ostream& out) {
+void Describe(const io::RigFile& input, std::ostream& out) {
   const rig::Rig& rig = input.rig;
   const rig::Skeleton& s = rig.skeleton;
   int roots = 0;
   for (const rig::Bone& b : s.bones()) roots += b.parent < 0;
-  out << BaseName(input.path) << ": " << input.kind << " \"" << rig.name << "\"\n";
+  out << BaseName(input.path) << ": " << io::RigFileKindName(input.kind) << " \"" << rig.name
+      << "\"\n";
   out << "  skeleton: " << Plural(s.size(), "bone") << " (" << Plural(roots, "root")
       << "), rest size " << s.RestSize() << "\n";
   if (rig.has_mesh()) {
@@ -135,7 +136,7 @@ int RunInfo(const std::vector<std::string>& args) {
     std::cout << DescribeGltf(*scene, BaseName(args[0]));
     return kExitOk;
   }
-  Result<LoadedInput> input = LoadInput(args[0]);
+  Result<io::RigFile> input = edit::OpenRigFile(args[0], {.automatic_weights = true});
   if (!input.ok()) {
     std::cerr << "marionette info: " << input.error().message << "\n";
     return kExitBadInput;

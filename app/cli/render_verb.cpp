@@ -5,13 +5,13 @@
 #include <sstream>
 
 #include "app/cli/cli_args.h"
-#include "app/cli/load_input.h"
 #include "app/render/bone_drawings.h"
 #include "app/render/hidden_gl_context.h"
 #include "app/render/offscreen_target.h"
 #include "app/render/png_file.h"
 #include "app/render/scene_renderer.h"
 #include "core/animation/sample_track.h"
+#include "core/edit/open_rig_file.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/skinning/skin_mesh.h"
@@ -166,7 +166,7 @@ void PosedBox(const rig::Rig& rig, const AffineList& transforms, skinning::Skinn
   *hi = points.colwise().maxCoeff().transpose();
 }
 
-render::SceneFrame MakeFrame(const LoadedInput& input, const RenderOptions& options,
+render::SceneFrame MakeFrame(const io::RigFile& input, const RenderOptions& options,
                              const AffineList& transforms) {
   render::SceneFrame frame;
   frame.width = options.width;
@@ -189,7 +189,7 @@ render::SceneFrame MakeFrame(const LoadedInput& input, const RenderOptions& opti
   return frame;
 }
 
-int Draw(const LoadedInput& input, const RenderOptions& options) {
+int Draw(const io::RigFile& input, const RenderOptions& options) {
   std::vector<Vec3> xzx;
   animation::SampleClip(input.clip, options.time, input.rig.skeleton.size(), &xzx);
   const AffineList transforms = kinematics::PosedTransforms(
@@ -230,9 +230,9 @@ int RunRender(const std::vector<std::string>& args) {
   if (!ParseRenderArgs(args, &options, &error)) {
     return UsageError("render", error);
   }
-  Result<LoadedInput> input = LoadInput(options.input);
+  Result<io::RigFile> input = edit::OpenRigFile(options.input, {.automatic_weights = true});
   if (input.ok() && !options.anim_file.empty()) {
-    if (Status s = ApplyKeyframeFile(options.anim_file, &*input); !s.ok()) input = s.error();
+    if (Status s = edit::ApplyKeyframeFile(options.anim_file, &*input); !s.ok()) input = s.error();
   }
   if (!input.ok()) {
     return ReportError("render", input.error().message);

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "app/cli/cli_args.h"
-#include "app/cli/load_input.h"
+#include "core/edit/open_rig_file.h"
 #include "core/io/dmat_writer.h"
 #include "core/skinning/bone_heat_weights.h"
 
@@ -63,7 +63,7 @@ int RunWeights(const std::vector<std::string>& args) {
   WeightsOptions options;
   std::string error;
   if (!ParseWeightsArgs(args, &options, &error)) return UsageError("weights", error);
-  Result<LoadedInput> input = LoadInput(options.input);
+  Result<io::RigFile> input = edit::OpenRigFile(options.input);
   if (!input.ok()) return ReportError("weights", input.error().message);
   const rig::Rig& rig = input->rig;
   if (!rig.has_mesh()) return ReportError("weights", options.input + ": the rig has no mesh");

@@ -7,7 +7,7 @@
 
 #include "core/base/result.h"
 #include "core/edit/document.h"
-#include "core/io/seed_rig_reader.h"
+#include "core/io/rig_file.h"
 
 namespace marionette::edit {
 
@@ -16,15 +16,14 @@ struct OpenedDocument {
   std::vector<std::string> warnings;  // to show the user (e.g. a missing weight file)
 };
 
-// A document for a seed rig: its fk_animation becomes the clip, its ik_constraints the IK
-// handles, 24 fps, and a range from frame 0 to the last key (rounded up; 48 frames without keys);
-// a rig with its own range (BVH) keeps it.
-std::unique_ptr<Document> DocumentFromSeedRig(io::SeedRig seed, const std::string& path);
+// A document for an opened file: its clip, its IK handles, and its own range (BVH, keyframe
+// files) or else 24 fps from frame 0 to the last key (rounded up; 48 frames without keys). A
+// keyframe file's document keeps the path of the rig it names.
+std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file);
 
-// Opens a seed rig (.json with bones), BVH motion (.bvh, io::BvhRig), glTF (.gltf, .glb: its first
-// skin's rig and first animation, gltf::GltfRig) or a keyframe file (with the rig it names; tracks
-// are matched by bone name and the warnings say what did not match). Errors name the file and the
-// place. Nothing else is touched: a failed open leaves the caller's document as it was.
+// Opens `path` as OpenRigFile does (any kind; automatic weights for a mesh without any) and makes
+// its document. Errors name the file and the place. Nothing else is touched: a failed open leaves
+// the caller's document as it was.
 Result<OpenedDocument> OpenDocument(const std::string& path);
 
 // Saves the document's keys, range and IK handles as a keyframe file at `path` (atomically),

@@ -243,7 +243,7 @@ void AppendPrimitive(const io::GltfPrimitive& p, const rig::Skeleton& skeleton, 
 }
 
 // The primitives of every node that uses skin 0, as the rig's mesh and weights.
-void AddMesh(const GltfScene& scene, int joint_count, io::SeedRig* out) {
+void AddMesh(const GltfScene& scene, int joint_count, io::RigFile* out) {
   std::vector<int32_t> bones;
   std::vector<double> weights;
   bool others = false;
@@ -265,7 +265,7 @@ void AddMesh(const GltfScene& scene, int joint_count, io::SeedRig* out) {
 
 // The first root joint's translation as the clip's root translation: τ(t) = W · T(t) − p, with
 // W its parent's global rest transform, T its node's translation and p its bind position.
-void AddRootTranslation(const Joints& j, int animation, io::SeedRig* out) {
+void AddRootTranslation(const Joints& j, int animation, io::RigFile* out) {
   const int root =
       static_cast<int>(std::find(j.parents.begin(), j.parents.end(), -1) - j.parents.begin());
   if (root >= static_cast<int>(j.nodes.size())) return;
@@ -319,7 +319,7 @@ double Deviation(const GltfChannel& channel, const Vec3& expected) {
 
 // One warning per channel whose motion the rig cannot hold, and per joint whose own node
 // transform does not keep the bind pose.
-void WarnAboutWhatIsLeftOut(const Joints& j, int animation, double size, io::SeedRig* out) {
+void WarnAboutWhatIsLeftOut(const Joints& j, int animation, double size, io::RigFile* out) {
   const GltfScene& scene = *j.scene;
   const double tolerance = 1e-5 * size;  // the evaluation check's bound (1e-5 × size)
   const int root =
@@ -368,12 +368,12 @@ void WarnAboutWhatIsLeftOut(const Joints& j, int animation, double size, io::See
 
 }  // namespace
 
-Result<io::SeedRig> GltfRig(const GltfScene& scene, int animation, std::string_view file) {
+Result<io::RigFile> GltfRig(const GltfScene& scene, int animation, std::string_view file) {
   if (scene.skins.empty()) return MakeError(file, "", "no skin: there is no skeleton to pose");
   const Joints joints = ReadJoints(scene);
   Result<rig::Skeleton> skeleton = rig::Skeleton::Create(JointBones(joints), file);
   if (!skeleton.ok()) return skeleton.error();
-  io::SeedRig out;
+  io::RigFile out;
   std::string name(BaseName(file));
   if (const size_t dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
   out.rig.name = name;
@@ -394,7 +394,7 @@ Result<io::SeedRig> GltfRig(const GltfScene& scene, int animation, std::string_v
   return out;
 }
 
-Result<io::SeedRig> ReadGltfRig(const std::string& path) {
+Result<io::RigFile> ReadGltfRig(const std::string& path) {
   Result<GltfScene> scene = io::ReadGltf(path);
   if (!scene.ok()) return scene.error();
   return GltfRig(*scene, scene->animations.empty() ? -1 : 0, BaseName(path));

@@ -29,15 +29,15 @@
 
 #include "core/base/result.h"
 #include "core/io/gltf_scene.h"
-#include "core/io/seed_rig_reader.h"
+#include "core/io/rig_file.h"
 
 namespace marionette::gltf {
 
 // `animation`: an index into scene.animations, −1 for none. Errors name `file`: a scene without
 // a skin, or joints that do not form a valid skeleton.
-Result<io::SeedRig> GltfRig(const io::GltfScene& scene, int animation, std::string_view file);
+Result<io::RigFile> GltfRig(const io::GltfScene& scene, int animation, std::string_view file);
 
 // io::ReadGltf then GltfRig with the first animation (if any).
-Result<io::SeedRig> ReadGltfRig(const std::string& path);
+Result<io::RigFile> ReadGltfRig(const std::string& path);
 
 }  // namespace marionette::gltf

@@ -94,7 +94,7 @@ std::vector<animation::TranslationKey> RootTranslation(const BvhFile& bvh, int r
   return keys;
 }
 
-void AddMotion(const BvhFile& bvh, std::string_view file, SeedRig* out) {
+void AddMotion(const BvhFile& bvh, std::string_view file, RigFile* out) {
   bool translated = false;
   for (int j = 0; j < static_cast<int>(bvh.joints.size()); ++j) {
     const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
@@ -115,7 +115,7 @@ void AddMotion(const BvhFile& bvh, std::string_view file, SeedRig* out) {
 
 }  // namespace
 
-Result<SeedRig> BvhRig(const BvhFile& bvh, std::string_view file) {
+Result<RigFile> BvhRig(const BvhFile& bvh, std::string_view file) {
   const std::vector<Vec3> rest = RestPositions(bvh);
   std::vector<rig::Bone> bones;
   for (int j = 0; j < static_cast<int>(bvh.joints.size()); ++j) {
@@ -123,7 +123,7 @@ Result<SeedRig> BvhRig(const BvhFile& bvh, std::string_view file) {
   }
   Result<rig::Skeleton> skeleton = rig::Skeleton::Create(std::move(bones), file);
   if (!skeleton.ok()) return skeleton.error();
-  SeedRig out;
+  RigFile out;
   std::string name(BaseName(file));
   if (const size_t dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
   out.rig.name = name;
@@ -135,7 +135,7 @@ Result<SeedRig> BvhRig(const BvhFile& bvh, std::string_view file) {
   return out;
 }
 
-Result<SeedRig> ReadBvhRig(const std::string& path) {
+Result<RigFile> ReadBvhRig(const std::string& path) {
   Result<BvhFile> bvh = ReadBvh(path);
   if (!bvh.ok()) return bvh.error();
   return BvhRig(*bvh, BaseName(path));

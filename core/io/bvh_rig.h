@@ -22,15 +22,15 @@
 
 #include "core/base/result.h"
 #include "core/io/bvh_reader.h"
-#include "core/io/seed_rig_reader.h"
+#include "core/io/rig_file.h"
 
 namespace marionette::io {
 
 // The rig (skeleton only: no mesh, no weights, no IK handles), clip and range of `bvh`. `file`
 // names the rig, the clip and the warnings. Errors (from rig::Skeleton::Create) name `file`.
-Result<SeedRig> BvhRig(const BvhFile& bvh, std::string_view file);
+Result<RigFile> BvhRig(const BvhFile& bvh, std::string_view file);
 
 // ReadBvh then BvhRig.
-Result<SeedRig> ReadBvhRig(const std::string& path);
+Result<RigFile> ReadBvhRig(const std::string& path);
 
 }  // namespace marionette::io

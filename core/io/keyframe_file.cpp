@@ -200,16 +200,16 @@ bool IsKeyframeFile(const std::string& path) {
   if (path.ends_with(".keys.json")) return true;
   if (fs::path(path).extension() != ".json") return false;
   const Result<JsonDocument> json = JsonDocument::Read(path);
-  if (!json.ok()) return false;
-  const std::optional<JsonValue> format = json->root().Find("format");
-  if (!format || !format->IsString()) return false;
-  return *format->String() == kKeyframeFormat;
+  return json.ok() && HasKeyframeFormat(*json);
 }
 
-Result<std::string> ReadKeyframeRigPath(const std::string& path) {
-  const Result<JsonDocument> json = JsonDocument::Read(path);
-  if (!json.ok()) return json.error();
-  const JsonValue root = json->root();
+bool HasKeyframeFormat(const JsonDocument& json) {
+  const std::optional<JsonValue> format = json.root().Find("format");
+  return format && format->IsString() && *format->String() == kKeyframeFormat;
+}
+
+Result<KeyframeJson> KeyframeJsonFrom(JsonDocument json, const std::string& path) {
+  const JsonValue root = json.root();
   const Result<int> version = CheckKeyframeHeader(root);
   if (!version.ok()) return version.error();
   const Result<KeyframeRigReference> reference = ReadKeyframeRigReference(root);
@@ -221,7 +221,19 @@ Result<std::string> ReadKeyframeRigPath(const std::string& path) {
                                                  " not found (looked for " + resolved.string() +
                                                  ")");
   }
-  return resolved.string();
+  return KeyframeJson{std::move(json), *version, resolved.string()};
+}
+
+Result<KeyframeJson> ReadKeyframeJson(const std::string& path) {
+  Result<JsonDocument> json = JsonDocument::Read(path);
+  if (!json.ok()) return json.error();
+  return KeyframeJsonFrom(std::move(json).value(), path);
+}
+
+Result<std::string> ReadKeyframeRigPath(const std::string& path) {
+  Result<KeyframeJson> keys = ReadKeyframeJson(path);
+  if (!keys.ok()) return keys.error();
+  return std::move(keys->rig_path);
 }
 
 Result<KeyframeLoad> ReadKeyframeFile(const std::string& path, const rig::Skeleton& skeleton) {

@@ -9,6 +9,7 @@
 #include "core/animation/time_range.h"
 #include "core/animation/track.h"
 #include "core/base/result.h"
+#include "core/io/json_access.h"
 #include "core/rig/ik_handle_setup.h"
 #include "core/rig/skeleton.h"
 
@@ -43,6 +44,8 @@ struct KeyframeLoad {
 // Whether `path` names a keyframe file: its name ends in ".keys.json", or it is a ".json" file
 // whose top-level "format" is "marionette-keys". False for files that cannot be read or parsed.
 bool IsKeyframeFile(const std::string& path);
+// Whether parsed JSON is a keyframe file's: its top-level "format" is "marionette-keys".
+bool HasKeyframeFormat(const JsonDocument& json);
 
 // The rig path a keyframe file names, resolved against the file's folder (to load that rig
 // before ReadKeyframeText). Checks the format and version first. Errors name the file and JSON
@@ -57,6 +60,21 @@ Result<std::string> ReadKeyframeRigPath(const std::string& path);
 // after it without ".keys.json" (or its extension). The rules: docs/KEYFRAME_FILE.md.
 Result<KeyframeLoad> ReadKeyframeText(std::string_view text, std::string_view file,
                                       const rig::Skeleton& skeleton);
+
+// A keyframe file parsed once, before its rig is read: the header checked and the rig file it
+// names found.
+struct KeyframeJson {
+  JsonDocument json;
+  int version = 0;
+  std::string rig_path;  // rig.path resolved against the keyframe file's folder
+};
+
+// Reads and parses the keyframe file at `path` (errors as ReadKeyframeRigPath's).
+Result<KeyframeJson> ReadKeyframeJson(const std::string& path);
+// The same for JSON already parsed from `path`.
+Result<KeyframeJson> KeyframeJsonFrom(JsonDocument json, const std::string& path);
+// The parsed file matched to `skeleton`, as ReadKeyframeText does.
+Result<KeyframeLoad> MatchKeyframeJson(const KeyframeJson& keys, const rig::Skeleton& skeleton);
 
 // Reads and parses the file at `path`.
 Result<KeyframeLoad> ReadKeyframeFile(const std::string& path, const rig::Skeleton& skeleton);

@@ -1,4 +1,5 @@
-// ReadKeyframeText (declared in keyframe_file.h): validation and matching by bone name.
+// ReadKeyframeText and MatchKeyframeJson (declared in keyframe_file.h): validation and matching by
+// bone name.
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -425,6 +426,13 @@ Result<KeyframeLoad> ReadKeyframeText(std::string_view text, std::string_view fi
   if (!version.ok()) return version.error();
   KeyframeLoad load;
   const Status body = ReadBody(root, *version, file, skeleton, &load);
+  if (!body.ok()) return body.error();
+  return load;
+}
+
+Result<KeyframeLoad> MatchKeyframeJson(const KeyframeJson& keys, const rig::Skeleton& skeleton) {
+  KeyframeLoad load;
+  const Status body = ReadBody(keys.json.root(), keys.version, keys.json.file(), skeleton, &load);
   if (!body.ok()) return body.error();
   return load;
 }

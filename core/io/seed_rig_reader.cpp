@@ -116,7 +116,7 @@ Status ReadModel(const JsonValue& root, const fs::path& folder, rig::Rig* rig) {
   return Status::Ok();
 }
 
-Status ReadWeights(const JsonValue& root, const fs::path& folder, SeedRig* seed) {
+Status ReadWeights(const JsonValue& root, const fs::path& folder, RigFile* seed) {
   const Result<std::optional<fs::path>> path = SectionFile(root, "weights", folder);
   if (!path.ok()) return path.error();
   if (!path->has_value()) return Status::Ok();
@@ -224,7 +224,7 @@ Result<std::vector<int>> ReadIkHandles(const JsonValue& root, const rig::Skeleto
 }
 
 Status ReadRigParts(const JsonValue& root, std::string_view file, const fs::path& folder,
-                    SeedRig* seed) {
+                    RigFile* seed) {
   Result<rig::Skeleton> skeleton = ReadSkeleton(root, file);
   if (!skeleton.ok()) return skeleton.error();
   seed->rig.skeleton = std::move(skeleton).value();
@@ -236,23 +236,27 @@ Status ReadRigParts(const JsonValue& root, std::string_view file, const fs::path
   seed->clip = std::move(clip).value();
   Result<std::vector<int>> handles = ReadIkHandles(root, seed->rig.skeleton);
   if (!handles.ok()) return handles.error();
-  seed->ik_handle_bones = std::move(handles).value();
+  for (const int bone : *handles) seed->ik_handles.push_back({bone, false});
   return Status::Ok();
 }
 
 }  // namespace
 
-Result<SeedRig> ReadSeedRig(const std::string& json_path) {
+Result<RigFile> ReadSeedRig(const std::string& json_path) {
   const Result<JsonDocument> document = JsonDocument::Read(json_path);
   if (!document.ok()) return document.error();
-  const JsonValue root = document->root();
+  return ReadSeedRig(*document, json_path);
+}
+
+Result<RigFile> ReadSeedRig(const JsonDocument& document, const std::string& json_path) {
+  const JsonValue root = document.root();
   if (!root.IsObject()) {
     return root.ErrorAt("expected an object with \"bones\" (got " + std::string(root.TypeName()) +
                         ")");
   }
-  SeedRig seed;
+  RigFile seed;
   const Status status =
-      ReadRigParts(root, document->file(), fs::path(json_path).parent_path(), &seed);
+      ReadRigParts(root, document.file(), fs::path(json_path).parent_path(), &seed);
   if (!status.ok()) return status.error();
   seed.rig.name = fs::path(json_path).stem().string();
   seed.clip.name = seed.rig.name;

@@ -28,4 +28,11 @@ inline const IkHandleSetup* FindHandle(std::span<const IkHandleSetup> handles, i
   return nullptr;
 }
 
+// The bones of `handles`, in order.
+inline std::vector<int> HandleBones(std::span<const IkHandleSetup> handles) {
+  std::vector<int> bones;
+  for (const IkHandleSetup& handle : handles) bones.push_back(handle.bone);
+  return bones;
+}
+
 }  // namespace marionette::rig

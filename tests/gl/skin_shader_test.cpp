@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "app/cli/default_character_path.h"
-#include "app/cli/load_input.h"
 #include "app/render/gl_program.h"
 #include "app/render/skinned_mesh_gpu.h"
 #include "core/animation/sample_track.h"
+#include "core/edit/open_rig_file.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/pose.h"
 #include "core/skinning/skin_mesh.h"
@@ -92,7 +92,7 @@ class SkinShaderTest : public ::testing::Test {
 };
 
 // The rest pose, `count` random poses inside the limits, and the clip at a few times.
-std::vector<std::vector<Vec3>> Poses(const cli::LoadedInput& input, int count) {
+std::vector<std::vector<Vec3>> Poses(const io::RigFile& input, int count) {
   const rig::Skeleton& skeleton = input.rig.skeleton;
   std::vector<std::vector<Vec3>> poses = {std::vector<Vec3>(skeleton.size(), Vec3::Zero())};
   std::mt19937 rng(11);
@@ -132,7 +132,8 @@ TEST_F(SkinShaderTest, DenseNegativeWeightsMatchTheCpuReference) {
 }
 
 TEST_F(SkinShaderTest, DefaultCharacterMatchesTheCpuReference) {
-  Result<cli::LoadedInput> input = cli::LoadInput(cli::DefaultCharacterPath());
+  Result<io::RigFile> input =
+      edit::OpenRigFile(cli::DefaultCharacterPath(), {.automatic_weights = true});
   ASSERT_TRUE(input.ok()) << input.error().message;
   ExpectGpuMatchesCpu(input->rig, Poses(*input, 4));
 }
@@ -141,7 +142,8 @@ TEST_F(SkinShaderTest, SeedRigsMatchTheCpuReference) {
   for (const char* name : {"robot-arm", "ikea-lamp", "beast"}) {
     const std::string file = std::string("seed-rigs/") + name + ".json";
     MARIONETTE_REQUIRE_SHARED_DATA(file);
-    Result<cli::LoadedInput> input = cli::LoadInput(testing::SharedDataPath(file));
+    Result<io::RigFile> input =
+        edit::OpenRigFile(testing::SharedDataPath(file), {.automatic_weights = true});
     ASSERT_TRUE(input.ok()) << input.error().message;
     ExpectGpuMatchesCpu(input->rig, Poses(*input, 3));
   }

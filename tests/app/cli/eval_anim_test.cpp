@@ -84,7 +84,7 @@ std::vector<Vec3> RobotArmAt(double t) {
 TEST(EvalAnim, RobotArmKeyframeFileMatchesHandAngles) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
   const std::string rig_path = testing::SharedDataPath("seed-rigs/robot-arm.json");
-  const io::SeedRig seed = io::ReadSeedRig(rig_path).value();
+  const io::RigFile seed = io::ReadSeedRig(rig_path).value();
   const std::string dir = testing::MakeTempDir("eval-anim");
   const std::string keys = dir + "/arm.keys.json";
   const std::string relative = fs::relative(rig_path, dir).string();

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "app/cli/default_character_path.h"
-#include "app/cli/load_input.h"
+#include "core/edit/open_rig_file.h"
 #include "core/io/seed_rig_reader.h"
 #include "core/io/seed_rig_writer.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -68,7 +68,7 @@ TEST(EvalVerb, RobotArmAtOneSecondMatchesHandAngles) {
   ASSERT_EQ(doc["samples"].size(), 2u);
   EXPECT_EQ(doc["samples"][0]["time"], 1.0);
 
-  const io::SeedRig seed = io::ReadSeedRig(rig_path).value();
+  const io::RigFile seed = io::ReadSeedRig(rig_path).value();
   const rig::Skeleton& s = seed.rig.skeleton;
   AffineList t;
   kinematics::ForwardKinematics(s, kinematics::PoseFromEulerAngles(RobotArmAtOneSecond()), &t);
@@ -191,7 +191,7 @@ TEST(EvalVerb, EveryRigFollowsThePlainWeightedSum) {
   }
   std::mt19937 rng(29);
   for (const std::string& input : inputs) {
-    Result<cli::LoadedInput> loaded = cli::LoadInput(input);
+    Result<io::RigFile> loaded = edit::OpenRigFile(input, {.automatic_weights = true});
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     const rig::Rig& rig = loaded->rig;
     std::vector<Vec3> xzx(static_cast<size_t>(rig.skeleton.size()));

@@ -59,7 +59,7 @@ TEST(IkVerb, FastSolverReachesTheTargetAndTheReportedTipsMatchFk) {
   const json doc = json::parse(in);
   EXPECT_EQ(doc["solver"], "fast");
   EXPECT_EQ(doc["stop_reason"], "converged");
-  const io::SeedRig seed =
+  const io::RigFile seed =
       io::ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json")).value();
   const std::vector<Vec3> pose = PoseOf(doc);
   const Vec3 tip = TipOf(seed.rig.skeleton, pose, 4);

@@ -37,6 +37,8 @@ struct GoldenCase {
   std::string arguments;  // with {shared}, {data} and {out} still in place
 };
 
+void PrintTo(const GoldenCase& golden, std::ostream* out) { *out << golden.name; }
+
 std::vector<GoldenCase> ReadCases() {
   std::vector<GoldenCase> cases;
   std::ifstream in(kGoldenDir + "/verbs.cases");

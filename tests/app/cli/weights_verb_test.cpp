@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/cli/default_character_path.h"
-#include "app/cli/load_input.h"
+#include "core/edit/open_rig_file.h"
 #include "core/io/dmat_reader.h"
 #include "core/io/seed_rig_writer.h"
 #include "core/skinning/bone_heat_weights.h"
@@ -26,7 +26,7 @@ TEST(WeightsVerb, WritesTheBoneHeatWeightsOfTheDefaultCharacter) {
   const Result<Eigen::MatrixXd> written = io::ReadDmat(out);
   ASSERT_TRUE(written.ok()) << written.error().message;
 
-  Result<cli::LoadedInput> loaded = cli::LoadInput(input);
+  Result<io::RigFile> loaded = edit::OpenRigFile(input, {.automatic_weights = true});
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const rig::Rig& rig = loaded->rig;
   const Result<rig::SkinWeights> expected = skinning::BoneHeatWeights(rig.mesh, rig.skeleton);

@@ -105,7 +105,7 @@ TEST(SampleTrack, RobotArmSpinIsNotWrapped) {
   // m1 = (0 − 0)/1 = 0: c = ⅛·½·(−720) + ½·(−360) = −225; at 0.5 s exactly −360. At 0.75 s the
   // key at 1 s has m2 = (0 − (−360))/(5 − 0.5) = 80: c = ½·(−360) − ⅛·½·80 = −185.
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
-  Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  Result<io::RigFile> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const Track* spin = seed->clip.FindTrack(6);
   ASSERT_NE(spin, nullptr);

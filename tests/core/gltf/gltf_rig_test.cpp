@@ -55,7 +55,7 @@ TEST_P(GltfRigSamples, SkinsAsTheSpecificationSaysAtEveryTime) {
     std::erase_if(scene->animations[static_cast<size_t>(animation)].channels,
                   [](const io::GltfChannel& c) { return c.path != io::GltfPath::kRotation; });
   }
-  const Result<io::SeedRig> rig = GltfRig(*scene, animation, GetParam().file);
+  const Result<io::RigFile> rig = GltfRig(*scene, animation, GetParam().file);
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   for (const std::string& warning : rig->warnings) std::printf("  warning: %s\n", warning.c_str());
   EXPECT_EQ(rig->warnings.size(), GetParam().warnings);
@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(Samples, GltfRigSamples,
 TEST(GltfRig, ScaleAndChildTranslationChannelsAreNamedInWarnings) {
   const std::string path = "gltf/SkinSamplerTest/SkinSamplerTest.gltf";
   MARIONETTE_REQUIRE_SHARED_DATA(path);
-  const Result<io::SeedRig> rig = ReadGltfRig(testing::SharedDataPath(path));
+  const Result<io::RigFile> rig = ReadGltfRig(testing::SharedDataPath(path));
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   EXPECT_EQ(rig->warnings,
             (std::vector<std::string>{
@@ -128,7 +128,7 @@ TEST(GltfRig, ScaleAndChildTranslationChannelsAreNamedInWarnings) {
 TEST(GltfRig, AFileWithoutASkinIsAnError) {
   const std::string path = "gltf/InterpolationTest/InterpolationTest.glb";
   MARIONETTE_REQUIRE_SHARED_DATA(path);
-  const Result<io::SeedRig> rig = ReadGltfRig(testing::SharedDataPath(path));
+  const Result<io::RigFile> rig = ReadGltfRig(testing::SharedDataPath(path));
   ASSERT_FALSE(rig.ok());
   EXPECT_EQ(rig.error().message, "InterpolationTest.glb: no skin: there is no skeleton to pose");
 }

@@ -124,7 +124,7 @@ TEST(RigGltfScene, TheDefaultCharactersWaveComesBackAtEveryFrame) {
 
 TEST(RigGltfScene, TheRobotArmsClipComesBackAtEveryFrame) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
-  Result<io::SeedRig> arm = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  Result<io::RigFile> arm = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
   ASSERT_TRUE(arm.ok()) << arm.error().message;
   ASSERT_FALSE(arm->clip.tracks.empty());
   const Reimport r = ExportAndCompare(arm->rig, arm->clip, {24.0, 0, 144}, "arm.glb");
@@ -138,7 +138,7 @@ TEST(RigGltfScene, AGltfCharactersQuaternionTracksComeBackAtEveryFrame) {
   for (const char* file :
        {"gltf/RiggedFigure/RiggedFigure.glb", "gltf/SkinSamplerTest/SkinSamplerTest.gltf"}) {
     MARIONETTE_REQUIRE_SHARED_DATA(file);
-    Result<io::SeedRig> rig = ReadGltfRig(testing::SharedDataPath(file));
+    Result<io::RigFile> rig = ReadGltfRig(testing::SharedDataPath(file));
     ASSERT_TRUE(rig.ok()) << rig.error().message;
     ASSERT_TRUE(rig->clip.tracks.at(0).quaternion);
     const int end = static_cast<int>(std::ceil(rig->clip.EndTime() * 24));
@@ -150,7 +150,7 @@ TEST(RigGltfScene, AGltfCharactersQuaternionTracksComeBackAtEveryFrame) {
 
 TEST(RigGltfScene, BvhMotionWithRootTranslationComesBackAtEveryFrame) {
   const std::string path = std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/valid.bvh";
-  Result<io::SeedRig> bvh = io::ReadBvhRig(path);
+  Result<io::RigFile> bvh = io::ReadBvhRig(path);
   ASSERT_TRUE(bvh.ok()) << bvh.error().message;
   const Reimport r = ExportAndCompare(bvh->rig, bvh->clip, *bvh->range, "valid.glb");
   EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);

@@ -87,8 +87,8 @@ TEST(FastSolver, ReachesReachableTargetsOnEverySeedRig) {
   for (const char* name : {"robot-arm", "ikea-lamp", "beast"}) {
     const std::string path = std::string("seed-rigs/") + name + ".json";
     if (!testing::HasSharedData(path)) continue;
-    const io::SeedRig seed = io::ReadSeedRig(testing::SharedDataPath(path)).value();
-    std::vector<int> handles = seed.ik_handle_bones;
+    const io::RigFile seed = io::ReadSeedRig(testing::SharedDataPath(path)).value();
+    std::vector<int> handles = rig::HandleBones(seed.ik_handles);
     if (handles.empty()) handles = {seed.rig.skeleton.size() - 1};  // robot-arm: its last bone
     for (bool warm : {false, true}) {
       const double rate = ReachableSuccessRate(seed.rig.skeleton, handles, warm, 1000, &rng);

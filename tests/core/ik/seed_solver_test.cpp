@@ -13,7 +13,7 @@ namespace {
 
 TEST(SeedSolver, IkeaLampEnergyHistoryMatchesTheLecture) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/ikea-lamp.json");
-  const io::SeedRig seed =
+  const io::RigFile seed =
       io::ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json")).value();
   const rig::Skeleton& s = seed.rig.skeleton;
   IkProblem problem;
@@ -32,7 +32,7 @@ TEST(SeedSolver, IkeaLampEnergyHistoryMatchesTheLecture) {
 
 TEST(SeedSolver, IsDeterministicAndRespectsLimits) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/ikea-lamp.json");
-  const io::SeedRig seed =
+  const io::RigFile seed =
       io::ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json")).value();
   const rig::Skeleton& s = seed.rig.skeleton;
   IkProblem problem;

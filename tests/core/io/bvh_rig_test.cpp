@@ -18,7 +18,7 @@ std::string CorpusFile(const std::string& name) {
 }
 
 // Posed-space transforms of the rig at time t: the clip's angles and root translation.
-AffineList RigTransforms(const SeedRig& rig, double t) {
+AffineList RigTransforms(const RigFile& rig, double t) {
   std::vector<Vec3> xzx;
   animation::SampleClip(rig.clip, t, rig.rig.skeleton.size(), &xzx);
   return kinematics::PosedTransforms(rig.rig.skeleton, xzx,
@@ -29,7 +29,7 @@ AffineList RigTransforms(const SeedRig& rig, double t) {
 // (0, 2, 0). In frame 1 (t = 0.5 s) the root moves 1 along z and the spine turns 90° about z,
 // so the spine's tip goes from (0, 2, 0) to (0, 1.5, 1) + Rz(90°)(0, 0.5, 0) = (−0.5, 1.5, 1).
 TEST(BvhRig, BonesFromTheOffsetsAndMotionFromTheFrames) {
-  Result<SeedRig> rig = ReadBvhRig(CorpusFile("valid.bvh"));
+  Result<RigFile> rig = ReadBvhRig(CorpusFile("valid.bvh"));
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   const rig::Skeleton& s = rig->rig.skeleton;
   ASSERT_EQ(s.size(), 2);
@@ -93,7 +93,7 @@ Affine BvhGlobal(const BvhFile& bvh, int j, int f) {
 TEST(BvhRig, EveryFrameMovesEveryJointAsTheFileSays) {
   Result<BvhFile> bvh = ParseBvh(RandomMotionBvh(24), "random.bvh");
   ASSERT_TRUE(bvh.ok()) << bvh.error().message;
-  Result<SeedRig> rig = BvhRig(*bvh, "random.bvh");
+  Result<RigFile> rig = BvhRig(*bvh, "random.bvh");
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   const rig::Skeleton& s = rig->rig.skeleton;
   ASSERT_EQ(s.size(), 4);
@@ -142,7 +142,7 @@ Frame Time: 0.1
 )",
                                  "arm.bvh");
   ASSERT_TRUE(bvh.ok()) << bvh.error().message;
-  Result<SeedRig> rig = BvhRig(*bvh, "arm.bvh");
+  Result<RigFile> rig = BvhRig(*bvh, "arm.bvh");
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   ASSERT_EQ(rig->warnings.size(), 1u);
   EXPECT_EQ(rig->warnings[0],

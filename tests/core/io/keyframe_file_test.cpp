@@ -272,7 +272,7 @@ TEST(KeyframeFile, RootTranslationTimesMustIncrease) {
 
 TEST(KeyframeFile, RobotArmClipRoundTrip) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
-  const SeedRig seed = ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json")).value();
+  const RigFile seed = ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json")).value();
   // Computed independently from robot-arm.json with "%.17g" text and FNV-1a.
   EXPECT_EQ(SkeletonFingerprint(seed.rig.skeleton), "97af35a7b4bbb67a");
   KeyframeDocument document;

@@ -24,13 +24,13 @@ void ExpectRigidWeights(const rig::Rig& rig) {
   }
 }
 
-Result<SeedRig> ReadShared(const std::string& name) {
+Result<RigFile> ReadShared(const std::string& name) {
   return ReadSeedRig(testing::SharedDataPath("seed-rigs/" + name));
 }
 
 TEST(SeedRigReaderShared, RobotArm) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
-  const Result<SeedRig> seed = ReadShared("robot-arm.json");
+  const Result<RigFile> seed = ReadShared("robot-arm.json");
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Rig& rig = seed->rig;
   EXPECT_EQ(rig.name, "robot-arm");
@@ -46,7 +46,7 @@ TEST(SeedRigReaderShared, RobotArm) {
   EXPECT_EQ(rig.mesh.triangle_count(), 9268);
   ExpectRigidWeights(rig);
   EXPECT_TRUE(seed->warnings.empty());
-  EXPECT_TRUE(seed->ik_handle_bones.empty());
+  EXPECT_TRUE(rig::HandleBones(seed->ik_handles).empty());
 
   const animation::Clip& clip = seed->clip;
   ASSERT_EQ(clip.tracks.size(), 5u);
@@ -72,22 +72,23 @@ TEST(SeedRigReaderShared, RobotArm) {
 
 TEST(SeedRigReaderShared, IkeaLamp) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/ikea-lamp.json");
-  const Result<SeedRig> seed = ReadShared("ikea-lamp.json");
+  const Result<RigFile> seed = ReadShared("ikea-lamp.json");
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_EQ(seed->rig.name, "ikea-lamp");
   EXPECT_EQ(seed->rig.skeleton.size(), 5);
   EXPECT_EQ(seed->rig.mesh.vertex_count(), 12440);
   EXPECT_EQ(seed->rig.mesh.triangle_count(), 23476);
   ExpectRigidWeights(seed->rig);
-  EXPECT_EQ(seed->ik_handle_bones, std::vector<int>{seed->rig.skeleton.FromSourceIndex(4)});
-  EXPECT_EQ(seed->ik_handle_bones, std::vector<int>{4});
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles),
+            std::vector<int>{seed->rig.skeleton.FromSourceIndex(4)});
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles), std::vector<int>{4});
   EXPECT_TRUE(seed->clip.tracks.empty());
   EXPECT_TRUE(seed->warnings.empty());
 }
 
 TEST(SeedRigReaderShared, BeastHasNoWeightsAndAWarning) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/beast.json");
-  const Result<SeedRig> seed = ReadShared("beast.json");
+  const Result<RigFile> seed = ReadShared("beast.json");
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_EQ(seed->rig.skeleton.size(), 22);
   EXPECT_EQ(seed->rig.mesh.vertex_count(), 32311);
@@ -96,7 +97,7 @@ TEST(SeedRigReaderShared, BeastHasNoWeightsAndAWarning) {
   ASSERT_EQ(seed->warnings.size(), 1u);
   EXPECT_NE(seed->warnings[0].find("beast.dmat"), std::string::npos) << seed->warnings[0];
   EXPECT_NE(seed->warnings[0].find("beast.json: weights.file:"), std::string::npos);
-  EXPECT_EQ(seed->ik_handle_bones, (std::vector<int>{21, 17, 8, 4, 11}));
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles), (std::vector<int>{21, 17, 8, 4, 11}));
   EXPECT_TRUE(seed->clip.tracks.empty());
 }
 

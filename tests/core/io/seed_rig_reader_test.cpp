@@ -71,7 +71,7 @@ Json BaseRig() {
 class SeedRigReaderTest : public ::testing::Test {
  protected:
   // Writes the rig's files (rig.ply and rig.dmat unless overridden) and reads rig.json.
-  Result<SeedRig> Read(const std::string& json_text,
+  Result<RigFile> Read(const std::string& json_text,
                        const std::map<std::string, std::string>& files = {}) {
     std::map<std::string, std::string> all = {{"rig.ply", kPly}, {"rig.dmat", kDmat}};
     for (const auto& [name, content] : files) all[name] = content;
@@ -82,7 +82,7 @@ class SeedRigReaderTest : public ::testing::Test {
 };
 
 TEST_F(SeedRigReaderTest, ReadsEveryPart) {
-  const Result<SeedRig> seed = Read(BaseRig().dump());
+  const Result<RigFile> seed = Read(BaseRig().dump());
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Skeleton& skeleton = seed->rig.skeleton;
   EXPECT_EQ(seed->rig.name, "rig");
@@ -129,7 +129,7 @@ TEST_F(SeedRigReaderTest, ReadsEveryPart) {
   EXPECT_EQ(clip.tracks[1].bone, 1);
   ASSERT_EQ(clip.tracks[1].keys.size(), 1u);
   EXPECT_EQ(clip.tracks[1].keys[0].xzx, Vec3(0, 45, 0));
-  EXPECT_EQ(seed->ik_handle_bones, (std::vector<int>{2, 1}));
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles), (std::vector<int>{2, 1}));
   EXPECT_TRUE(seed->warnings.empty());
 }
 
@@ -142,7 +142,7 @@ TEST_F(SeedRigReaderTest, ReorderedBonesMapFileIndices) {
   rig["bones"][2]["parent_id"] = -1;
   rig["fk_animation"] = Json::parse(R"([{"bone_id": 0, "keys": [{"t": 0, "xzx": [1, 2, 3]}]}])");
   rig["ik_constraints"] = 0;
-  const Result<SeedRig> seed = Read(rig.dump());
+  const Result<RigFile> seed = Read(rig.dump());
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Skeleton& skeleton = seed->rig.skeleton;
   ASSERT_EQ(skeleton.size(), 3);
@@ -151,7 +151,7 @@ TEST_F(SeedRigReaderTest, ReorderedBonesMapFileIndices) {
   EXPECT_EQ(skeleton.bone(2).length, 0.5);  // file bone 0
   ASSERT_EQ(seed->clip.tracks.size(), 1u);
   EXPECT_EQ(seed->clip.tracks[0].bone, 2);
-  EXPECT_EQ(seed->ik_handle_bones, std::vector<int>{2});
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles), std::vector<int>{2});
   // Vertex 3 is weighted fully to weight column 1, the file's bone 0 = skeleton bone 2.
   EXPECT_EQ(seed->rig.weights.HeaviestBone(3), 2);
 }
@@ -159,7 +159,7 @@ TEST_F(SeedRigReaderTest, ReorderedBonesMapFileIndices) {
 TEST_F(SeedRigReaderTest, MissingWeightFileIsAWarning) {
   Json rig = BaseRig();
   rig["weights"]["file"] = "absent.dmat";
-  const Result<SeedRig> seed = Read(rig.dump());
+  const Result<RigFile> seed = Read(rig.dump());
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_FALSE(seed->rig.has_weights());
   EXPECT_TRUE(seed->rig.has_mesh());
@@ -175,13 +175,13 @@ TEST_F(SeedRigReaderTest, NoModelNoWeightsNoAnimation) {
   rig.erase("weights");
   rig.erase("fk_animation");
   rig.erase("ik_constraints");
-  const Result<SeedRig> seed = Read(rig.dump());
+  const Result<RigFile> seed = Read(rig.dump());
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_EQ(seed->rig.skeleton.size(), 3);
   EXPECT_FALSE(seed->rig.has_mesh());
   EXPECT_FALSE(seed->rig.has_weights());
   EXPECT_TRUE(seed->clip.tracks.empty());
-  EXPECT_TRUE(seed->ik_handle_bones.empty());
+  EXPECT_TRUE(rig::HandleBones(seed->ik_handles).empty());
 }
 
 TEST_F(SeedRigReaderTest, ModelInASubfolder) {
@@ -190,7 +190,7 @@ TEST_F(SeedRigReaderTest, ModelInASubfolder) {
   rig.erase("weights");
   std::filesystem::create_directories(dir_ + "/meshes");
   WriteTestFile(dir_ + "/meshes", "rig.ply", kPly);
-  const Result<SeedRig> seed = Read(rig.dump(), {{"rig.ply", "not a ply"}});
+  const Result<RigFile> seed = Read(rig.dump(), {{"rig.ply", "not a ply"}});
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_EQ(seed->rig.mesh.vertex_count(), 4);
 }
@@ -455,7 +455,7 @@ TEST_P(SeedRigReaderBadInput, FailsWithFileAndPath) {
   std::map<std::string, std::string> files = {{"rig.ply", kPly}, {"rig.dmat", kDmat}};
   for (const auto& [name, content] : bad.files) files[name] = content;
   for (const auto& [name, content] : files) WriteTestFile(dir, name, content);
-  const Result<SeedRig> seed = ReadSeedRig(WriteTestFile(dir, "rig.json", text));
+  const Result<RigFile> seed = ReadSeedRig(WriteTestFile(dir, "rig.json", text));
   ASSERT_FALSE(seed.ok());
   const std::string& message = seed.error().message;
   const bool names_a_file = message.rfind("rig.json: ", 0) == 0 ||
@@ -476,7 +476,7 @@ TEST_F(SeedRigReaderTest, EveryPrefixOfTheJsonFailsCleanly) {
   const std::string text = BaseRig().dump();
   ASSERT_TRUE(Read(text).ok());
   for (size_t size = 0; size < text.size(); ++size) {
-    const Result<SeedRig> seed = Read(text.substr(0, size));
+    const Result<RigFile> seed = Read(text.substr(0, size));
     ASSERT_FALSE(seed.ok()) << "prefix of " << size << " characters";
     EXPECT_EQ(seed.error().message.rfind("rig.json: line 1, column ", 0), 0u)
         << seed.error().message;
@@ -484,7 +484,7 @@ TEST_F(SeedRigReaderTest, EveryPrefixOfTheJsonFailsCleanly) {
 }
 
 TEST(SeedRigReader, MissingJsonFile) {
-  const Result<SeedRig> seed = ReadSeedRig(testing::MakeTempDir("seed") + "/gone.json");
+  const Result<RigFile> seed = ReadSeedRig(testing::MakeTempDir("seed") + "/gone.json");
   ASSERT_FALSE(seed.ok());
   EXPECT_EQ(seed.error().message, "gone.json: file not found");
 }

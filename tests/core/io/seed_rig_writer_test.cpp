@@ -104,13 +104,13 @@ TEST_F(SeedRigWriterTest, HandBuiltRigReadsBackEqual) {
   EXPECT_TRUE(fs::is_regular_file(dir_ + "/rig.ply"));
   EXPECT_TRUE(fs::is_regular_file(dir_ + "/rig.dmat"));
 
-  const Result<SeedRig> seed = ReadSeedRig(json_path);
+  const Result<RigFile> seed = ReadSeedRig(json_path);
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   ASSERT_EQ(seed->warnings.size(), 1u);  // row 4 sums to 0.3, written and read as it is
   EXPECT_EQ(seed->warnings[0].rfind("rig.dmat: row 4: weights sum to 0.3", 0), 0u)
       << seed->warnings[0];
   EXPECT_EQ(seed->rig.name, "rig");
-  EXPECT_EQ(seed->ik_handle_bones, (std::vector<int>{2, 1}));
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles), (std::vector<int>{2, 1}));
   ExpectSameSkeleton(seed->rig.skeleton, rig.skeleton);
   EXPECT_EQ(seed->rig.skeleton.bone(1).name, "thigh \"left\"");
   EXPECT_EQ(seed->rig.skeleton.bone(1).length, 1.0 / 3.0);
@@ -136,7 +136,7 @@ TEST_F(SeedRigWriterTest, IkTuningRoundTrips) {
   EXPECT_FALSE(json["bones"][0].contains("preferred_xzx"));
   const std::string path = dir_ + "/tuned.json";
   ASSERT_TRUE(WriteSeedRig(rig::Rig{"tuned", skeleton, {}, {}}, {}, path).ok());
-  const Result<SeedRig> seed = ReadSeedRig(path);
+  const Result<RigFile> seed = ReadSeedRig(path);
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_EQ(seed->rig.skeleton.bone(0).stiffness, Vec3::Zero());
   EXPECT_FALSE(seed->rig.skeleton.bone(0).preferred_xzx.has_value());
@@ -179,13 +179,13 @@ TEST_F(SeedRigWriterTest, SkeletonOnlyRigWritesOnlyTheJson) {
   ASSERT_TRUE(WriteSeedRig(rig, {}, json_path).ok());
   EXPECT_FALSE(fs::exists(dir_ + "/bare.ply"));
   EXPECT_FALSE(fs::exists(dir_ + "/bare.dmat"));
-  const Result<SeedRig> seed = ReadSeedRig(json_path);
+  const Result<RigFile> seed = ReadSeedRig(json_path);
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   ExpectSameSkeleton(seed->rig.skeleton, rig.skeleton);
   EXPECT_FALSE(seed->rig.has_mesh());
   EXPECT_FALSE(seed->rig.has_weights());
   EXPECT_TRUE(seed->warnings.empty());
-  EXPECT_TRUE(seed->ik_handle_bones.empty());
+  EXPECT_TRUE(rig::HandleBones(seed->ik_handles).empty());
 }
 
 TEST_F(SeedRigWriterTest, ReorderedSkeletonKeepsSkeletonIndices) {
@@ -199,11 +199,11 @@ TEST_F(SeedRigWriterTest, ReorderedSkeletonKeepsSkeletonIndices) {
   ASSERT_EQ(rig.skeleton.bone(0).name, "root");
   const std::string json_path = dir_ + "/order.json";
   ASSERT_TRUE(WriteSeedRig(rig, {1}, json_path).ok());
-  const Result<SeedRig> seed = ReadSeedRig(json_path);
+  const Result<RigFile> seed = ReadSeedRig(json_path);
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   ExpectSameSkeleton(seed->rig.skeleton, rig.skeleton);
   EXPECT_EQ(seed->rig.skeleton.bone(1).parent, 0);
-  EXPECT_EQ(seed->ik_handle_bones, std::vector<int>{1});
+  EXPECT_EQ(rig::HandleBones(seed->ik_handles), std::vector<int>{1});
 }
 
 TEST_F(SeedRigWriterTest, ErrorNamesTheFirstFileAndWritesNoJson) {
@@ -217,12 +217,12 @@ TEST_F(SeedRigWriterTest, ErrorNamesTheFirstFileAndWritesNoJson) {
 // Read -> write -> read of a shared seed rig gives the same rig. Normals are compared within
 // 1e-15: each read renormalises them, which may move the last bit.
 void ExpectSharedRoundTrip(const std::string& name, const std::string& dir) {
-  const Result<SeedRig> first = ReadSeedRig(testing::SharedDataPath("seed-rigs/" + name));
+  const Result<RigFile> first = ReadSeedRig(testing::SharedDataPath("seed-rigs/" + name));
   ASSERT_TRUE(first.ok()) << first.error().message;
   const std::string json_path = dir + "/" + name;
-  const Status status = WriteSeedRig(first->rig, first->ik_handle_bones, json_path);
+  const Status status = WriteSeedRig(first->rig, rig::HandleBones(first->ik_handles), json_path);
   ASSERT_TRUE(status.ok()) << status.error().message;
-  const Result<SeedRig> second = ReadSeedRig(json_path);
+  const Result<RigFile> second = ReadSeedRig(json_path);
   ASSERT_TRUE(second.ok()) << second.error().message;
   EXPECT_EQ(second->rig.name, first->rig.name);
   ExpectSameSkeleton(second->rig.skeleton, first->rig.skeleton);
@@ -231,7 +231,7 @@ void ExpectSharedRoundTrip(const std::string& name, const std::string& dir) {
   EXPECT_LE(MaxDifference(second->rig.mesh.normals, first->rig.mesh.normals), 1e-15);
   EXPECT_EQ(second->rig.has_weights(), first->rig.has_weights());
   ExpectSameWeights(second->rig.weights, first->rig.weights, first->rig.skeleton, 1e-15);
-  EXPECT_EQ(second->ik_handle_bones, first->ik_handle_bones);
+  EXPECT_EQ(rig::HandleBones(second->ik_handles), rig::HandleBones(first->ik_handles));
 }
 
 TEST_F(SeedRigWriterTest, RobotArmRoundTrip) {
@@ -244,12 +244,12 @@ TEST_F(SeedRigWriterTest, IkeaLampRoundTripKeepsItsHandle) {
   ExpectSharedRoundTrip("ikea-lamp.json", dir_);
   // The lamp's file names one IK handle, "ik_constraints": 4 (bone 4 of the file, which keeps
   // its index in the skeleton); the written file names the same one.
-  const Result<SeedRig> shared = ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json"));
+  const Result<RigFile> shared = ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json"));
   ASSERT_TRUE(shared.ok()) << shared.error().message;
-  EXPECT_EQ(shared->ik_handle_bones, std::vector<int>{4});
-  const Result<SeedRig> written = ReadSeedRig(dir_ + "/ikea-lamp.json");
+  EXPECT_EQ(rig::HandleBones(shared->ik_handles), std::vector<int>{4});
+  const Result<RigFile> written = ReadSeedRig(dir_ + "/ikea-lamp.json");
   ASSERT_TRUE(written.ok()) << written.error().message;
-  EXPECT_EQ(written->ik_handle_bones, std::vector<int>{4});
+  EXPECT_EQ(rig::HandleBones(written->ik_handles), std::vector<int>{4});
 }
 
 TEST_F(SeedRigWriterTest, BeastWithoutWeightsRoundTrip) {

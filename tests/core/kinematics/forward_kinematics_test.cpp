@@ -74,7 +74,7 @@ TEST(ForwardKinematics, RobotArmRestTipsMatchKnownValues) {
   // The arm stands along +y at rest, so tip_i = (0, Σ_{j ≤ i} ℓ_j, 0) exactly (to 1e-9); the
   // data README prints the same values rounded to about 6 digits (checked to half a unit there).
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
-  Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  Result<io::RigFile> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Skeleton& s = seed->rig.skeleton;
   const std::vector<Vec3> tips =
@@ -91,7 +91,7 @@ TEST(ForwardKinematics, RobotArmRestTipsMatchKnownValues) {
 
 TEST(ForwardKinematics, IkeaLampRestTipOfBone4) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/ikea-lamp.json");
-  Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json"));
+  Result<io::RigFile> seed = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/ikea-lamp.json"));
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   const rig::Skeleton& s = seed->rig.skeleton;
   const std::vector<Vec3> tips =
@@ -130,7 +130,7 @@ TEST(ForwardKinematics, ChildTailsStayOnParentTipsInRandomPoses) {
   for (const char* name : {"robot-arm", "ikea-lamp", "beast"}) {
     const std::string path = std::string("seed-rigs/") + name + ".json";
     if (!testing::HasSharedData(path)) continue;
-    Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath(path));
+    Result<io::RigFile> seed = io::ReadSeedRig(testing::SharedDataPath(path));
     ASSERT_TRUE(seed.ok()) << seed.error().message;
     for (int trial = 0; trial < 50; ++trial) ExpectChildrenStayAttached(seed->rig.skeleton, &rng);
     ++rigs;

@@ -84,7 +84,7 @@ TEST(TipJacobian, MatchesFiniteDifferencesOnEverySeedRigInRandomPoses) {
   for (const char* name : {"robot-arm", "ikea-lamp", "beast"}) {
     const std::string path = std::string("seed-rigs/") + name + ".json";
     if (!testing::HasSharedData(path)) continue;
-    const io::SeedRig seed = io::ReadSeedRig(testing::SharedDataPath(path)).value();
+    const io::RigFile seed = io::ReadSeedRig(testing::SharedDataPath(path)).value();
     for (int trial = 0; trial < 20; ++trial) {
       ExpectJacobianMatches(seed.rig.skeleton, RandomAngles(seed.rig.skeleton.size(), &rng));
     }

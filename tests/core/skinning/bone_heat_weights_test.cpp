@@ -136,7 +136,7 @@ TEST(BoneHeatWeights, NoWeightedBoneIsAnError) {
 
 TEST(BoneHeatWeights, TheSeedBeastGetsValidWeights) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/beast.json");
-  const io::SeedRig beast =
+  const io::RigFile beast =
       io::ReadSeedRig(testing::SharedDataPath("seed-rigs/beast.json")).value();
   Result<rig::SkinWeights> w = BoneHeatWeights(beast.rig.mesh, beast.rig.skeleton);
   ASSERT_TRUE(w.ok()) << w.error().message;

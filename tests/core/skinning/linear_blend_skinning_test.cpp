@@ -175,7 +175,7 @@ TEST(LinearBlendSkinning, SeedRigsAtRestGiveRestMesh) {
   for (const char* name : {"robot-arm", "ikea-lamp"}) {
     const std::string path = std::string("seed-rigs/") + name + ".json";
     if (!testing::HasSharedData(path)) continue;
-    Result<io::SeedRig> seed = io::ReadSeedRig(testing::SharedDataPath(path));
+    Result<io::RigFile> seed = io::ReadSeedRig(testing::SharedDataPath(path));
     ASSERT_TRUE(seed.ok()) << seed.error().message;
     const rig::Rig& rig = seed->rig;
     MatX3d out, out_normals;

@@ -1,12 +1,11 @@
 // Every verb opens BVH motion capture as a rig and clip (io::BvhRig): `eval` and `info` on the
 // hand-written tests/data/bvh/valid.bvh, run as real processes.
-#include "app/cli/load_input.h"
-
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/base/math_types.h"
 #include "tests/support/run_command.h"
 
 namespace marionette::cli {
@@ -18,20 +17,9 @@ std::string ValidBvh() { return std::string(MARIONETTE_SOURCE_DIR) + "/tests/dat
 
 Vec3 Point(const json& p) { return Vec3(p[0], p[1], p[2]); }
 
-TEST(LoadInput, ReadsBvhAsARigWithItsMotion) {
-  Result<LoadedInput> input = LoadInput(ValidBvh());
-  ASSERT_TRUE(input.ok()) << input.error().message;
-  EXPECT_EQ(input->kind, "BVH motion");
-  EXPECT_EQ(input->rig.skeleton.size(), 2);
-  EXPECT_FALSE(input->rig.has_mesh());
-  ASSERT_TRUE(input->range.has_value());
-  EXPECT_EQ(input->range->fps, 2.0);
-  EXPECT_EQ(input->clip.root_translation.size(), 2u);
-}
-
 // tests/data/bvh/README.md: at 0.5 s the root has moved 1 along z and the spine has turned 90°
 // about z, so the spine's tip is at (−0.5, 1.5, 1); halfway, the root is 0.5 along z.
-TEST(LoadInput, EvalOnBvhFollowsTheFramesAndTheRootPosition) {
+TEST(BvhInput, EvalOnBvhFollowsTheFramesAndTheRootPosition) {
   const testing::CommandResult result =
       testing::RunMarionette("eval '" + ValidBvh() + "' --time 0.5 --time 0.25 -o -");
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -45,7 +33,7 @@ TEST(LoadInput, EvalOnBvhFollowsTheFramesAndTheRootPosition) {
   EXPECT_NEAR((Point(eval["samples"][1]["tips"][0]) - Vec3(0, 1.5, 0.5)).norm(), 0, 1e-12);
 }
 
-TEST(LoadInput, InfoOnBvhSaysWhatItHolds) {
+TEST(BvhInput, InfoOnBvhSaysWhatItHolds) {
   const testing::CommandResult result = testing::RunMarionette("info '" + ValidBvh() + "'");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("valid.bvh: BVH motion \"valid\"\n  skeleton: 2 bones (1 root)"),
@@ -60,7 +48,7 @@ TEST(LoadInput, InfoOnBvhSaysWhatItHolds) {
       << result.out;
 }
 
-TEST(LoadInput, ABvhWithAWrongChannelCountIsBadInput) {
+TEST(BvhInput, ABvhWithAWrongChannelCountIsBadInput) {
   const std::string file =
       std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/wrong_channel_count.bvh";
   for (const char* verb : {"info", "eval"}) {

@@ -1,0 +1,39 @@
+// What a file that opens as a rig holds: the rig, its animation, its IK handle set-up and its
+// frame range, whichever reader made it (seed rig, BVH, glTF, keyframe file).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/animation/time_range.h"
+#include "core/animation/track.h"
+#include "core/rig/ik_handle_setup.h"
+#include "core/rig/rig.h"
+
+namespace marionette::io {
+
+enum class RigFileKind { kSeedRig, kBvhMotion, kGltf, kKeyframeFile };
+
+// "seed rig", "BVH motion", "glTF rig" or "keyframe file", as `marionette info` names them.
+std::string_view RigFileKindName(RigFileKind kind);
+
+struct RigFile {
+  std::string path;  // the file opened, as given
+  RigFileKind kind = RigFileKind::kSeedRig;
+  // The file the rig itself came from: `path`, or for a keyframe file the rig it names (resolved
+  // against the keyframe file's folder).
+  std::string rig_path;
+  rig::Rig rig;          // skeleton, mesh, weights (weights may be empty)
+  animation::Clip clip;  // the file's animation, tracks by skeleton index (may have none)
+  // The IK handle set-up: a seed rig's ik_constraints (chains to the root, not pinned), a keyframe
+  // file's handles; skeleton indices.
+  std::vector<rig::IkHandleSetup> ik_handles;
+  std::vector<std::string> warnings;  // one line each, naming the file (e.g. a missing weight file)
+  // The file's own frame rate and frame range (BVH motion, keyframe files); nothing for seed rigs
+  // and glTF, which are opened at 24 fps up to their last key.
+  std::optional<animation::TimeRange> range;
+};
+
+}  // namespace marionette::io
