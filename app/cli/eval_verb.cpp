@@ -4,16 +4,15 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
-#include "core/animation/sample_track.h"
 #include "core/base/error_location.h"
 #include "core/edit/open_rig_file.h"
+#include "core/frame/eval_document.h"
+#include "core/frame/rig_frame_source.h"
 #include "core/gltf/gltf_eval_document.h"
 #include "core/io/eval_json_writer.h"
 #include "core/io/file_kind.h"
 #include "core/io/gltf_reader.h"
 #include "core/io/pose_file_reader.h"
-#include "core/kinematics/forward_kinematics.h"
-#include "core/kinematics/transformed_tips.h"
 #include "core/skinning/skin_mesh.h"
 
 namespace marionette::cli {
@@ -100,67 +99,25 @@ bool ParseEvalArgs(const std::vector<std::string>& args, EvalOptions* options, s
   return error->empty();
 }
 
-MatX3d EveryKthRow(const MatX3d& rows, int k) {
-  MatX3d out((rows.rows() + k - 1) / k, 3);
-  for (Eigen::Index i = 0; i < out.rows(); ++i) out.row(i) = rows.row(i * k);
-  return out;
-}
-
-// `root_translation`: the clip's at the sample's time (rest-space units). *fallbacks: the most
-// vertices DQS skinned by LBS in one sample so far.
-io::EvalSample Evaluate(const io::RigFile& input, const std::vector<Vec3>& xzx,
-                        const Vec3& root_translation, const EvalOptions& options, int* fallbacks) {
-  const rig::Rig& rig = input.rig;
-  io::EvalSample sample;
-  sample.bone_transforms = kinematics::PosedTransforms(rig.skeleton, xzx, root_translation);
-  sample.tips = kinematics::TransformedTips(rig.skeleton, sample.bone_transforms);
-  if (options.with_vertices && rig.has_mesh()) {
-    MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
-    *fallbacks = std::max(
-        *fallbacks, skinning::SkinMesh(options.skinning, rig.mesh.vertices, MatX3d(), rig.weights,
-                                       sample.bone_transforms, &positions, &unused_normals));
-    sample.positions.push_back(EveryKthRow(positions, options.stride));
-  }
-  return sample;
-}
-
-io::EvalDocument DocumentHeader(const io::RigFile& input, const EvalOptions& options) {
-  io::EvalDocument document;
-  document.input = BaseName(input.path);
-  document.stride = options.stride;
-  document.with_vertices = options.with_vertices;
-  for (const rig::Bone& bone : input.rig.skeleton.bones()) {
-    document.bones.push_back({bone.name, bone.parent});
-  }
-  if (input.rig.has_mesh()) {
-    document.meshes.push_back({input.rig.name, input.rig.mesh.vertex_count(), -1, -1});
-  }
-  return document;
-}
-
 // The samples the options ask for: the --pose, the rest pose, or the animation at each --time.
 // *fallbacks: the most vertices DQS skinned by LBS in one sample.
 Result<io::EvalDocument> EvaluateAll(const io::RigFile& input, const EvalOptions& options,
                                      int* fallbacks) {
-  io::EvalDocument document = DocumentHeader(input, options);
-  const int bone_count = input.rig.skeleton.size();
-  if (options.times.empty()) {
-    std::vector<Vec3> xzx(static_cast<size_t>(bone_count), Vec3::Zero());
-    if (!options.pose_file.empty()) {
-      Result<std::vector<Vec3>> pose = io::ReadPoseFile(options.pose_file, bone_count);
-      if (!pose.ok()) return pose.error();
-      xzx = std::move(pose).value();
-    }
-    document.samples.push_back(Evaluate(input, xzx, Vec3::Zero(), options, fallbacks));
-    document.samples.back().rest = options.pose_file.empty();
+  std::vector<Vec3> pose;
+  if (options.times.empty() && !options.pose_file.empty()) {
+    Result<std::vector<Vec3>> read = io::ReadPoseFile(options.pose_file, input.rig.skeleton.size());
+    if (!read.ok()) return read.error();
+    pose = std::move(read).value();
   }
-  for (const double t : options.times) {
-    std::vector<Vec3> xzx;
-    animation::SampleClip(input.clip, t, bone_count, &xzx);
-    const Vec3 translation = animation::SampleRootTranslation(input.clip, t);
-    document.samples.push_back(Evaluate(input, xzx, translation, options, fallbacks));
-    document.samples.back().time = t;
-  }
+  const frame::RigFrameSource source(input.rig, input.clip, std::move(pose));
+  io::EvalDocument document = frame::EvalDocumentOf(source,
+                                                    {.input = BaseName(input.path),
+                                                     .times = options.times,
+                                                     .stride = options.stride,
+                                                     .with_vertices = options.with_vertices,
+                                                     .frame = {.method = options.skinning}},
+                                                    fallbacks);
+  if (options.times.empty()) document.samples.back().rest = options.pose_file.empty();
   return document;
 }
 

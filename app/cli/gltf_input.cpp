@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "app/cli/cli_args.h"
-#include "core/gltf/gltf_eval_document.h"
+#include "core/gltf/gltf_frame_source.h"
 
 namespace marionette::cli {
 namespace {

@@ -10,9 +10,8 @@
 #include "app/render/offscreen_target.h"
 #include "app/render/png_file.h"
 #include "app/render/scene_renderer.h"
-#include "core/animation/sample_track.h"
 #include "core/edit/open_rig_file.h"
-#include "core/kinematics/forward_kinematics.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/skinning/skin_mesh.h"
 #include "core/view/orbit_camera.h"
@@ -142,24 +141,20 @@ const char* RenderHelp() {
 }
 
 // The box around what is drawn: skinned vertices, or bone tails and tips without a mesh.
-void PosedBox(const rig::Rig& rig, const AffineList& transforms, skinning::SkinningMethod method,
-              Vec3* lo, Vec3* hi) {
+void PosedBox(const rig::Rig& rig, const frame::Frame& posed, Vec3* lo, Vec3* hi) {
   MatX3d points;
-  if (rig.has_mesh()) {
-    MatX3d normals;
-    const int fallbacks = skinning::SkinMesh(method, rig.mesh.vertices, MatX3d(), rig.weights,
-                                             transforms, &points, &normals);
-    if (fallbacks > 0) {
+  if (!posed.positions.empty()) {
+    points = posed.positions.front();
+    if (posed.dqs_fallbacks > 0) {
       std::cerr << "marionette render: warning: "
-                << skinning::DqsFallbackWarning(rig.name, fallbacks) << "\n";
+                << skinning::DqsFallbackWarning(rig.name, posed.dqs_fallbacks) << "\n";
     }
   } else {
-    const std::vector<Vec3> tips = kinematics::TransformedTips(rig.skeleton, transforms);
-    const std::vector<Vec3> tails = kinematics::TransformedTails(rig.skeleton, transforms);
-    points.resize(static_cast<Eigen::Index>(tips.size() + tails.size()), 3);
-    for (size_t i = 0; i < tips.size(); ++i) {
-      points.row(static_cast<Eigen::Index>(i)) = tips[i].transpose();
-      points.row(static_cast<Eigen::Index>(tips.size() + i)) = tails[i].transpose();
+    const std::vector<Vec3> tails = kinematics::TransformedTails(rig.skeleton, posed.transforms);
+    points.resize(static_cast<Eigen::Index>(posed.tips.size() + tails.size()), 3);
+    for (size_t i = 0; i < posed.tips.size(); ++i) {
+      points.row(static_cast<Eigen::Index>(i)) = posed.tips[i].transpose();
+      points.row(static_cast<Eigen::Index>(posed.tips.size() + i)) = tails[i].transpose();
     }
   }
   *lo = points.colwise().minCoeff().transpose();
@@ -167,7 +162,8 @@ void PosedBox(const rig::Rig& rig, const AffineList& transforms, skinning::Skinn
 }
 
 render::SceneFrame MakeFrame(const io::RigFile& input, const RenderOptions& options,
-                             const AffineList& transforms) {
+                             const frame::Frame& posed) {
+  const AffineList& transforms = posed.transforms;
   render::SceneFrame frame;
   frame.width = options.width;
   frame.height = options.height;
@@ -179,7 +175,7 @@ render::SceneFrame MakeFrame(const io::RigFile& input, const RenderOptions& opti
   if (options.bones) frame.bones = render::BoneDrawings(input.rig.skeleton, transforms, {}, -1);
   view::OrbitCamera camera(Vec3::Zero(), 1.0, options.yaw, options.pitch);
   Vec3 lo, hi;
-  PosedBox(input.rig, transforms, options.skinning, &lo, &hi);
+  PosedBox(input.rig, posed, &lo, &hi);
   const double aspect = static_cast<double>(options.width) / options.height;
   camera.Frame(lo, hi, aspect);
   if (options.distance) camera.SetDistance(*options.distance);
@@ -190,10 +186,8 @@ render::SceneFrame MakeFrame(const io::RigFile& input, const RenderOptions& opti
 }
 
 int Draw(const io::RigFile& input, const RenderOptions& options) {
-  std::vector<Vec3> xzx;
-  animation::SampleClip(input.clip, options.time, input.rig.skeleton.size(), &xzx);
-  const AffineList transforms = kinematics::PosedTransforms(
-      input.rig.skeleton, xzx, animation::SampleRootTranslation(input.clip, options.time));
+  const frame::Frame posed = frame::EvaluateFrame(input.rig, input.clip, options.time,
+                                                  {.skin = true, .method = options.skinning});
   Result<std::unique_ptr<render::HiddenGlContext>> context = render::HiddenGlContext::Create();
   if (!context.ok()) {
     return ReportError("render", context.error().message, kExitFailure);
@@ -209,7 +203,7 @@ int Draw(const io::RigFile& input, const RenderOptions& options) {
     return kExitFailure;
   }
   target.Bind();
-  (*renderer)->Draw(MakeFrame(input, options, transforms));
+  (*renderer)->Draw(MakeFrame(input, options, posed));
   const Status written =
       render::WritePng(options.output, options.width, options.height, target.ReadRgba());
   if (!written.ok()) {

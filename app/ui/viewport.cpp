@@ -28,15 +28,6 @@ const render::Color kPinnedHandle{0.95F, 0.25F, 0.2F, 1.0F};
 const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
 
 // Key times of the clip just before and after t (over all tracks), earlier first.
-std::vector<double> NeighbourKeyTimes(const animation::Clip& clip, double t) {
-  std::vector<double> times;
-  if (const std::optional<double> before = animation::PreviousKeyTime(clip, t)) {
-    times.push_back(*before);
-  }
-  if (const std::optional<double> after = animation::NextKeyTime(clip, t)) times.push_back(*after);
-  return times;
-}
-
 // Dashes of 5 px every 10 px from a to b (window pixels).
 void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double length = (b - a).norm();
@@ -258,8 +249,9 @@ void Viewport::EndTool(edit::Editor& editor) {
 void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
                       double framebuffer_scale, int framebuffer_height) {
   const rig::Rig& rig = editor.document().rig();
+  const frame::Frame posed = editor.CurrentFrame();
   render::SceneFrame frame;
-  frame.transforms = editor.CurrentTransforms();
+  frame.transforms = posed.transforms;
   frame.width = static_cast<int>(width_ * framebuffer_scale);
   frame.height = static_cast<int>(height_ * framebuffer_scale);
   frame.x = static_cast<int>(x_ * framebuffer_scale);
@@ -283,15 +275,12 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
     frame.bones = render::BoneDrawings(rig.skeleton, frame.transforms,
                                        chain.empty() ? editor.selection().bones : chain, active);
   }
-  AddHandles(editor, kinematics::TransformedTips(rig.skeleton, frame.transforms), &frame);
-  const edit::DocumentState& state = editor.document().state();
-  ForgetOverlaysOfAnotherClip(state);
-  if (options.motion_trail && active >= 0 && !state.clip.tracks.empty()) {
-    frame.trail = MotionTrail(rig.skeleton, state, active);
+  AddHandles(editor, posed.tips, &frame);
+  const edit::Document& document = editor.document();
+  if (options.motion_trail && active >= 0 && !document.state().clip.tracks.empty()) {
+    frame.trail = motion_trail_.Points(document, active);
   }
-  if (options.onion_skin) {
-    frame.ghosts = Ghosts(rig.skeleton, state, editor.timeline().playhead());
-  }
+  if (options.onion_skin) frame.ghosts = Ghosts(document, editor.timeline().playhead());
   rotate_.AddDrawings(editor, RotateArea(), tool_ == Tool::kNone, &frame);
   renderer_->Draw(frame);
 }
@@ -309,48 +298,14 @@ void Viewport::AddHandles(const edit::Editor& editor, const std::vector<Vec3>& t
   }
 }
 
-void Viewport::ForgetOverlaysOfAnotherClip(const edit::DocumentState& state) {
-  if (overlays_.clip == state.clip && overlays_.range == state.range) return;
-  overlays_ = Overlays();
-  overlays_.clip = state.clip;
-  overlays_.range = state.range;
-}
-
-const std::vector<Vec3>& Viewport::MotionTrail(const rig::Skeleton& skeleton,
-                                               const edit::DocumentState& state, int bone) {
-  if (overlays_.trail_bone == bone) return overlays_.trail;
-  const rig::Bone& b = skeleton.bone(bone);
-  overlays_.trail.clear();
-  std::vector<Vec3> xzx;
-  for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
-    const double t = f / state.range.fps;
-    animation::SampleClip(state.clip, t, skeleton.size(), &xzx);
-    const AffineList posed =
-        kinematics::PosedTransforms(skeleton, xzx, animation::SampleRootTranslation(state.clip, t));
-    overlays_.trail.push_back(posed[static_cast<size_t>(bone)] * (b.rest_T * Vec3(b.length, 0, 0)));
+std::vector<render::Ghost> Viewport::Ghosts(const edit::Document& document, double playhead) {
+  std::vector<render::Ghost> ghosts;
+  for (const view::GhostPose& pose : onion_skin_.Ghosts(document, playhead)) {
+    ghosts.push_back({pose.transforms, pose.time < playhead
+                                           ? render::Color(1.0F, 0.45F, 0.35F, 0.22F)
+                                           : render::Color(0.35F, 0.7F, 1.0F, 0.22F)});
   }
-  overlays_.trail_bone = bone;
-  return overlays_.trail;
-}
-
-const std::vector<render::Ghost>& Viewport::Ghosts(const rig::Skeleton& skeleton,
-                                                   const edit::DocumentState& state,
-                                                   double playhead) {
-  std::vector<double> times = NeighbourKeyTimes(state.clip, playhead);
-  if (overlays_.ghost_times == times) return overlays_.ghosts;
-  overlays_.ghosts.clear();
-  std::vector<Vec3> xzx;
-  for (double t : times) {
-    animation::SampleClip(state.clip, t, skeleton.size(), &xzx);
-    render::Ghost ghost;
-    ghost.transforms =
-        kinematics::PosedTransforms(skeleton, xzx, animation::SampleRootTranslation(state.clip, t));
-    ghost.color = t < playhead ? render::Color(1.0F, 0.45F, 0.35F, 0.22F)
-                               : render::Color(0.35F, 0.7F, 1.0F, 0.22F);
-    overlays_.ghosts.push_back(std::move(ghost));
-  }
-  overlays_.ghost_times = std::move(times);
-  return overlays_.ghosts;
+  return ghosts;
 }
 
 void Viewport::FrameSelection(const edit::Editor& editor) {
@@ -387,8 +342,7 @@ HandleOnScreen Viewport::OnScreen(int bone, const Vec3& world) const {
 }
 
 std::vector<HandleOnScreen> Viewport::HandlesOnScreen(const edit::Editor& editor) const {
-  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, editor.CurrentTransforms());
+  const std::vector<Vec3> tips = editor.CurrentFrame().tips;
   std::vector<HandleOnScreen> out;
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
     out.push_back(OnScreen(handle.bone, tips[static_cast<size_t>(handle.bone)]));

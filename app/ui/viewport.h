@@ -22,6 +22,8 @@
 #include "core/base/result.h"
 #include "core/edit/editor.h"
 #include "core/ik/ik_result.h"
+#include "core/view/motion_trail.h"
+#include "core/view/onion_skin.h"
 #include "core/view/orbit_camera.h"
 
 namespace marionette::app {
@@ -91,14 +93,8 @@ class Viewport {
   HandleOnScreen OnScreen(int bone, const Vec3& world) const;
   void AddHandles(const edit::Editor& editor, const std::vector<Vec3>& tips,
                   render::SceneFrame* frame) const;
-  // The active bone's tip at every frame of the range, and the ghosts at the keys before and
-  // after the playhead: recomputed only when the clip, the range, the bone or the neighbouring
-  // key times change, since each costs forward kinematics per frame or ghost.
-  const std::vector<Vec3>& MotionTrail(const rig::Skeleton& skeleton,
-                                       const edit::DocumentState& state, int bone);
-  const std::vector<render::Ghost>& Ghosts(const rig::Skeleton& skeleton,
-                                           const edit::DocumentState& state, double playhead);
-  void ForgetOverlaysOfAnotherClip(const edit::DocumentState& state);
+  // The onion skin's ghosts (cached in onion_skin_), coloured: earlier warm, later cool.
+  std::vector<render::Ghost> Ghosts(const edit::Document& document, double playhead);
 
   view::OrbitCamera camera_;
   std::unique_ptr<render::SceneRenderer> renderer_;
@@ -113,15 +109,8 @@ class Viewport {
   int nonrigid_bones_ = 0;
   RotateTool rotate_;
 
-  struct Overlays {
-    animation::Clip clip;  // what the trail and the ghosts were computed from
-    animation::TimeRange range;
-    std::optional<int> trail_bone;                   // nothing: no trail computed
-    std::vector<Vec3> trail;                         // posed space
-    std::optional<std::vector<double>> ghost_times;  // nothing: no ghosts computed
-    std::vector<render::Ghost> ghosts;
-  };
-  Overlays overlays_;
+  view::MotionTrail motion_trail_;  // cached per document revision
+  view::OnionSkin onion_skin_;
 };
 
 }  // namespace marionette::app

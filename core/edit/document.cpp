@@ -1,11 +1,17 @@
 #include "core/edit/document.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 
 #include "core/animation/sample_track.h"
 
 namespace marionette::edit {
+
+uint64_t Document::NextRevision() {
+  static std::atomic<uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 Document::Document(rig::Rig rig, DocumentState state, std::string path, std::string rig_path)
     : rig_(std::move(rig)),

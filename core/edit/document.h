@@ -2,6 +2,7 @@
 // (DESIGN §3). Its API is const; only commands (through UndoStack and Interaction) change it.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ class Document {
   const std::string& rig_path() const { return rig_path_; }
   int bone_count() const { return rig_.skeleton.size(); }
 
+  // A number that changes whenever the state may have changed, unique across documents (two
+  // documents never share one): caches of what is computed from the state key on it.
+  uint64_t revision() const { return revision_; }
+
   // The pose shown at time t (seconds): the pose override when there is one, else the clip
   // sampled at t. #bones xzx angles, degrees.
   std::vector<Vec3> PoseAt(double t) const;
@@ -32,12 +37,18 @@ class Document {
   friend class Interaction;
   friend class Editor;  // sets the path after Save As
 
-  DocumentState& mutable_state() { return state_; }
+  // Write access to the state; a new revision.
+  DocumentState& mutable_state() {
+    revision_ = NextRevision();
+    return state_;
+  }
+  static uint64_t NextRevision();
 
   rig::Rig rig_;
   DocumentState state_;
   std::string path_;
   std::string rig_path_;
+  uint64_t revision_ = NextRevision();
 };
 
 }  // namespace marionette::edit

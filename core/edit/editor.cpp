@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "core/animation/sample_track.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
-#include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/rig/ik_chain.h"
 
@@ -28,9 +28,10 @@ Vec3 Editor::CurrentRootTranslation() const {
   return animation::SampleRootTranslation(document_->state().clip, timeline_.playhead());
 }
 
-AffineList Editor::CurrentTransforms() const {
-  return kinematics::PosedTransforms(document_->rig().skeleton, CurrentPose(),
-                                     CurrentRootTranslation());
+AffineList Editor::CurrentTransforms() const { return CurrentFrame().transforms; }
+
+frame::Frame Editor::CurrentFrame() const {
+  return frame::EvaluatePose(document_->rig(), CurrentPose(), CurrentRootTranslation());
 }
 
 void Editor::SetPlayhead(double t) {

@@ -15,6 +15,7 @@
 #include "core/edit/pose_mirror.h"
 #include "core/edit/timeline.h"
 #include "core/edit/undo_stack.h"
+#include "core/frame/frame.h"
 #include "core/ik/ik_problem.h"
 #include "core/ik/ik_result.h"
 #include "core/skinning/skinning_method.h"
@@ -50,6 +51,8 @@ class Editor {
   // Forward kinematics of what is shown: CurrentPose with CurrentRootTranslation (#bones, rest
   // space -> posed space).
   AffineList CurrentTransforms() const;
+  // What is shown as a frame (frame::EvaluatePose of CurrentPose): transforms and bone tips.
+  frame::Frame CurrentFrame() const;
 
   // Moves the playhead; an unkeyed pose edit is discarded, as in Blender.
   void SetPlayhead(double t);

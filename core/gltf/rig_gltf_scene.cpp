@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/animation/sample_track.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 
 namespace marionette::gltf {
@@ -110,17 +110,19 @@ std::vector<double> BakeTimes(const animation::TimeRange& range) {
   return times;
 }
 
-io::GltfChannel RotationChannel(const rig::Skeleton& skeleton, const animation::Track& track,
-                                const std::vector<double>& times) {
+// The rotation of `bone` at each baked frame (times[k] is frames[k]'s time).
+io::GltfChannel RotationChannel(const rig::Skeleton& skeleton, int bone,
+                                const std::vector<double>& times,
+                                const std::vector<frame::Frame>& frames) {
   io::GltfChannel channel;
-  channel.node = track.bone;
+  channel.node = bone;
   channel.path = io::GltfPath::kRotation;
   channel.times = times;
   channel.values.resize(static_cast<Eigen::Index>(times.size()), 4);
-  const Mat3 rest = RestLocal(skeleton, track.bone).linear();
+  const Mat3 rest = RestLocal(skeleton, bone).linear();
   Quat previous = Quat::Identity();
   for (size_t k = 0; k < times.size(); ++k) {
-    const Mat3 r = kinematics::EulerAnglesToRotation(animation::SampleTrack(track, times[k]));
+    const Mat3 r = kinematics::EulerAnglesToRotation(frames[k].xzx[static_cast<size_t>(bone)]);
     Quat q = Quat(rest * r).normalized();
     if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
     const auto row = static_cast<Eigen::Index>(k);
@@ -130,15 +132,16 @@ io::GltfChannel RotationChannel(const rig::Skeleton& skeleton, const animation::
   return channel;
 }
 
-io::GltfChannel TranslationChannel(const io::GltfNode& root, int node, const animation::Clip& clip,
-                                   const std::vector<double>& times) {
+io::GltfChannel TranslationChannel(const io::GltfNode& root, int node,
+                                   const std::vector<double>& times,
+                                   const std::vector<frame::Frame>& frames) {
   io::GltfChannel channel;
   channel.node = node;
   channel.path = io::GltfPath::kTranslation;
   channel.times = times;
   channel.values.resize(static_cast<Eigen::Index>(times.size()), 3);
   for (size_t k = 0; k < times.size(); ++k) {
-    const Vec3 at = root.translation + animation::SampleRootTranslation(clip, times[k]);
+    const Vec3 at = root.translation + frames[k].root_translation;
     for (int c = 0; c < 3; ++c) channel.values(static_cast<Eigen::Index>(k), c) = at[c];
   }
   return channel;
@@ -148,18 +151,20 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
                   const animation::TimeRange& range, io::GltfScene* scene) {
   const std::vector<double> times = BakeTimes(range);
   if (times.empty()) return;
+  std::vector<frame::Frame> frames;
+  for (const double t : times) frames.push_back(frame::EvaluateFrame(rig, clip, t));
   io::GltfAnimation animation;
   animation.name = clip.name.empty() ? "clip" : clip.name;
   for (const animation::Track& track : clip.tracks) {
     if (!track.keys.empty()) {
-      animation.channels.push_back(RotationChannel(rig.skeleton, track, times));
+      animation.channels.push_back(RotationChannel(rig.skeleton, track.bone, times, frames));
     }
   }
   if (!clip.root_translation.empty()) {
     for (int i = 0; i < rig.skeleton.size(); ++i) {
       if (rig.skeleton.bone(i).parent >= 0) continue;
       const io::GltfNode& root = scene->nodes[static_cast<size_t>(i)];
-      animation.channels.push_back(TranslationChannel(root, i, clip, times));
+      animation.channels.push_back(TranslationChannel(root, i, times, frames));
     }
   }
   if (!animation.channels.empty()) scene->animations.push_back(std::move(animation));

@@ -1,0 +1,87 @@
+#include "core/frame/evaluate_frame.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "core/animation/sample_track.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/transformed_tips.h"
+#include "core/skinning/skin_mesh.h"
+
+namespace marionette::frame {
+namespace {
+
+bool AllFinite(std::span<const Vec3> values) {
+  for (const Vec3& v : values) {
+    if (!v.allFinite()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool EvaluateFrameJob::Validate() const {
+  if (rig == nullptr || output == nullptr) return false;
+  if (pose) {
+    if (static_cast<int>(pose->size()) != rig->skeleton.size() || !AllFinite(*pose)) return false;
+    if (!root_translation.allFinite()) return false;
+  } else if (clip == nullptr || !std::isfinite(time)) {
+    return false;
+  }
+  if (!options.skin || !rig->has_mesh() || rig->weights.empty()) return true;
+  return rig->weights.vertex_count() == rig->mesh.vertex_count();
+}
+
+bool EvaluateFrameJob::Run() const {
+  if (!Validate()) return false;
+  Frame& out = *output;
+  if (pose) {
+    out.xzx.assign(pose->begin(), pose->end());
+    out.root_translation = root_translation;
+  } else {
+    animation::SampleClip(*clip, time, rig->skeleton.size(), &out.xzx);
+    out.root_translation = animation::SampleRootTranslation(*clip, time);
+  }
+  out.transforms = kinematics::PosedTransforms(rig->skeleton, out.xzx, out.root_translation);
+  out.tips = kinematics::TransformedTips(rig->skeleton, out.transforms);
+  out.positions.clear();
+  out.dqs_fallbacks = 0;
+  if (options.skin && rig->has_mesh()) {
+    MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
+    out.dqs_fallbacks =
+        skinning::SkinMesh(options.method, rig->mesh.vertices, MatX3d(), rig->weights,
+                           out.transforms, &positions, &unused_normals);
+    out.positions.push_back(std::move(positions));
+  }
+  return true;
+}
+
+Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
+                    const FrameOptions& options) {
+  Frame frame;
+  EvaluateFrameJob job;
+  job.rig = &rig;
+  job.clip = &clip;
+  job.time = t;
+  job.options = options;
+  job.output = &frame;
+  [[maybe_unused]] const bool ok = job.Run();
+  assert(ok && "EvaluateFrame: invalid inputs");
+  return frame;
+}
+
+Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx, const Vec3& root_translation,
+                   const FrameOptions& options) {
+  Frame frame;
+  EvaluateFrameJob job;
+  job.rig = &rig;
+  job.pose = xzx;
+  job.root_translation = root_translation;
+  job.options = options;
+  job.output = &frame;
+  [[maybe_unused]] const bool ok = job.Run();
+  assert(ok && "EvaluatePose: invalid inputs");
+  return frame;
+}
+
+}  // namespace marionette::frame

@@ -1,0 +1,45 @@
+// Evaluating a Marionette rig at a time, as a job in the manner of ozz-animation: explicit inputs
+// and an output, validated, then run. The one place where a clip becomes transforms, tips and
+// skinned vertices (SampleClip, SampleRootTranslation, PosedTransforms, TransformedTips,
+// SkinMesh).
+#pragma once
+
+#include <optional>
+#include <span>
+
+#include "core/animation/track.h"
+#include "core/frame/frame.h"
+#include "core/rig/rig.h"
+
+namespace marionette::frame {
+
+struct EvaluateFrameJob {
+  // Inputs.
+  const rig::Rig* rig = nullptr;
+  // The animation sampled at `time` (seconds); unused when `pose` is set.
+  const animation::Clip* clip = nullptr;
+  double time = 0.0;
+  // A pose given directly instead of a clip: #bones xzx angles (degrees) and the root
+  // translation (rest-space units).
+  std::optional<std::span<const Vec3>> pose{};
+  Vec3 root_translation = Vec3::Zero();
+  FrameOptions options{};
+  // Output: every field of *output is overwritten.
+  Frame* output = nullptr;
+
+  // True when the inputs can be evaluated: rig and output set, a clip or a pose (#bones entries,
+  // finite), a finite time, and weights for every mesh vertex (or none) when skinning.
+  bool Validate() const;
+  // Validates, then evaluates into *output; false (and *output untouched) when invalid.
+  bool Run() const;
+};
+
+// `rig` with `clip` at `t` seconds (asserts the inputs are valid).
+Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
+                    const FrameOptions& options = {});
+
+// `rig` in the pose `xzx` (#bones, degrees) with `root_translation` (asserts as above).
+Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx,
+                   const Vec3& root_translation = Vec3::Zero(), const FrameOptions& options = {});
+
+}  // namespace marionette::frame

@@ -1,0 +1,28 @@
+// One evaluated frame of a character: what every consumer of a pose needs (the eval and render
+// verbs, export, the viewport, the motion trail and the ghosts).
+#pragma once
+
+#include <vector>
+
+#include "core/base/math_types.h"
+#include "core/skinning/skinning_method.h"
+
+namespace marionette::frame {
+
+struct FrameOptions {
+  bool skin = false;  // also skin the meshes (Frame::positions)
+  skinning::SkinningMethod method = skinning::SkinningMethod::kLinearBlend;
+};
+
+struct Frame {
+  std::vector<Vec3>
+      xzx;  // #bones twist-bend-twist angles, degrees (Marionette rigs; empty for glTF)
+  Vec3 root_translation = Vec3::Zero();  // rest-space units, added to every root
+  AffineList transforms;                 // #bones T_i, rest (bind) space -> posed (world) space
+  std::vector<Vec3> tips;  // #bones, posed space: a bone's tip (glTF: its joint's position)
+  // Per mesh, #V by 3 posed-space vertex positions; empty unless FrameOptions::skin.
+  std::vector<MatX3d> positions;
+  int dqs_fallbacks = 0;  // vertices that DQS skinned by LBS (a non-rigid bone moves them)
+};
+
+}  // namespace marionette::frame

@@ -1,0 +1,34 @@
+#include "core/frame/rig_frame_source.h"
+
+#include <utility>
+
+#include "core/frame/evaluate_frame.h"
+
+namespace marionette::frame {
+
+RigFrameSource::RigFrameSource(const rig::Rig& rig, const animation::Clip& clip,
+                               std::vector<Vec3> rest_pose)
+    : rig_(rig), clip_(clip), rest_pose_(std::move(rest_pose)) {
+  if (rest_pose_.empty()) rest_pose_.assign(static_cast<size_t>(rig.skeleton.size()), Vec3::Zero());
+}
+
+std::vector<io::EvalBone> RigFrameSource::Bones() const {
+  std::vector<io::EvalBone> bones;
+  for (const rig::Bone& bone : rig_.skeleton.bones()) bones.push_back({bone.name, bone.parent});
+  return bones;
+}
+
+std::vector<io::EvalMesh> RigFrameSource::Meshes() const {
+  if (!rig_.has_mesh()) return {};
+  return {{rig_.name, rig_.mesh.vertex_count(), -1, -1}};
+}
+
+Frame RigFrameSource::Rest(const FrameOptions& options) const {
+  return EvaluatePose(rig_, rest_pose_, Vec3::Zero(), options);
+}
+
+Frame RigFrameSource::At(double t, const FrameOptions& options) const {
+  return EvaluateFrame(rig_, clip_, t, options);
+}
+
+}  // namespace marionette::frame
