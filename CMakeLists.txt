@@ -46,6 +46,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(core)
 add_subdirectory(assets)
 if(MARIONETTE_BUILD_APP)
+  find_package(CLI11 2.1 REQUIRED CONFIG)  # Debian's libcli11-dev: the verbs' command line
   add_subdirectory(third_party)
   add_subdirectory(shaders)
   add_subdirectory(app)

@@ -8,7 +8,7 @@ file(GLOB MARIONETTE_APP_SOURCES CONFIGURE_DEPENDS
 add_library(marionette_app_lib STATIC ${MARIONETTE_APP_SOURCES})
 target_include_directories(marionette_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_app_lib PUBLIC marionette_core marionette_gui_deps marionette_shaders
-  PRIVATE nlohmann_json::nlohmann_json)
+  CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(marionette_app_lib PRIVATE ${MARIONETTE_WARNINGS})
 target_compile_definitions(marionette_app_lib PRIVATE
   MARIONETTE_DEFAULT_CHARACTER="${MARIONETTE_DEFAULT_CHARACTER}")

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libtinygltf-dev           # core
   libglfw3-dev libglm-dev libgl-dev                          # editor window
   libimgui-dev libstb-dev python3-glad                       # Dear ImGui, glad generator
+  libcli11-dev                                               # command line (app/cli)
   libgtest-dev libgmock-dev libbenchmark-dev                 # tests, benchmarks
   xvfb xauth libgl1-mesa-dri xdotool imagemagick             # GL and end-to-end tests (Xvfb + Mesa)
   clang-format                                               # formatting check

@@ -5,34 +5,33 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/base/result.h"
 #include "core/io/write_file_atomic.h"
 
 namespace marionette::cli {
+namespace {
 
-bool ArgCursor::TakeValue(const std::string& name, std::string* value, std::string* error) {
-  if (done()) {
-    *error = name + " needs a value";
-    return false;
-  }
-  *value = Take();
-  return true;
+std::string Prefix(const std::string& verb) {
+  return verb.empty() ? "marionette: " : "marionette " + verb + ": ";
 }
 
-bool WantsHelp(const std::vector<std::string>& args) {
-  for (const std::string& arg : args) {
-    if (arg == "--help" || arg == "-h") return true;
-  }
-  return false;
+}  // namespace
+
+std::string ExitCodesText() {
+  return "Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input.";
 }
 
 int ReportError(const std::string& verb, const std::string& message, int exit_code) {
-  std::cerr << "marionette " << verb << ": " << message << "\n";
+  std::cerr << Prefix(verb) << message << "\n";
   return exit_code;
 }
 
 int UsageError(const std::string& verb, const std::string& message) {
-  return ReportError(verb, message + " (see marionette " + verb + " --help)");
+  const std::string command = verb.empty() ? "marionette" : "marionette " + verb;
+  return ReportError(verb, message + " (see " + command + " --help)");
 }
+
+void Warn(const std::string& message) { std::cerr << "warning: " << message << "\n"; }
 
 int WriteOutput(const std::string& verb, const std::string& output, const std::string& text) {
   if (output == "-") {
@@ -40,10 +39,7 @@ int WriteOutput(const std::string& verb, const std::string& output, const std::s
     return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
   }
   const Status status = io::WriteFileAtomic(output, text);
-  if (!status.ok()) {
-    std::cerr << "marionette " << verb << ": " << status.error().message << "\n";
-    return kExitFailure;
-  }
+  if (!status.ok()) return ReportError(verb, status.error().message, kExitFailure);
   return kExitOk;
 }
 
@@ -61,17 +57,6 @@ std::optional<int> ParseInt(const std::string& text) {
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (ec != std::errc() || ptr != end) return std::nullopt;
   return value;
-}
-
-bool ParseSkinningOption(const std::string& value, skinning::SkinningMethod* method,
-                         std::string* error) {
-  const std::optional<skinning::SkinningMethod> parsed = skinning::ParseSkinningMethod(value);
-  if (!parsed) {
-    *error = "--skinning " + value + ": not lbs or dqs";
-    return false;
-  }
-  *method = *parsed;
-  return true;
 }
 
 }  // namespace marionette::cli

@@ -1,15 +1,13 @@
 // `marionette eval INPUT [opts] -o OUT`: bone transforms, tips and skinned vertices (DESIGN §5).
 #pragma once
 
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
+
+#include "app/cli/verb.h"
 
 namespace marionette::cli {
 
-// args: everything after "eval". Returns the exit code (0, 1 or 2); messages go to stderr.
-int RunEval(const std::vector<std::string>& args);
-
-// The verb's --help text.
-const char* EvalHelp();
+// Declares the verb on `root`; its run returns the exit code (0, 1 or 2; messages on stderr).
+Verb AddEvalVerb(CLI::App* root);
 
 }  // namespace marionette::cli

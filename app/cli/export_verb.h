@@ -2,14 +2,14 @@
 // as a glTF 2.0 animation (edit::ExportDocument).
 #pragma once
 
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
+
+#include "app/cli/verb.h"
 
 namespace marionette::cli {
 
-// args: everything after "export". Returns the exit code.
-int RunExport(const std::vector<std::string>& args);
-
-const char* ExportHelp();
+// Declares the verb on `root`; its run returns the exit code (0, 1 when the file cannot be written,
+// 2 for bad usage or input).
+Verb AddExportVerb(CLI::App* root);
 
 }  // namespace marionette::cli

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/option_groups.h"
 #include "core/base/error_location.h"
 #include "core/base/format_number.h"
 #include "core/edit/open_rig_file.h"
@@ -40,7 +42,7 @@ struct IkOptions {
 };
 
 // "BONE=x,y,z"; NaN and inf are accepted here and judged by the solver's validation.
-bool ParseTarget(const std::string& text, TargetArg* target, std::string* error) {
+bool ParseTarget(const std::string& text, TargetArg* target) {
   const size_t eq = text.rfind('=');
   std::vector<double> xyz;
   if (eq != std::string::npos && eq > 0) {
@@ -53,95 +55,21 @@ bool ParseTarget(const std::string& text, TargetArg* target, std::string* error)
       xyz.push_back(v);
     }
   }
-  if (eq == std::string::npos || eq == 0 || xyz.size() != 3) {
-    *error = "--target " + text + ": expected BONE=x,y,z";
-    return false;
-  }
+  if (eq == std::string::npos || eq == 0 || xyz.size() != 3) return false;
   target->bone = text.substr(0, eq);
   target->position = Vec3(xyz[0], xyz[1], xyz[2]);
   return true;
 }
 
 // "BONE=N" with N a whole number ≥ 0.
-bool ParseChain(const std::string& text, ChainArg* chain, std::string* error) {
+bool ParseChain(const std::string& text, ChainArg* chain) {
   const size_t eq = text.rfind('=');
   const std::optional<int> n =
       eq == std::string::npos ? std::nullopt : ParseInt(text.substr(eq + 1));
-  if (eq == std::string::npos || eq == 0 || !n || *n < 0) {
-    *error = "--chain " + text + ": expected BONE=N with N a whole number ≥ 0 (0: to the root)";
-    return false;
-  }
+  if (eq == std::string::npos || eq == 0 || !n || *n < 0) return false;
   chain->bone = text.substr(0, eq);
   chain->length = *n;
   return true;
-}
-
-bool ParseNumberOption(const std::string& arg, const std::string& value, IkOptions* options,
-                       std::string* error) {
-  if (arg == "--max-iters") {
-    const std::optional<int> n = ParseInt(value);
-    if (n && *n >= 0) options->max_iterations = *n;
-    if (!n || *n < 0) *error = "--max-iters " + value + ": not a whole number ≥ 0";
-    return n && *n >= 0;
-  }
-  const std::optional<double> t = ParseDouble(value);
-  if (t && *t >= 0) options->tolerance = *t;
-  if (!t || *t < 0) *error = "--tolerance " + value + ": not a number ≥ 0";
-  return t && *t >= 0;
-}
-
-bool ParseOption(const std::string& arg, ArgCursor* cursor, IkOptions* options,
-                 std::string* error) {
-  static const std::vector<std::string> kValued = {
-      "--target", "--pin",       "--pin-position", "--chain",     "--lock",
-      "--solver", "--from-pose", "--max-iters",    "--tolerance", "-o"};
-  if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
-    *error = "unknown option " + arg;
-    return false;
-  }
-  std::string value;
-  if (!cursor->TakeValue(arg, &value, error)) return false;
-  if (arg == "--target") {
-    options->targets.emplace_back();
-    return ParseTarget(value, &options->targets.back(), error);
-  }
-  if (arg == "--max-iters" || arg == "--tolerance") {
-    return ParseNumberOption(arg, value, options, error);
-  }
-  if (arg == "--chain") {
-    options->chains.emplace_back();
-    return ParseChain(value, &options->chains.back(), error);
-  }
-  if (arg == "--pin") options->pins.push_back(value);
-  if (arg == "--pin-position") options->position_pins.push_back(value);
-  if (arg == "--lock") options->locks.push_back(value);
-  if (arg == "--from-pose") options->from_pose = value;
-  if (arg == "-o") options->output = value;
-  if (arg == "--solver") {
-    options->solver = value;
-    if (value != "seed" && value != "fast")
-      *error = "--solver " + value + ": expected seed or fast";
-  }
-  return error->empty();
-}
-
-bool ParseIkArgs(const std::vector<std::string>& args, IkOptions* options, std::string* error) {
-  ArgCursor cursor(args);
-  while (!cursor.done()) {
-    const std::string arg = cursor.Take();
-    if (!arg.empty() && arg[0] == '-' && arg != "-") {
-      if (!ParseOption(arg, &cursor, options, error)) return false;
-    } else if (options->input.empty()) {
-      options->input = arg;
-    } else {
-      *error = "unexpected argument " + arg;
-      return false;
-    }
-  }
-  if (options->input.empty()) *error = "missing INPUT";
-  if (error->empty() && options->targets.empty()) *error = "missing --target BONE=x,y,z";
-  if (error->empty() && options->output.empty()) *error = "missing -o OUT (use -o - for stdout)";
-  return error->empty();
 }
 
 // A bone given as an index or a name; -1 when neither matches.
@@ -241,63 +169,97 @@ std::string IkJson(const io::RigFile& input, const IkOptions& options, const ik:
   return out;
 }
 
-int Fail(int code, const std::string& message) {
-  std::cerr << "marionette ik: " << message << "\n";
-  return code;
-}
-
-}  // namespace
-
-const char* IkHelp() {
-  return "usage: marionette ik INPUT --target BONE=x,y,z [--target ...] [--pin BONE]...\n"
-         "                     [--pin-position BONE]... [--chain BONE=N]... [--lock BONE]...\n"
-         "                     [--solver seed|fast] [--from-pose FILE]\n"
-         "                     [--max-iters N] [--tolerance T] -o OUT|-\n"
-         "Solves inverse kinematics: moves the bones so each target bone's tip reaches its\n"
-         "target (posed space, rig units), within the rig's joint limits, and writes the pose\n"
-         "as JSON (format marionette-ik, version 1; its \"pose\" is what eval --pose reads).\n"
-         "  --target BONE=x,y,z  pull BONE's tip (index or name) to x,y,z (repeatable)\n"
-         "  --pin BONE           hold BONE's tip and orientation as in the start pose (planted;\n"
-         "                       the seed solver holds the tip only) (repeatable)\n"
-         "  --pin-position BONE  hold BONE's tip only; the bone may turn about it (repeatable)\n"
-         "  --chain BONE=N       a target or pin on BONE moves it and at most N ancestors\n"
-         "                       (0: up to the root; default: the file's IK handle set-up, else "
-         "0)\n"
-         "  --lock BONE          keep BONE's angles (repeatable)\n"
-         "  --solver seed|fast   the lecture's gradient descent, or the fast solver (default)\n"
-         "  --from-pose FILE     start pose (a pose file; default: the rest pose)\n"
-         "  --max-iters N        iteration cap (default: seed 1000, fast 100 per descent)\n"
-         "  --tolerance T        stop when every tip is within T (default 1e-6 x rig size)\n"
-         "  -o OUT               output file, or - for standard output\n"
-         "Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input.\n";
-}
-
-int RunIk(const std::vector<std::string>& args) {
-  if (WantsHelp(args)) {
-    std::cout << IkHelp();
-    return kExitOk;
-  }
-  IkOptions options;
-  std::string error;
-  if (!ParseIkArgs(args, &options, &error)) {
-    return Fail(kExitBadInput, error + " (see marionette ik --help)");
-  }
+int RunIk(const IkOptions& options) {
   Result<io::RigFile> input = edit::OpenRigFile(options.input);
-  if (!input.ok()) return Fail(kExitBadInput, input.error().message);
-  for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
+  if (!input.ok()) return ReportError("ik", input.error().message);
+  for (const std::string& warning : input->warnings) Warn(warning);
   const rig::Skeleton& skeleton = input->rig.skeleton;
   Result<ik::IkProblem> problem = BuildProblem(*input, options);
   if (!problem.ok()) {
-    return Fail(kExitBadInput, BaseName(options.input) + ": " + problem.error().message);
+    return ReportError("ik", BaseName(options.input) + ": " + problem.error().message);
   }
   std::vector<Vec3> start(static_cast<size_t>(skeleton.size()), Vec3::Zero());
   if (!options.from_pose.empty()) {
     Result<std::vector<Vec3>> pose = io::ReadPoseFile(options.from_pose, skeleton.size());
-    if (!pose.ok()) return Fail(kExitBadInput, pose.error().message);
+    if (!pose.ok()) return ReportError("ik", pose.error().message);
     start = std::move(pose).value();
   }
   const ik::IkResult result = Solve(skeleton, *problem, start, options);
   return WriteOutput("ik", options.output, IkJson(*input, options, result));
+}
+
+// --target, --pin, --pin-position, --chain and --lock: which bones the solve moves and holds.
+void AddBoneOptions(CLI::App* verb, IkOptions* options) {
+  AddParsedOption(
+      verb, "--target", "BONE=x,y,z", "pull BONE's tip (index or name) to x,y,z (repeatable)",
+      "expected BONE=x,y,z",
+      [options](const std::string& value) {
+        options->targets.emplace_back();
+        return ParseTarget(value, &options->targets.back());
+      },
+      true)
+      ->required();
+  AddRepeatable(verb, "--pin", "BONE", &options->pins,
+                "hold BONE's tip and orientation as in the start pose (planted; the seed\n"
+                "solver holds the tip only) (repeatable)");
+  AddRepeatable(verb, "--pin-position", "BONE", &options->position_pins,
+                "hold BONE's tip only; the bone may turn about it (repeatable)");
+  AddParsedOption(
+      verb, "--chain", "BONE=N",
+      "a target or pin on BONE moves it and at most N ancestors (0: up to the root;\n"
+      "default: the file's IK handle set-up, else 0)",
+      "expected BONE=N with N a whole number ≥ 0 (0: to the root)",
+      [options](const std::string& value) {
+        options->chains.emplace_back();
+        return ParseChain(value, &options->chains.back());
+      },
+      true);
+  AddRepeatable(verb, "--lock", "BONE", &options->locks, "keep BONE's angles (repeatable)");
+}
+
+// --solver, --from-pose, --max-iters and --tolerance: how it solves.
+void AddSolverOptions(CLI::App* verb, IkOptions* options) {
+  AddParsedOption(verb, "--solver", "seed|fast",
+                  "the lecture's gradient descent, or the fast solver (default)",
+                  "expected seed or fast", [options](const std::string& value) {
+                    options->solver = value;
+                    return value == "seed" || value == "fast";
+                  });
+  verb->add_option("--from-pose", options->from_pose,
+                   "start pose (a pose file; default: the rest pose)")
+      ->type_name("FILE");
+  AddParsedOption(verb, "--max-iters", "N",
+                  "iteration cap (default: seed 1000, fast 100 per descent)",
+                  "not a whole number ≥ 0", [options](const std::string& value) {
+                    const std::optional<int> n = ParseInt(value);
+                    if (n && *n >= 0) options->max_iterations = *n;
+                    return n && *n >= 0;
+                  });
+  AddParsedOption(verb, "--tolerance", "T",
+                  "stop when every tip is within T (default 1e-6 x rig size)", "not a number ≥ 0",
+                  [options](const std::string& value) {
+                    const std::optional<double> t = ParseDouble(value);
+                    if (t && *t >= 0) options->tolerance = *t;
+                    return t && *t >= 0;
+                  });
+}
+
+}  // namespace
+
+Verb AddIkVerb(CLI::App* root) {
+  CLI::App* verb = root->add_subcommand(
+      "ik",
+      "Solves inverse kinematics.\n"
+      "Moves the bones so each target bone's tip reaches its target (posed space, rig units), "
+      "within the rig's joint limits, and writes the pose as JSON (format marionette-ik, "
+      "version 1; its \"pose\" is what eval --pose reads).");
+  verb->footer(ExitCodesText());
+  auto options = std::make_shared<IkOptions>();
+  AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
+  AddBoneOptions(verb, options.get());
+  AddSolverOptions(verb, options.get());
+  AddOutput(verb, &options->output, "OUT|-", "the output file, or - for standard output");
+  return {verb, [] {}, [options] { return RunIk(*options); }};
 }
 
 }  // namespace marionette::cli

@@ -1,14 +1,13 @@
-// `marionette ik INPUT --target BONE=x,y,z ... -o OUT`: solve IK and report the pose (DESIGN §5).
+// `marionette ik INPUT --target BONE=x,y,z ... -o OUT`: inverse kinematics (docs/CLI.md).
 #pragma once
 
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
+
+#include "app/cli/verb.h"
 
 namespace marionette::cli {
 
-// args: everything after "ik". Returns the exit code (0, 1 or 2); messages go to stderr.
-int RunIk(const std::vector<std::string>& args);
-
-const char* IkHelp();
+// Declares the verb on `root`; its run returns the exit code (0, 1 or 2; messages on stderr).
+Verb AddIkVerb(CLI::App* root);
 
 }  // namespace marionette::cli

@@ -1,12 +1,14 @@
 #include "app/cli/info_verb.h"
 
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
+#include "app/cli/option_groups.h"
 #include "core/base/error_location.h"
 #include "core/edit/open_rig_file.h"
 #include "core/io/file_kind.h"
@@ -109,41 +111,31 @@ void Describe(const io::RigFile& input, std::ostream& out) {
   DescribeBones(input, out);
 }
 
-}  // namespace
-
-const char* InfoHelp() {
-  return "usage: marionette info INPUT\n"
-         "Describes what INPUT holds: bones and their limits, the mesh, skin weights, animation\n"
-         "keys and IK handles.\n"
-         "Exit codes: 0 success, 2 bad usage or bad input.\n";
-}
-
-int RunInfo(const std::vector<std::string>& args) {
-  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << InfoHelp();
+int RunInfo(const std::string& path) {
+  if (io::IsGltfPath(path)) {
+    Result<io::GltfScene> scene = io::ReadGltf(path);
+    if (!scene.ok()) return ReportError("info", scene.error().message);
+    std::cout << DescribeGltf(*scene, BaseName(path));
     return kExitOk;
   }
-  if (args.size() != 1 || (!args[0].empty() && args[0][0] == '-')) {
-    std::cerr << "marionette info: expected exactly one INPUT (see marionette info --help)\n";
-    return kExitBadInput;
-  }
-  if (io::IsGltfPath(args[0])) {
-    Result<io::GltfScene> scene = io::ReadGltf(args[0]);
-    if (!scene.ok()) {
-      std::cerr << "marionette info: " << scene.error().message << "\n";
-      return kExitBadInput;
-    }
-    std::cout << DescribeGltf(*scene, BaseName(args[0]));
-    return kExitOk;
-  }
-  Result<io::RigFile> input = edit::OpenRigFile(args[0], {.automatic_weights = true});
-  if (!input.ok()) {
-    std::cerr << "marionette info: " << input.error().message << "\n";
-    return kExitBadInput;
-  }
-  for (const std::string& warning : input->warnings) std::cerr << "warning: " << warning << "\n";
+  Result<io::RigFile> input = edit::OpenRigFile(path, {.automatic_weights = true});
+  if (!input.ok()) return ReportError("info", input.error().message);
+  for (const std::string& warning : input->warnings) Warn(warning);
   Describe(*input, std::cout);
   return kExitOk;
+}
+
+}  // namespace
+
+Verb AddInfoVerb(CLI::App* root) {
+  CLI::App* verb = root->add_subcommand(
+      "info",
+      "Describes what a file holds.\n"
+      "Bones and their limits, the mesh, skin weights, animation keys and IK handles.");
+  verb->footer("Exit codes: 0 success, 2 bad usage or bad input.");
+  auto input = std::make_shared<std::string>();
+  AddInput(verb, input.get(), "a seed rig, BVH, glTF or keyframe file");
+  return {verb, [] {}, [input] { return RunInfo(*input); }};
 }
 
 }  // namespace marionette::cli

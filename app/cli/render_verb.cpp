@@ -1,10 +1,12 @@
 #include "app/cli/render_verb.h"
 
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/option_groups.h"
 #include "app/render/bone_drawings.h"
 #include "app/render/hidden_gl_context.h"
 #include "app/render/offscreen_target.h"
@@ -42,25 +44,21 @@ bool ParseNumbers(const std::string& text, char separator, std::vector<double>* 
   return !numbers->empty();
 }
 
-bool ParseSize(const std::string& value, RenderOptions* options, std::string* error) {
+bool ParseSize(const std::string& value, RenderOptions* options) {
   const size_t x = value.find('x');
   const std::optional<int> w = x == std::string::npos ? std::nullopt : ParseInt(value.substr(0, x));
   const std::optional<int> h =
       x == std::string::npos ? std::nullopt : ParseInt(value.substr(x + 1));
-  if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192) {
-    *error = "--size " + value + ": expected WxH with 16 ≤ W, H ≤ 8192 pixels (e.g. 1280x800)";
-    return false;
-  }
+  if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192) return false;
   options->width = *w;
   options->height = *h;
   return true;
 }
 
-bool ParseCamera(const std::string& value, RenderOptions* options, std::string* error) {
+bool ParseCamera(const std::string& value, RenderOptions* options) {
   std::vector<double> numbers;
   if (!ParseNumbers(value, ',', &numbers) || numbers.size() < 2 || numbers.size() > 3 ||
       (numbers.size() == 3 && numbers[2] <= 0)) {
-    *error = "--camera " + value + ": expected YAW,PITCH[,DISTANCE] (degrees, metres > 0)";
     return false;
   }
   options->yaw = numbers[0];
@@ -69,85 +67,13 @@ bool ParseCamera(const std::string& value, RenderOptions* options, std::string* 
   return true;
 }
 
-bool ParseValueOption(const std::string& arg, const std::string& value, RenderOptions* options,
-                      std::string* error) {
-  if (arg == "-o") {
-    options->output = value;
-  } else if (arg == "--anim") {
-    options->anim_file = value;
-  } else if (arg == "--heat") {
-    options->heat_bone = value;
-  } else if (arg == "--time") {
-    const std::optional<double> t = ParseDouble(value);
-    if (!t) *error = "--time " + value + ": not a finite number of seconds";
-    if (t) options->time = *t;
-  } else if (arg == "--size") {
-    return ParseSize(value, options, error);
-  } else if (arg == "--skinning") {
-    return ParseSkinningOption(value, &options->skinning, error);
-  } else {
-    return ParseCamera(value, options, error);
-  }
-  return error->empty();
-}
-
-bool ParseRenderArgs(const std::vector<std::string>& args, RenderOptions* options,
-                     std::string* error) {
-  ArgCursor cursor(args);
-  while (!cursor.done()) {
-    const std::string arg = cursor.Take();
-    std::string value;
-    if (arg == "--bones") {
-      options->bones = true;
-    } else if (arg == "--wireframe") {
-      options->wireframe = true;
-    } else if (arg == "--no-grid") {
-      options->grid = false;
-    } else if (arg == "-o" || arg == "--anim" || arg == "--heat" || arg == "--time" ||
-               arg == "--size" || arg == "--camera" || arg == "--skinning") {
-      if (!cursor.TakeValue(arg, &value, error)) return false;
-      if (!ParseValueOption(arg, value, options, error)) return false;
-    } else if (!arg.empty() && arg[0] == '-') {
-      *error = "unknown option " + arg;
-      return false;
-    } else if (options->input.empty()) {
-      options->input = arg;
-    } else {
-      *error = "unexpected argument " + arg;
-      return false;
-    }
-  }
-  if (options->input.empty()) *error = "missing INPUT";
-  if (options->output.empty() && error->empty()) *error = "missing -o OUT.png";
-  return error->empty();
-}
-
-const char* RenderHelp() {
-  return "usage: marionette render INPUT [--time T] [--anim FILE] -o OUT.png [--size WxH]\n"
-         "                         [--camera YAW,PITCH[,DISTANCE]] [--bones] [--wireframe]\n"
-         "                         [--heat BONE] [--no-grid] [--skinning lbs|dqs]\n"
-         "Draws one frame offscreen with the editor's renderer (GPU skinning) and writes a PNG.\n"
-         "Needs an OpenGL 3.3 display; on a headless machine run it under Xvfb (xvfb-run).\n"
-         "  --time T        the animation at T seconds (default 0)\n"
-         "  --anim FILE     a keyframe file whose keys are the animation instead of INPUT's own\n"
-         "  --size WxH      image size in pixels (default 1280x800)\n"
-         "  --camera Y,P,D  orbit camera: yaw and pitch in degrees (default 25,12; yaw 0 looks\n"
-         "                  from +z), distance in metres (default: framed to fit the character)\n"
-         "  --bones         draw the bones over the mesh\n"
-         "  --wireframe     draw the mesh's wires over its shading\n"
-         "  --heat BONE     colour the mesh by BONE's skin weight (blue 0 .. red 1)\n"
-         "  --no-grid       leave out the ground grid\n"
-         "  --skinning lbs|dqs  linear blend (default) or dual-quaternion skinning\n";
-}
-
 // The box around what is drawn: skinned vertices, or bone tails and tips without a mesh.
 void PosedBox(const rig::Rig& rig, const frame::Frame& posed, Vec3* lo, Vec3* hi) {
   MatX3d points;
   if (!posed.positions.empty()) {
     points = posed.positions.front();
     if (posed.dqs_fallbacks > 0) {
-      std::cerr << "marionette render: warning: "
-                << skinning::DqsFallbackWarning(rig.name, posed.dqs_fallbacks) << "\n";
+      Warn(skinning::DqsFallbackWarning(rig.name, posed.dqs_fallbacks));
     }
   } else {
     const std::vector<Vec3> tails = kinematics::TransformedTails(rig.skeleton, posed.transforms);
@@ -204,42 +130,61 @@ int Draw(const io::RigFile& input, const RenderOptions& options) {
   }
   target.Bind();
   (*renderer)->Draw(MakeFrame(input, options, posed));
-  const Status written =
-      render::WritePng(options.output, options.width, options.height, target.ReadRgba());
-  if (!written.ok()) {
-    return ReportError("render", written.error().message, kExitFailure);
-  }
-  return kExitOk;
+  const std::string png = render::EncodePng(options.width, options.height, target.ReadRgba());
+  if (png.empty()) return ReportError("render", "PNG encoding failed", kExitFailure);
+  return WriteOutput("render", options.output, png);
 }
 
-}  // namespace
-
-int RunRender(const std::vector<std::string>& args) {
-  if (WantsHelp(args)) {
-    std::cout << RenderHelp();
-    return kExitOk;
-  }
-  RenderOptions options;
-  std::string error;
-  if (!ParseRenderArgs(args, &options, &error)) {
-    return UsageError("render", error);
-  }
+int RunRender(const RenderOptions& options) {
   Result<io::RigFile> input = edit::OpenRigFile(options.input, {.automatic_weights = true});
   if (input.ok() && !options.anim_file.empty()) {
     if (Status s = edit::ApplyKeyframeFile(options.anim_file, &*input); !s.ok()) input = s.error();
   }
-  if (!input.ok()) {
-    return ReportError("render", input.error().message);
-  }
-  for (const std::string& warning : input->warnings) {
-    std::cerr << "marionette render: warning: " << warning << "\n";
-  }
+  if (!input.ok()) return ReportError("render", input.error().message);
+  for (const std::string& warning : input->warnings) Warn(warning);
   if (!options.heat_bone.empty() && input->rig.skeleton.FindBone(options.heat_bone) < 0) {
-    std::cerr << "marionette render: --heat " << options.heat_bone << ": no such bone in "
-              << options.input << "\n";
-    return kExitBadInput;
+    return ReportError("render",
+                       "--heat " + options.heat_bone + ": no such bone in " + options.input);
   }
   return Draw(*input, options);
+}
+
+void AddRenderOptions(CLI::App* verb, RenderOptions* options) {
+  AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
+  AddTime(verb, &options->time, "the animation at T seconds (default 0)");
+  AddAnim(verb, &options->anim_file,
+          "a keyframe file whose keys are the animation instead of INPUT's own");
+  AddOutput(verb, &options->output, "OUT.png|-", "the PNG file, or - for standard output");
+  AddParsedOption(verb, "--size", "WxH", "image size in pixels (default 1280x800)",
+                  "expected WxH with 16 ≤ W, H ≤ 8192 pixels (e.g. 1280x800)",
+                  [options](const std::string& value) { return ParseSize(value, options); });
+  AddParsedOption(verb, "--camera", "YAW,PITCH[,DISTANCE]",
+                  "orbit camera: yaw and pitch in degrees (default 25,12; yaw 0 looks from\n"
+                  "+z), distance in metres (default: framed to fit the character)",
+                  "expected YAW,PITCH[,DISTANCE] (degrees, metres > 0)",
+                  [options](const std::string& value) { return ParseCamera(value, options); });
+  verb->add_flag("--bones", options->bones, "draw the bones over the mesh");
+  verb->add_flag("--wireframe", options->wireframe, "draw the mesh's wires over its shading");
+  verb->add_option("--heat", options->heat_bone,
+                   "colour the mesh by BONE's skin weight (blue 0 .. red 1)")
+      ->type_name("BONE");
+  verb->add_flag_callback(
+      "--no-grid", [options] { options->grid = false; }, "leave out the ground grid");
+  AddSkinning(verb, &options->skinning, "linear blend (default) or dual-quaternion skinning");
+}
+
+}  // namespace
+
+Verb AddRenderVerb(CLI::App* root) {
+  CLI::App* verb = root->add_subcommand(
+      "render",
+      "Draws one frame offscreen and writes a PNG.\n"
+      "Uses the editor's renderer (GPU skinning). Needs an OpenGL 3.3 display; on a headless "
+      "machine run it under Xvfb (xvfb-run).");
+  verb->footer(ExitCodesText());
+  auto options = std::make_shared<RenderOptions>();
+  AddRenderOptions(verb, options.get());
+  return {verb, [] {}, [options] { return RunRender(*options); }};
 }
 
 }  // namespace marionette::cli

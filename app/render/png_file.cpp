@@ -14,11 +14,17 @@ void AppendBytes(void* context, void* data, int size) {
 
 }  // namespace
 
-Status WritePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba) {
+std::string EncodePng(int width, int height, const std::vector<uint8_t>& rgba) {
   std::string bytes;
   if (stbi_write_png_to_func(AppendBytes, &bytes, width, height, 4, rgba.data(), width * 4) == 0) {
-    return Error{path + ": PNG encoding failed"};
+    return "";
   }
+  return bytes;
+}
+
+Status WritePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba) {
+  const std::string bytes = EncodePng(width, height, rgba);
+  if (bytes.empty()) return Error{path + ": PNG encoding failed"};
   return io::WriteFileAtomic(path, bytes);
 }
 

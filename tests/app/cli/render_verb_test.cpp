@@ -71,6 +71,24 @@ TEST(RenderVerb, DefaultCharacterFillsAPlausibleSilhouette) {
   std::printf("silhouette covers %.2f%% of the image\n", 100 * covered);
 }
 
+// -o - writes the same PNG to standard output, as eval and ik write their JSON.
+TEST(RenderVerb, DashWritesThePngToStandardOutput) {
+  if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
+  const testing::CommandResult result =
+      testing::RunMarionette("render '" + DefaultCharacterPath() + "' --size 64x48 --no-grid -o -");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  ASSERT_GT(result.out.size(), 8u);
+  EXPECT_EQ(result.out.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  int width = 0, height = 0, channels = 0;
+  unsigned char* pixels =
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(result.out.data()),
+                            static_cast<int>(result.out.size()), &width, &height, &channels, 3);
+  ASSERT_NE(pixels, nullptr);
+  stbi_image_free(pixels);
+  EXPECT_EQ(width, 64);
+  EXPECT_EQ(height, 48);
+}
+
 TEST(RenderVerb, ADifferentPoseGivesADifferentImage) {
   if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
   const Image rest = Render("--size 320x400 --no-grid --camera 0,0,4", "t0");

@@ -1,0 +1,58 @@
+// The options the verbs share, declared once on a CLI11 subcommand with the same names, help and
+// messages in every verb. A bad value throws CLI::ValidationError with one line that names the
+// option and the value ("--time abc: not a finite number of seconds"); RunCommandLine reports it
+// and exits 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/skinning/skinning_method.h"
+
+namespace marionette::cli {
+
+// INPUT, the file a verb reads (positional), required unless `optional`.
+void AddInput(CLI::App* verb, std::string* input, const std::string& description,
+              bool optional = false);
+// -o OUT (also --output): the file a verb writes ("-" for standard output where the verb allows
+// it; RequireOutput says so).
+// `type` is what the help shows: "OUT|-" when "-" (standard output) is allowed. It is required:
+// without it the error is MissingMessage's.
+void AddOutput(CLI::App* verb, std::string* output, const std::string& type,
+               const std::string& description);
+// --time T, repeatable (eval): seconds, each a finite number.
+void AddTimes(CLI::App* verb, std::vector<double>* times, const std::string& description);
+// --time T, once (render).
+void AddTime(CLI::App* verb, double* time, const std::string& description);
+// --anim FILE: a keyframe file whose keys replace INPUT's animation.
+void AddAnim(CLI::App* verb, std::string* anim_file, const std::string& description);
+// --clip N|NAME: a glTF animation by index or name.
+void AddClip(CLI::App* verb, std::string* clip);
+// --skinning lbs|dqs.
+void AddSkinning(CLI::App* verb, skinning::SkinningMethod* method, const std::string& description);
+
+// A valued option whose text `parse` turns into the value: parse returns false for a bad value,
+// which is then reported as "NAME VALUE: <expected>". `repeatable`: it may be given many times
+// (parse sees each).
+CLI::Option* AddParsedOption(CLI::App* verb, const std::string& name, const std::string& type,
+                             const std::string& description, const std::string& expected,
+                             std::function<bool(const std::string&)> parse,
+                             bool repeatable = false);
+// A string option that may be given many times, each appended to *values.
+CLI::Option* AddRepeatable(CLI::App* verb, const std::string& name, const std::string& type,
+                           std::vector<std::string>* values, const std::string& description);
+
+// The message for a required option that was not given: "missing INPUT", "missing --target
+// BONE=x,y,z", "missing -o OUT.png (use -o - for stdout)" (a type ending in "|-" allows "-").
+std::string MissingMessage(const CLI::Option& option);
+// The first required option of `verb` that was not given, or nullptr.
+const CLI::Option* FirstMissing(const CLI::App& verb);
+
+// Throws CLI::ValidationError(message) when `failed` (a verb's checks once its options are read,
+// in its CLI11 callback).
+void Check(bool failed, const std::string& message);
+
+}  // namespace marionette::cli
