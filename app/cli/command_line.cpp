@@ -27,13 +27,9 @@ constexpr const char* kDescription =
 // The editor's own options on the root command.
 void AddEditorOptions(CLI::App* root, EditorLaunch* launch) {
   root->add_option("FILE", launch->file, "the file to open in the editor")->type_name("");
-  AddParsedOption(root, "--benchmark-frames", "N",
-                  "time N frames of playback and of an IK drag, then quit",
-                  "not a whole number ≥ 1", [launch](const std::string& value) {
-                    const std::optional<int> n = ParseInt(value);
-                    if (n && *n >= 1) launch->benchmark_frames = *n;
-                    return n && *n >= 1;
-                  });
+  AddIntOption(root, "--benchmark-frames", "N",
+               "time N frames of playback and of an IK drag, then quit", &launch->benchmark_frames,
+               1);
 }
 
 // The verb being read when an error came: the parsed subcommand, if any.

@@ -1,7 +1,6 @@
 #include "app/cli/eval_verb.h"
 
 #include <iostream>
-#include <memory>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
@@ -19,6 +18,11 @@
 
 namespace marionette::cli {
 namespace {
+
+constexpr const char* kDescription =
+    "Evaluates a rig at given times.\n"
+    "Writes bone transforms T_i (3x4 row-major), bone tips and skinned vertex positions as "
+    "JSON (format marionette-eval, version 1).";
 
 struct EvalOptions {
   std::string input;
@@ -126,12 +130,7 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
   AddSkinning(verb, &options->skinning,
               "linear blend (default, the lecture's formula) or dual-quaternion skinning of\n"
               "the vertices (Marionette rigs)");
-  AddParsedOption(verb, "--stride", "K", "write every K-th vertex (default 1)",
-                  "not a whole number ≥ 1", [options](const std::string& value) {
-                    const std::optional<int> k = ParseInt(value);
-                    if (k && *k >= 1) options->stride = *k;
-                    return k && *k >= 1;
-                  });
+  AddIntOption(verb, "--stride", "K", "write every K-th vertex (default 1)", &options->stride, 1);
   verb->add_flag_callback(
       "--no-vertices", [options] { options->with_vertices = false; }, "write no vertex positions");
   AddOutput(verb, &options->output, "OUT|-", "the output file, or - for standard output");
@@ -140,15 +139,8 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
 }  // namespace
 
 Verb AddEvalVerb(CLI::App* root) {
-  CLI::App* verb = root->add_subcommand(
-      "eval",
-      "Evaluates a rig at given times.\n"
-      "Writes bone transforms T_i (3x4 row-major), bone tips and skinned vertex positions as "
-      "JSON (format marionette-eval, version 1).");
-  verb->footer(ExitCodesText());
-  auto options = std::make_shared<EvalOptions>();
-  AddEvalOptions(verb, options.get());
-  return {verb, [options] { CheckEvalOptions(*options); }, [options] { return RunEval(*options); }};
+  return MakeVerb<EvalOptions>(root, "eval", kDescription, AddEvalOptions, CheckEvalOptions,
+                               RunEval);
 }
 
 }  // namespace marionette::cli

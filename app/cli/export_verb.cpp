@@ -1,7 +1,6 @@
 #include "app/cli/export_verb.h"
 
 #include <iostream>
-#include <memory>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/option_groups.h"
@@ -9,6 +8,12 @@
 
 namespace marionette::cli {
 namespace {
+
+constexpr const char* kDescription =
+    "Writes the rig and its keys as glTF 2.0.\n"
+    "A node per bone, the mesh, its skin and the keyframes: .glb is binary, .gltf is text with "
+    "the buffer embedded. The animation is baked at every frame of the range (LINEAR rotation "
+    "keys, slerp between frames), so another tool plays what Marionette plays.";
 
 struct ExportOptions {
   std::string input, output;
@@ -32,17 +37,7 @@ int RunExport(const ExportOptions& options) {
   return kExitOk;
 }
 
-}  // namespace
-
-Verb AddExportVerb(CLI::App* root) {
-  CLI::App* verb = root->add_subcommand(
-      "export",
-      "Writes the rig and its keys as glTF 2.0.\n"
-      "A node per bone, the mesh, its skin and the keyframes: .glb is binary, .gltf is text with "
-      "the buffer embedded. The animation is baked at every frame of the range (LINEAR rotation "
-      "keys, slerp between frames), so another tool plays what Marionette plays.");
-  verb->footer(ExitCodesText());
-  auto options = std::make_shared<ExportOptions>();
+void AddExportOptions(CLI::App* verb, ExportOptions* options) {
   AddInput(verb, &options->input,
            "a seed rig (.json with bones), BVH motion (.bvh), glTF (.gltf, .glb: its first\n"
            "skin and animation), or a keyframe file");
@@ -51,12 +46,17 @@ Verb AddExportVerb(CLI::App* root) {
   AddSkinning(verb, &options->skinning,
               "glTF skins are linear blend skinning, so the file is LBS either way; with\n"
               "dqs a note on stderr says so");
-  const auto check = [options] {
-    Check(!options->output.empty() && !options->output.ends_with(".glb") &&
-              !options->output.ends_with(".gltf"),
-          "the output must end in .glb or .gltf (got \"" + options->output + "\")");
-  };
-  return {verb, check, [options] { return RunExport(*options); }};
+}
+
+void CheckExportOptions(const ExportOptions& options) {
+  CheckExtension(options.output, {".glb", ".gltf"}, false);
+}
+
+}  // namespace
+
+Verb AddExportVerb(CLI::App* root) {
+  return MakeVerb<ExportOptions>(root, "export", kDescription, AddExportOptions, CheckExportOptions,
+                                 RunExport);
 }
 
 }  // namespace marionette::cli

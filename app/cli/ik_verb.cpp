@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -21,6 +20,12 @@
 
 namespace marionette::cli {
 namespace {
+
+constexpr const char* kDescription =
+    "Solves inverse kinematics.\n"
+    "Moves the bones so each target bone's tip reaches its target (posed space, rig units), "
+    "within the rig's joint limits, and writes the pose as JSON (format marionette-ik, "
+    "version 1; its \"pose\" is what eval --pose reads).";
 
 struct TargetArg {
   std::string bone;  // index or name, resolved after loading
@@ -228,38 +233,24 @@ void AddSolverOptions(CLI::App* verb, IkOptions* options) {
   verb->add_option("--from-pose", options->from_pose,
                    "start pose (a pose file; default: the rest pose)")
       ->type_name("FILE");
-  AddParsedOption(verb, "--max-iters", "N",
-                  "iteration cap (default: seed 1000, fast 100 per descent)",
-                  "not a whole number ≥ 0", [options](const std::string& value) {
-                    const std::optional<int> n = ParseInt(value);
-                    if (n && *n >= 0) options->max_iterations = *n;
-                    return n && *n >= 0;
-                  });
-  AddParsedOption(verb, "--tolerance", "T",
-                  "stop when every tip is within T (default 1e-6 x rig size)", "not a number ≥ 0",
-                  [options](const std::string& value) {
-                    const std::optional<double> t = ParseDouble(value);
-                    if (t && *t >= 0) options->tolerance = *t;
-                    return t && *t >= 0;
-                  });
+  AddIntOption(verb, "--max-iters", "N", "iteration cap (default: seed 1000, fast 100 per descent)",
+               &options->max_iterations, 0);
+  AddNumberOption(verb, "--tolerance", "T",
+                  "stop when every tip is within T (default 1e-6 x rig size)", &options->tolerance,
+                  0.0);
+}
+
+void AddIkOptions(CLI::App* verb, IkOptions* options) {
+  AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
+  AddBoneOptions(verb, options);
+  AddSolverOptions(verb, options);
+  AddOutput(verb, &options->output, "OUT|-", "the output file, or - for standard output");
 }
 
 }  // namespace
 
 Verb AddIkVerb(CLI::App* root) {
-  CLI::App* verb = root->add_subcommand(
-      "ik",
-      "Solves inverse kinematics.\n"
-      "Moves the bones so each target bone's tip reaches its target (posed space, rig units), "
-      "within the rig's joint limits, and writes the pose as JSON (format marionette-ik, "
-      "version 1; its \"pose\" is what eval --pose reads).");
-  verb->footer(ExitCodesText());
-  auto options = std::make_shared<IkOptions>();
-  AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
-  AddBoneOptions(verb, options.get());
-  AddSolverOptions(verb, options.get());
-  AddOutput(verb, &options->output, "OUT|-", "the output file, or - for standard output");
-  return {verb, [] {}, [options] { return RunIk(*options); }};
+  return MakeVerb<IkOptions>(root, "ik", kDescription, AddIkOptions, nullptr, RunIk);
 }
 
 }  // namespace marionette::cli

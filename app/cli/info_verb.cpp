@@ -1,7 +1,6 @@
 #include "app/cli/info_verb.h"
 
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +15,10 @@
 
 namespace marionette::cli {
 namespace {
+
+constexpr const char* kDescription =
+    "Describes what a file holds.\n"
+    "Bones and their limits, the mesh, skin weights, animation keys and IK handles.";
 
 // "1 bone", "2 bones"; `plural` for irregular words ("vertices").
 std::string Plural(int n, const char* word, const char* plural = nullptr) {
@@ -125,17 +128,15 @@ int RunInfo(const std::string& path) {
   return kExitOk;
 }
 
+void AddInfoOptions(CLI::App* verb, std::string* input) {
+  AddInput(verb, input, "a seed rig, BVH, glTF or keyframe file");
+}
+
 }  // namespace
 
 Verb AddInfoVerb(CLI::App* root) {
-  CLI::App* verb = root->add_subcommand(
-      "info",
-      "Describes what a file holds.\n"
-      "Bones and their limits, the mesh, skin weights, animation keys and IK handles.");
-  verb->footer("Exit codes: 0 success, 2 bad usage or bad input.");
-  auto input = std::make_shared<std::string>();
-  AddInput(verb, input.get(), "a seed rig, BVH, glTF or keyframe file");
-  return {verb, [] {}, [input] { return RunInfo(*input); }};
+  return MakeVerb<std::string>(root, "info", kDescription, AddInfoOptions, nullptr, RunInfo,
+                               "Exit codes: 0 success, 2 bad usage or bad input.");
 }
 
 }  // namespace marionette::cli

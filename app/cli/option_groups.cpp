@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "app/cli/cli_args.h"
+#include "core/base/format_number.h"
 
 namespace marionette::cli {
 
@@ -36,6 +37,27 @@ CLI::Option* AddRepeatable(CLI::App* verb, const std::string& name, const std::s
         return true;
       },
       true);
+}
+
+CLI::Option* AddIntOption(CLI::App* verb, const std::string& name, const std::string& type,
+                          const std::string& description, int* value, int min) {
+  return AddParsedOption(verb, name, type, description,
+                         "not a whole number ≥ " + std::to_string(min),
+                         [value, min](const std::string& text) {
+                           const std::optional<int> n = ParseInt(text);
+                           if (n && *n >= min) *value = *n;
+                           return n && *n >= min;
+                         });
+}
+
+CLI::Option* AddNumberOption(CLI::App* verb, const std::string& name, const std::string& type,
+                             const std::string& description, double* value, double min) {
+  return AddParsedOption(verb, name, type, description, "not a number ≥ " + FormatNumber(min),
+                         [value, min](const std::string& text) {
+                           const std::optional<double> x = ParseDouble(text);
+                           if (x && *x >= min) *value = *x;
+                           return x && *x >= min;
+                         });
 }
 
 void AddInput(CLI::App* verb, std::string* input, const std::string& description, bool optional) {
@@ -85,6 +107,17 @@ void AddSkinning(CLI::App* verb, skinning::SkinningMethod* method, const std::st
                     if (parsed) *method = *parsed;
                     return parsed.has_value();
                   });
+}
+
+void CheckExtension(const std::string& output, const std::vector<std::string>& extensions,
+                    bool allows_stdout) {
+  if (output.empty() || (allows_stdout && output == "-")) return;
+  std::string list;
+  for (const std::string& extension : extensions) {
+    if (output.ends_with(extension)) return;
+    list += (list.empty() ? "" : " or ") + extension;
+  }
+  Check(true, "the output must end in " + list + " (got \"" + output + "\")");
 }
 
 std::string MissingMessage(const CLI::Option& option) {

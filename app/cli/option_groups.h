@@ -41,6 +41,12 @@ CLI::Option* AddParsedOption(CLI::App* verb, const std::string& name, const std:
                              const std::string& description, const std::string& expected,
                              std::function<bool(const std::string&)> parse,
                              bool repeatable = false);
+// A whole number ≥ `min` ("--stride 0: not a whole number ≥ 1") into *value.
+CLI::Option* AddIntOption(CLI::App* verb, const std::string& name, const std::string& type,
+                          const std::string& description, int* value, int min);
+// A finite number ≥ `min` ("--tolerance -1: not a number ≥ 0") into *value.
+CLI::Option* AddNumberOption(CLI::App* verb, const std::string& name, const std::string& type,
+                             const std::string& description, double* value, double min);
 // A string option that may be given many times, each appended to *values.
 CLI::Option* AddRepeatable(CLI::App* verb, const std::string& name, const std::string& type,
                            std::vector<std::string>* values, const std::string& description);
@@ -50,6 +56,11 @@ CLI::Option* AddRepeatable(CLI::App* verb, const std::string& name, const std::s
 std::string MissingMessage(const CLI::Option& option);
 // The first required option of `verb` that was not given, or nullptr.
 const CLI::Option* FirstMissing(const CLI::App& verb);
+
+// -o's file must end in one of `extensions` ("-" also passes when `allows_stdout`; an empty
+// output is left to MissingMessage): "the output must end in .glb or .gltf (got \"a.obj\")".
+void CheckExtension(const std::string& output, const std::vector<std::string>& extensions,
+                    bool allows_stdout);
 
 // Throws CLI::ValidationError(message) when `failed` (a verb's checks once its options are read,
 // in its CLI11 callback).

@@ -1,7 +1,6 @@
 #include "app/cli/render_verb.h"
 
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -20,6 +19,11 @@
 
 namespace marionette::cli {
 namespace {
+
+constexpr const char* kDescription =
+    "Draws one frame offscreen and writes a PNG.\n"
+    "Uses the editor's renderer (GPU skinning). Needs an OpenGL 3.3 display; on a headless "
+    "machine run it under Xvfb (xvfb-run).";
 
 struct RenderOptions {
   std::string input, output, anim_file;
@@ -176,15 +180,8 @@ void AddRenderOptions(CLI::App* verb, RenderOptions* options) {
 }  // namespace
 
 Verb AddRenderVerb(CLI::App* root) {
-  CLI::App* verb = root->add_subcommand(
-      "render",
-      "Draws one frame offscreen and writes a PNG.\n"
-      "Uses the editor's renderer (GPU skinning). Needs an OpenGL 3.3 display; on a headless "
-      "machine run it under Xvfb (xvfb-run).");
-  verb->footer(ExitCodesText());
-  auto options = std::make_shared<RenderOptions>();
-  AddRenderOptions(verb, options.get());
-  return {verb, [] {}, [options] { return RunRender(*options); }};
+  return MakeVerb<RenderOptions>(root, "render", kDescription, AddRenderOptions, nullptr,
+                                 RunRender);
 }
 
 }  // namespace marionette::cli

@@ -4,6 +4,10 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
+#include <string>
+
+#include "app/cli/cli_args.h"
 
 namespace marionette::cli {
 
@@ -14,5 +18,23 @@ struct Verb {
   std::function<void()> check = [] {};
   std::function<int()> run;  // returns the exit code (cli_args.h)
 };
+
+// A verb over an options struct: the subcommand `name` with `description` (a summary line, then
+// the details) and `footer`; `declare` adds its options, `check` (or nullptr) judges their
+// combination and `run` runs it.
+template <typename Options>
+Verb MakeVerb(CLI::App* root, const std::string& name, const std::string& description,
+              void (*declare)(CLI::App*, Options*), void (*check)(const Options&),
+              int (*run)(const Options&), const std::string& footer = ExitCodesText()) {
+  CLI::App* command = root->add_subcommand(name, description);
+  command->footer(footer);
+  auto options = std::make_shared<Options>();
+  declare(command, options.get());
+  return {command,
+          [options, check] {
+            if (check != nullptr) check(*options);
+          },
+          [options, run] { return run(*options); }};
+}
 
 }  // namespace marionette::cli

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <iostream>
-#include <memory>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/option_groups.h"
@@ -12,6 +11,14 @@
 
 namespace marionette::cli {
 namespace {
+
+constexpr const char* kDescription =
+    "Writes automatic (bone heat) skin weights as a DMAT file.\n"
+    "Computes the weights the editor gives a mesh without weights (bone heat diffusion, at "
+    "most 8 influences per vertex, each row summing to 1) and writes them as an ASCII DMAT "
+    "file: one row per mesh vertex, one column per weight column of the rig (a seed rig's "
+    "weight_id; a glTF joint's index), the layout a seed rig's weights.file reads. The rig's "
+    "own weights, if it has any, are not used.";
 
 struct WeightsOptions {
   std::string input, output;
@@ -34,28 +41,22 @@ int RunWeights(const WeightsOptions& options) {
   return WriteOutput("weights", options.output, io::DmatText(weights->ToDense(rig.skeleton)));
 }
 
-}  // namespace
-
-Verb AddWeightsVerb(CLI::App* root) {
-  CLI::App* verb = root->add_subcommand(
-      "weights",
-      "Writes automatic (bone heat) skin weights as a DMAT file.\n"
-      "Computes the weights the editor gives a mesh without weights (bone heat diffusion, at "
-      "most 8 influences per vertex, each row summing to 1) and writes them as an ASCII DMAT "
-      "file: one row per mesh vertex, one column per weight column of the rig (a seed rig's "
-      "weight_id; a glTF joint's index), the layout a seed rig's weights.file reads. The rig's "
-      "own weights, if it has any, are not used.");
-  verb->footer(ExitCodesText());
-  auto options = std::make_shared<WeightsOptions>();
+void AddWeightsOptions(CLI::App* verb, WeightsOptions* options) {
   AddInput(verb, &options->input,
            "a seed rig (.json with bones), glTF (.gltf, .glb), or a keyframe file");
   AddOutput(verb, &options->output, "OUT.dmat|-",
             "the DMAT file (written atomically), or - for standard output");
-  const auto check = [options] {
-    Check(!options->output.empty() && options->output != "-" && !options->output.ends_with(".dmat"),
-          "the output must end in .dmat (got \"" + options->output + "\")");
-  };
-  return {verb, check, [options] { return RunWeights(*options); }};
+}
+
+void CheckWeightsOptions(const WeightsOptions& options) {
+  CheckExtension(options.output, {".dmat"}, true);
+}
+
+}  // namespace
+
+Verb AddWeightsVerb(CLI::App* root) {
+  return MakeVerb<WeightsOptions>(root, "weights", kDescription, AddWeightsOptions,
+                                  CheckWeightsOptions, RunWeights);
 }
 
 }  // namespace marionette::cli

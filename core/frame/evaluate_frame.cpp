@@ -56,32 +56,36 @@ bool EvaluateFrameJob::Run() const {
   return true;
 }
 
-Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
-                    const FrameOptions& options) {
+namespace {
+
+// *job (its clip or pose set) run on `rig` with `options` into a new frame; the inputs must be
+// valid (asserted).
+Frame RunValid(EvaluateFrameJob* job, const rig::Rig& rig, const FrameOptions& options) {
   Frame frame;
-  EvaluateFrameJob job;
-  job.rig = &rig;
-  job.clip = &clip;
-  job.time = t;
-  job.options = options;
-  job.output = &frame;
-  [[maybe_unused]] const bool ok = job.Run();
+  job->rig = &rig;
+  job->options = options;
+  job->output = &frame;
+  [[maybe_unused]] const bool ok = job->Run();
   assert(ok && "EvaluateFrame: invalid inputs");
   return frame;
 }
 
+}  // namespace
+
+Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
+                    const FrameOptions& options) {
+  EvaluateFrameJob job;
+  job.clip = &clip;
+  job.time = t;
+  return RunValid(&job, rig, options);
+}
+
 Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx, const Vec3& root_translation,
                    const FrameOptions& options) {
-  Frame frame;
   EvaluateFrameJob job;
-  job.rig = &rig;
   job.pose = xzx;
   job.root_translation = root_translation;
-  job.options = options;
-  job.output = &frame;
-  [[maybe_unused]] const bool ok = job.Run();
-  assert(ok && "EvaluatePose: invalid inputs");
-  return frame;
+  return RunValid(&job, rig, options);
 }
 
 }  // namespace marionette::frame

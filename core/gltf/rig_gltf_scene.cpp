@@ -110,15 +110,22 @@ std::vector<double> BakeTimes(const animation::TimeRange& range) {
   return times;
 }
 
+// A channel of `node` keyed at `times`, its values (#times by `columns`) still to be set.
+io::GltfChannel EmptyChannel(int node, io::GltfPath path, const std::vector<double>& times,
+                             int columns) {
+  io::GltfChannel channel;
+  channel.node = node;
+  channel.path = path;
+  channel.times = times;
+  channel.values.resize(static_cast<Eigen::Index>(times.size()), columns);
+  return channel;
+}
+
 // The rotation of `bone` at each baked frame (times[k] is frames[k]'s time).
 io::GltfChannel RotationChannel(const rig::Skeleton& skeleton, int bone,
                                 const std::vector<double>& times,
                                 const std::vector<frame::Frame>& frames) {
-  io::GltfChannel channel;
-  channel.node = bone;
-  channel.path = io::GltfPath::kRotation;
-  channel.times = times;
-  channel.values.resize(static_cast<Eigen::Index>(times.size()), 4);
+  io::GltfChannel channel = EmptyChannel(bone, io::GltfPath::kRotation, times, 4);
   const Mat3 rest = RestLocal(skeleton, bone).linear();
   Quat previous = Quat::Identity();
   for (size_t k = 0; k < times.size(); ++k) {
@@ -135,11 +142,7 @@ io::GltfChannel RotationChannel(const rig::Skeleton& skeleton, int bone,
 io::GltfChannel TranslationChannel(const io::GltfNode& root, int node,
                                    const std::vector<double>& times,
                                    const std::vector<frame::Frame>& frames) {
-  io::GltfChannel channel;
-  channel.node = node;
-  channel.path = io::GltfPath::kTranslation;
-  channel.times = times;
-  channel.values.resize(static_cast<Eigen::Index>(times.size()), 3);
+  io::GltfChannel channel = EmptyChannel(node, io::GltfPath::kTranslation, times, 3);
   for (size_t k = 0; k < times.size(); ++k) {
     const Vec3 at = root.translation + frames[k].root_translation;
     for (int c = 0; c < 3; ++c) channel.values(static_cast<Eigen::Index>(k), c) = at[c];

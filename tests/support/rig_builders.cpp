@@ -38,4 +38,11 @@ rig::Skeleton MakeChain(int count, double length) {
   return std::move(skeleton).value();
 }
 
+rig::Rig MakeChainRig(int count, double length) {
+  rig::Rig rig;
+  rig.name = "chain";
+  rig.skeleton = MakeChain(count, length);
+  return rig;
+}
+
 }  // namespace marionette::testing

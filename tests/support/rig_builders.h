@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/rig/rig.h"
 #include "core/rig/skeleton.h"
 
 namespace marionette::testing {
@@ -19,5 +20,8 @@ Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot);
 
 // A straight chain of `count` bones along +x, each of length `length`, bone 0 at the origin.
 rig::Skeleton MakeChain(int count, double length);
+
+// MakeChain as a rig named "chain", without a mesh.
+rig::Rig MakeChainRig(int count, double length);
 
 }  // namespace marionette::testing

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/cli/default_character_path.h"
+#include "tests/support/png_image.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
 
@@ -21,20 +22,8 @@ bool HasDisplay() {
   return display != nullptr && display[0] != '\0';
 }
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;  // row 0 at the top
-};
-
-Image ReadPng(const std::string& path) {
-  Image image;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
-  if (data == nullptr) return image;
-  image.rgb.assign(data, data + static_cast<size_t>(image.width) * image.height * 3);
-  stbi_image_free(data);
-  return image;
-}
+using testing::Image;
+using testing::ReadPng;
 
 // Renders the default character with `options`; the PNG read back.
 Image Render(const std::string& options, const std::string& name) {

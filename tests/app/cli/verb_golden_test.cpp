@@ -7,7 +7,6 @@
 // for another one may round the last digit otherwise (FMA, vector width), so there numbers are
 // compared within 1e-9 (relative) and hashed streams by their label only.
 #include <gtest/gtest.h>
-#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/png_image.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
 
@@ -95,20 +95,8 @@ std::string DescribeStream(const std::string& label, const std::string& bytes) {
   return "--- " + label + ": " + std::to_string(bytes.size()) + " bytes, FNV-1a 64 " + hash + "\n";
 }
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-};
-
-Image ReadPng(const std::string& path) {
-  Image image;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
-  if (data == nullptr) return image;
-  image.rgb.assign(data, data + static_cast<size_t>(image.width) * image.height * 3);
-  stbi_image_free(data);
-  return image;
-}
+using testing::Image;
+using testing::ReadPng;
 
 // The drawn image against its golden copy: same size, and at most 0.5 % of the pixels differing by
 // more than 8 levels in a channel (rasterisation rounding of another driver build).

@@ -46,23 +46,24 @@ TEST(OpenRigFile, AMissingFileOrAnUnknownKindIsOneClearError) {
             ".gltf/.glb or a keyframe file .keys.json)");
 }
 
+// A keyframe file without keys that names `rig_path` as its rig.
+std::string EmptyKeysFor(const std::string& rig_path) {
+  return R"({"format": "marionette-keys", "version": 2, "rig": {"path": ")" + rig_path +
+         R"(", "fingerprint": "0123456789abcdef"}, "fps": 24,
+            "range": {"start_frame": 0, "end_frame": 10}, "tracks": [], "ik_handles": []})";
+}
+
 // A keyframe file naming a rig of a kind Marionette does not open gets the kind error for that rig.
 TEST(OpenRigFile, AKeyframeFileNamingAnUnsupportedRigSaysSo) {
   const std::string dir = testing::MakeTempDir("open-rig");
   WriteFile(dir, "arm.obj", "v 0 0 0\n");
-  const std::string keys = WriteFile(dir, "walk.keys.json",
-                                     R"({"format": "marionette-keys", "version": 2,
-          "rig": {"path": "arm.obj", "fingerprint": "0123456789abcdef"},
-          "fps": 24, "range": {"start_frame": 0, "end_frame": 10}, "tracks": [], "ik_handles": []})");
+  const std::string keys = WriteFile(dir, "walk.keys.json", EmptyKeysFor("arm.obj"));
   const Result<io::RigFile> opened = OpenRigFile(keys);
   ASSERT_FALSE(opened.ok());
   EXPECT_EQ(opened.error().message.rfind("arm.obj: unsupported file type \".obj\"", 0), 0u)
       << opened.error().message;
   WriteFile(dir, "other.keys.json", "{}");
-  const std::string chained = WriteFile(dir, "chained.json",
-                                        R"({"format": "marionette-keys", "version": 2,
-          "rig": {"path": "other.keys.json", "fingerprint": "0123456789abcdef"},
-          "fps": 24, "range": {"start_frame": 0, "end_frame": 10}, "tracks": [], "ik_handles": []})");
+  const std::string chained = WriteFile(dir, "chained.json", EmptyKeysFor("other.keys.json"));
   const Result<io::RigFile> twice = OpenRigFile(chained);
   ASSERT_FALSE(twice.ok());
   EXPECT_EQ(twice.error().message,

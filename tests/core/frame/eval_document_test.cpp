@@ -10,9 +10,7 @@ namespace marionette::frame {
 namespace {
 
 rig::Rig ChainWithThreeVertices() {
-  rig::Rig rig;
-  rig.name = "chain";
-  rig.skeleton = testing::MakeChain(2, 1.0);
+  rig::Rig rig = testing::MakeChainRig(2, 1.0);
   rig.mesh.vertices = MatX3d(3, 3);
   rig.mesh.vertices << 0.5, 0, 0, 1.5, 0, 0, 2, 0, 0;
   rig.weights = rig::SkinWeights::FromSparse(3, 1, {0, 1, 1}, {1.0, 1.0, 1.0});

@@ -15,9 +15,7 @@ namespace {
 
 // The chain with one vertex at its end, weighted fully to bone 1.
 rig::Rig ChainWithTipVertex() {
-  rig::Rig rig;
-  rig.name = "chain";
-  rig.skeleton = testing::MakeChain(2, 1.0);
+  rig::Rig rig = testing::MakeChainRig(2, 1.0);
   rig.mesh.vertices = MatX3d(1, 3);
   rig.mesh.vertices << 2, 0, 0;
   rig.weights = rig::SkinWeights::FromSparse(1, 1, {1}, {1.0});

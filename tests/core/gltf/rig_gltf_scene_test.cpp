@@ -24,12 +24,7 @@ namespace {
 
 // A 2-bone chain along +x (bone 1 from (1,0,0) to (2,0,0)), with one linear key at 1 s bending
 // bone 1 by 90° about its canonical z: R(0, 90, 0) = Rz(90°).
-rig::Rig ChainRig() {
-  rig::Rig rig;
-  rig.name = "chain";
-  rig.skeleton = testing::MakeChain(2, 1.0);
-  return rig;
-}
+rig::Rig ChainRig() { return testing::MakeChainRig(2, 1.0); }
 
 TEST(RigGltfScene, BoneNodesAreTheCanonicalFramesAndKeysAreBakedPerFrame) {
   animation::Clip clip;
