@@ -9,14 +9,12 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/option_groups.h"
 #include "core/base/error_location.h"
-#include "core/base/format_number.h"
 #include "core/edit/open_rig_file.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/ik/fast_solver.h"
 #include "core/ik/seed_solver.h"
-#include "core/io/eval_json_writer.h"
+#include "core/io/json_writer.h"
 #include "core/io/pose_file_reader.h"
-#include "core/kinematics/forward_kinematics.h"
-#include "core/kinematics/transformed_tips.h"
 
 namespace marionette::cli {
 namespace {
@@ -145,33 +143,31 @@ ik::IkResult Solve(const rig::Skeleton& skeleton, const ik::IkProblem& problem,
   return ik::SolveFast(skeleton, problem, start, fast);
 }
 
-void AppendTriples(const std::vector<Vec3>& values, std::string* out) {
-  out->push_back('[');
+// [[x, y, z],\n  [x, y, z], ...]: one triple a line.
+void WriteTriples(const std::vector<Vec3>& values, io::JsonWriter* json) {
+  json->BeginArray();
   for (size_t i = 0; i < values.size(); ++i) {
-    if (i) out->append(",\n  ");
-    out->push_back('[');
-    for (int k = 0; k < 3; ++k) {
-      if (k) out->append(", ");
-      AppendNumber(values[i][k], out);
-    }
-    out->push_back(']');
+    if (i) json->NewLine(2);
+    json->Vec3(values[i]);
   }
-  out->push_back(']');
+  json->EndArray();
 }
 
 std::string IkJson(const io::RigFile& input, const IkOptions& options, const ik::IkResult& r) {
-  const AffineList transforms = kinematics::PosedTransforms(input.rig.skeleton, r.xzx);
-  std::string out = "{\"format\": \"marionette-ik\", \"version\": 1, \"input\": " +
-                    io::JsonString(BaseName(input.path)) + ", \"solver\": \"" + options.solver +
-                    "\",\n \"energy\": " + FormatNumber(r.energy) +
-                    ", \"iterations\": " + std::to_string(r.iterations) +
-                    ", \"seconds\": " + FormatNumber(r.seconds) + ", \"stop_reason\": \"" +
-                    std::string(ik::StopReasonName(r.stop_reason)) + "\",\n \"pose\": ";
-  AppendTriples(r.xzx, &out);
-  out.append(",\n \"tips\": ");
-  AppendTriples(kinematics::TransformedTips(input.rig.skeleton, transforms), &out);
-  out.append("}\n");
-  return out;
+  io::JsonWriter json;
+  json.BeginObject().Key("format").String("marionette-ik").Key("version").Int(1);
+  json.Key("input").String(BaseName(input.path)).Key("solver").String(options.solver);
+  json.NewLine(1).Key("energy").Number(r.energy).Key("iterations").Int(r.iterations);
+  json.Key("seconds")
+      .Number(r.seconds)
+      .Key("stop_reason")
+      .String(ik::StopReasonName(r.stop_reason));
+  json.NewLine(1).Key("pose");
+  WriteTriples(r.xzx, &json);
+  json.NewLine(1).Key("tips");
+  WriteTriples(frame::EvaluatePose(input.rig, r.xzx).tips, &json);
+  json.EndObject();
+  return json.Finish();
 }
 
 int RunIk(const IkOptions& options) {

@@ -24,10 +24,10 @@ namespace marionette::app {
 // bone's rotation rings about the joint when shown: a point of each to grab, and their radius),
 // "rotate": {"active": bool, "modal": bool (R key; else a ring drag), "axis": "local X",
 // "degrees": d, "at_limit": bool, "hint": "..."} (rotate_tool.h)}
-// — x, y in window pixels from the top-left corner. `members` is ReportMembers(app).
-std::string ReportJson(long frame, std::string_view members);
+// — x, y in window pixels from the top-left corner. Written by io::JsonWriter, on one line.
+std::string ReportJson(long frame, EditorApp& app);
 
-// The report's members after "frame" (from "file" to "rotate", without braces): what is
+// The report's members without "frame" (from "file" to "rotate", as an object): what is
 // compared from frame to frame to decide whether to write.
 std::string ReportMembers(EditorApp& app);
 

@@ -91,7 +91,7 @@ class Reporter {
     std::string members = ReportMembers(app);
     if (members == last_) return;
     last_ = std::move(members);
-    (void)io::WriteFileAtomic(path_, ReportJson(frame, last_));
+    (void)io::WriteFileAtomic(path_, ReportJson(frame, app));
   }
 
  private:

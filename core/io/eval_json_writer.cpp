@@ -1,129 +1,85 @@
 #include "core/io/eval_json_writer.h"
 
-#include <cstdio>
-
-#include "core/base/format_number.h"
+#include "core/io/json_writer.h"
 
 namespace marionette::io {
 namespace {
 
-void AppendTransform(const Affine& t, std::string* out) {
-  out->push_back('[');
+// The top 3 rows of `t`, row-major: 12 numbers.
+void WriteTransform(const Affine& t, JsonWriter* json) {
+  json->BeginArray();
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      if (r || c) out->append(", ");
-      AppendNumber(t.matrix()(r, c), out);
-    }
+    for (int c = 0; c < 4; ++c) json->Number(t.matrix()(r, c));
   }
-  out->push_back(']');
+  json->EndArray();
 }
 
-void AppendPositions(const MatX3d& positions, std::string* out) {
-  out->push_back('[');
+// #V by 3 positions as one flat array x0, y0, z0, x1, ...
+void WritePositions(const MatX3d& positions, JsonWriter* json) {
+  json->BeginArray();
   for (Eigen::Index v = 0; v < positions.rows(); ++v) {
-    for (int k = 0; k < 3; ++k) {
-      if (v || k) out->append(", ");
-      AppendNumber(positions(v, k), out);
-    }
+    for (int k = 0; k < 3; ++k) json->Number(positions(v, k));
   }
-  out->push_back(']');
+  json->EndArray();
 }
 
-void AppendBones(const EvalDocument& document, std::string* out) {
-  out->append(" \"bones\": [");
-  for (size_t i = 0; i < document.bones.size(); ++i) {
-    if (i) out->append(", ");
-    out->append("{\"name\": " + JsonString(document.bones[i].name) +
-                ", \"parent\": " + std::to_string(document.bones[i].parent) + "}");
+void WriteBones(const EvalDocument& document, JsonWriter* json) {
+  json->NewLine(1).Key("bones").BeginArray();
+  for (const EvalBone& bone : document.bones) {
+    json->BeginObject().Key("name").String(bone.name).Key("parent").Int(bone.parent).EndObject();
   }
-  out->append("],\n");
+  json->EndArray();
 }
 
-void AppendMeshes(const EvalDocument& document, std::string* out) {
-  out->append(" \"meshes\": [");
-  for (size_t i = 0; i < document.meshes.size(); ++i) {
-    const EvalMesh& mesh = document.meshes[i];
-    if (i) out->append(", ");
-    out->append("{\"name\": " + JsonString(mesh.name) +
-                ", \"vertex_count\": " + std::to_string(mesh.vertex_count));
-    if (mesh.node >= 0) out->append(", \"node\": " + std::to_string(mesh.node));
-    if (mesh.primitive >= 0) out->append(", \"primitive\": " + std::to_string(mesh.primitive));
-    out->push_back('}');
+void WriteMeshes(const EvalDocument& document, JsonWriter* json) {
+  json->NewLine(1).Key("meshes").BeginArray();
+  for (const EvalMesh& mesh : document.meshes) {
+    json->BeginObject().Key("name").String(mesh.name).Key("vertex_count").Int(mesh.vertex_count);
+    if (mesh.node >= 0) json->Key("node").Int(mesh.node);
+    if (mesh.primitive >= 0) json->Key("primitive").Int(mesh.primitive);
+    json->EndObject();
   }
-  out->append("],\n");
+  json->EndArray();
 }
 
-void AppendSample(const EvalDocument& document, const EvalSample& sample, std::string* out) {
-  out->append("  {\"time\": ");
+void WriteSample(const EvalDocument& document, const EvalSample& sample, JsonWriter* json) {
+  json->NewLine(2).BeginObject().Key("time");
   if (sample.rest) {
-    out->append("null");
+    json->Null();
   } else {
-    AppendNumber(sample.time, out);
+    json->Number(sample.time);
   }
-  out->append(",\n   \"bone_transforms\": [");
+  json->NewLine(3).Key("bone_transforms").BeginArray();
   for (size_t i = 0; i < sample.bone_transforms.size(); ++i) {
-    if (i) out->append(",\n     ");
-    AppendTransform(sample.bone_transforms[i], out);
+    if (i) json->NewLine(5);
+    WriteTransform(sample.bone_transforms[i], json);
   }
-  out->append("],\n   \"tips\": [");
-  for (size_t i = 0; i < sample.tips.size(); ++i) {
-    if (i) out->append(", ");
-    AppendJsonVec3(sample.tips[i], out);
-  }
-  out->append("]");
+  json->EndArray().NewLine(3).Key("tips").BeginArray();
+  for (const Vec3& tip : sample.tips) json->Vec3(tip);
+  json->EndArray();
   if (document.with_vertices) {
-    out->append(",\n   \"positions\": [");
+    json->NewLine(3).Key("positions").BeginArray();
     for (size_t m = 0; m < sample.positions.size(); ++m) {
-      if (m) out->append(",\n     ");
-      AppendPositions(sample.positions[m], out);
+      if (m) json->NewLine(5);
+      WritePositions(sample.positions[m], json);
     }
-    out->append("]");
+    json->EndArray();
   }
-  out->append("}");
+  json->EndObject();
 }
 
 }  // namespace
 
-void AppendJsonVec3(const Vec3& v, std::string* out) {
-  out->push_back('[');
-  for (int k = 0; k < 3; ++k) {
-    if (k) out->append(", ");
-    AppendNumber(v[k], out);
-  }
-  out->push_back(']');
-}
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out.push_back('\\');
-      out.push_back(c);
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(c));
-      out.append(buffer);
-    } else {
-      out.push_back(c);
-    }
-  }
-  out.push_back('"');
-  return out;
-}
-
 std::string WriteEvalJson(const EvalDocument& document) {
-  std::string out =
-      "{\"format\": \"marionette-eval\", \"version\": 1, \"input\": " + JsonString(document.input) +
-      ", \"stride\": " + std::to_string(document.stride) + ",\n";
-  AppendBones(document, &out);
-  AppendMeshes(document, &out);
-  out.append(" \"samples\": [\n");
-  for (size_t s = 0; s < document.samples.size(); ++s) {
-    if (s) out.append(",\n");
-    AppendSample(document, document.samples[s], &out);
-  }
-  out.append("]}\n");
-  return out;
+  JsonWriter json;
+  json.BeginObject().Key("format").String("marionette-eval").Key("version").Int(1);
+  json.Key("input").String(document.input).Key("stride").Int(document.stride);
+  WriteBones(document, &json);
+  WriteMeshes(document, &json);
+  json.NewLine(1).Key("samples").BeginArray();
+  for (const EvalSample& sample : document.samples) WriteSample(document, sample, &json);
+  json.EndArray().EndObject();
+  return json.Finish();
 }
 
 }  // namespace marionette::io

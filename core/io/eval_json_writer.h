@@ -41,10 +41,4 @@ struct EvalDocument {
 // digits, bone transforms as 12 numbers (3x4 row-major). Ends with a newline.
 std::string WriteEvalJson(const EvalDocument& document);
 
-// JSON string literal for `text` (quotes included, control characters escaped).
-std::string JsonString(const std::string& text);
-
-// Appends "[x, y, z]" (17 significant digits each) to *out.
-void AppendJsonVec3(const Vec3& v, std::string* out);
-
 }  // namespace marionette::io

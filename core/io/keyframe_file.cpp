@@ -13,8 +13,8 @@
 
 #include "core/base/error_location.h"
 #include "core/base/format_number.h"
-#include "core/io/eval_json_writer.h"
 #include "core/io/json_access.h"
+#include "core/io/json_writer.h"
 #include "core/io/keyframe_header.h"
 #include "core/io/read_file_bytes.h"
 #include "core/io/write_file_atomic.h"
@@ -51,33 +51,19 @@ std::string FingerprintBytes(const rig::Bone& bone) {
   return bytes;
 }
 
-void AppendVector4(const char* name, const Vec4& v, std::string* out) {
-  *out += std::string(", \"") + name + "\": [";
-  for (int k = 0; k < 4; ++k) {
-    if (k > 0) *out += ", ";
-    AppendNumber(v[k], out);
-  }
-  *out += "]";
-}
-
 // {"t": ..., "xzx": [...] (angle tracks) or "q": [x, y, z, w] (quaternion tracks, with "in" and
 // "out" tangents for cubic-spline keys), "interpolation": ...}
-void AppendKey(const animation::Key& key, bool quaternion, std::string* out) {
-  *out += "{\"t\": ";
-  AppendNumber(key.time, out);
+void WriteKey(const animation::Key& key, bool quaternion, JsonWriter* json) {
+  json->BeginObject().Key("t").Number(key.time);
   if (quaternion) {
-    AppendVector4("q", key.rotation, out);
+    json->Key("q").Vec4(key.rotation);
     if (key.interpolation == animation::Interpolation::kCubicSpline) {
-      AppendVector4("in", key.in_tangent, out);
-      AppendVector4("out", key.out_tangent, out);
+      json->Key("in").Vec4(key.in_tangent).Key("out").Vec4(key.out_tangent);
     }
   } else {
-    *out += ", \"xzx\": ";
-    AppendJsonVec3(key.xzx, out);
+    json->Key("xzx").Vec3(key.xzx);
   }
-  *out += ", \"interpolation\": \"";
-  *out += animation::InterpolationName(key.interpolation);
-  *out += "\"}";
+  json->Key("interpolation").String(animation::InterpolationName(key.interpolation)).EndObject();
 }
 
 // `track`'s keys in time order (they are already, by the Track invariant).
@@ -92,15 +78,15 @@ std::vector<animation::Key> SortedKeys(const animation::Track& track) {
   return keys;
 }
 
-void AppendTrack(const animation::Track& track, const rig::Skeleton& skeleton, std::string* out) {
-  *out += "  {\"bone\": " + JsonString(skeleton.bone(track.bone).name) +
-          (track.quaternion ? ", \"rotation\": \"quaternion\"" : "") + ", \"keys\": [";
-  const std::vector<animation::Key> keys = SortedKeys(track);
-  for (size_t k = 0; k < keys.size(); ++k) {
-    *out += k == 0 ? "\n    " : ",\n    ";
-    AppendKey(keys[k], track.quaternion, out);
+void WriteTrack(const animation::Track& track, const rig::Skeleton& skeleton, JsonWriter* json) {
+  json->NewLine(2).BeginObject().Key("bone").String(skeleton.bone(track.bone).name);
+  if (track.quaternion) json->Key("rotation").String("quaternion");
+  json->Key("keys").BeginArray();
+  for (const animation::Key& key : SortedKeys(track)) {
+    json->NewLine(4);
+    WriteKey(key, track.quaternion, json);
   }
-  *out += "]}";
+  json->EndArray().EndObject();
 }
 
 // The tracks with keys, in skeleton order.
@@ -121,60 +107,50 @@ std::vector<const animation::Track*> TracksToWrite(const animation::Clip& clip,
   return tracks;
 }
 
-void AppendTracks(const KeyframeDocument& document, const rig::Skeleton& skeleton,
-                  std::string* out) {
-  *out += " \"tracks\": [";
-  const std::vector<const animation::Track*> tracks = TracksToWrite(document.clip, skeleton);
-  for (size_t i = 0; i < tracks.size(); ++i) {
-    *out += i == 0 ? "\n" : ",\n";
-    AppendTrack(*tracks[i], skeleton, out);
+void WriteTracks(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                 JsonWriter* json) {
+  json->NewLine(1).Key("tracks").BeginArray();
+  for (const animation::Track* track : TracksToWrite(document.clip, skeleton)) {
+    WriteTrack(*track, skeleton, json);
   }
-  *out += "],\n";
+  json->EndArray();
 }
 
-// " \"root_translation\": [{\"t\": t, \"offset\": [x, y, z]}, ...],\n", only when the clip has
-// root translation keys (imported motion).
-void AppendRootTranslation(const animation::Clip& clip, std::string* out) {
+// "root_translation": [{"t": t, "offset": [x, y, z]}, ...], only when the clip has root
+// translation keys (imported motion).
+void WriteRootTranslation(const animation::Clip& clip, JsonWriter* json) {
   if (clip.root_translation.empty()) return;
-  *out += " \"root_translation\": [";
+  json->NewLine(1).Key("root_translation").BeginArray();
   for (size_t k = 0; k < clip.root_translation.size(); ++k) {
     const animation::TranslationKey& key = clip.root_translation[k];
     assert((k == 0 || clip.root_translation[k - 1].time < key.time) && "times must increase");
-    *out += k == 0 ? "\n  {\"t\": " : ",\n  {\"t\": ";
-    AppendNumber(key.time, out);
-    *out += ", \"offset\": ";
-    AppendJsonVec3(key.offset, out);
-    *out += "}";
+    json->NewLine(2).BeginObject().Key("t").Number(key.time).Key("offset").Vec3(key.offset);
+    json->EndObject();
   }
-  *out += "],\n";
+  json->EndArray();
 }
 
-void AppendHandles(const KeyframeDocument& document, const rig::Skeleton& skeleton,
-                   std::string* out) {
-  *out += " \"ik_handles\": [";
-  for (size_t i = 0; i < document.handles.size(); ++i) {
-    const rig::IkHandleSetup& handle = document.handles[i];
+void WriteHandles(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                  JsonWriter* json) {
+  json->NewLine(1).Key("ik_handles").BeginArray();
+  for (const rig::IkHandleSetup& handle : document.handles) {
     assert(handle.bone >= 0 && handle.bone < skeleton.size() && "handle outside the skeleton");
     assert(handle.chain >= 0 && "negative chain length");
-    *out += i == 0 ? "\n  " : ",\n  ";
-    *out += "{\"bone\": " + JsonString(skeleton.bone(handle.bone).name) +
-            ", \"pinned\": " + (handle.pinned ? "true" : "false") +
-            ", \"chain\": " + std::to_string(handle.chain) +
-            ", \"position_only\": " + (handle.position_only ? "true" : "false") + "}";
+    json->NewLine(2).BeginObject().Key("bone").String(skeleton.bone(handle.bone).name);
+    json->Key("pinned").Bool(handle.pinned).Key("chain").Int(handle.chain);
+    json->Key("position_only").Bool(handle.position_only).EndObject();
   }
-  *out += "]}\n";
+  json->EndArray();
 }
 
-void AppendHeader(const KeyframeDocument& document, const rig::Skeleton& skeleton,
-                  std::string* out) {
-  *out +=
-      "{\"format\": \"marionette-keys\", \"version\": " + std::to_string(kKeyframeVersion) + ",\n";
-  *out += " \"rig\": {\"path\": " + JsonString(document.rig_path) +
-          ", \"fingerprint\": " + JsonString(SkeletonFingerprint(skeleton)) + "},\n";
-  *out += " \"fps\": ";
-  AppendNumber(document.range.fps, out);
-  *out += ", \"range\": {\"start_frame\": " + std::to_string(document.range.start_frame) +
-          ", \"end_frame\": " + std::to_string(document.range.end_frame) + "},\n";
+void WriteHeader(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                 JsonWriter* json) {
+  json->Key("format").String(kKeyframeFormat).Key("version").Int(kKeyframeVersion);
+  json->NewLine(1).Key("rig").BeginObject().Key("path").String(document.rig_path);
+  json->Key("fingerprint").String(SkeletonFingerprint(skeleton)).EndObject();
+  json->NewLine(1).Key("fps").Number(document.range.fps).Key("range").BeginObject();
+  json->Key("start_frame").Int(document.range.start_frame);
+  json->Key("end_frame").Int(document.range.end_frame).EndObject();
 }
 
 }  // namespace
@@ -188,12 +164,14 @@ std::string SkeletonFingerprint(const rig::Skeleton& skeleton) {
 }
 
 std::string WriteKeyframeText(const KeyframeDocument& document, const rig::Skeleton& skeleton) {
-  std::string out;
-  AppendHeader(document, skeleton, &out);
-  AppendTracks(document, skeleton, &out);
-  AppendRootTranslation(document.clip, &out);
-  AppendHandles(document, skeleton, &out);
-  return out;
+  JsonWriter json;
+  json.BeginObject();
+  WriteHeader(document, skeleton, &json);
+  WriteTracks(document, skeleton, &json);
+  WriteRootTranslation(document.clip, &json);
+  WriteHandles(document, skeleton, &json);
+  json.EndObject();
+  return json.Finish();
 }
 
 bool IsKeyframeFile(const std::string& path) {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/io/eval_json_writer.h"
+#include "core/io/json_writer.h"
 
 namespace marionette::io {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "core/base/error_location.h"
 #include "core/base/format_number.h"
-#include "core/io/eval_json_writer.h"
 #include "core/io/json_access.h"
+#include "core/io/json_writer.h"
 #include "core/io/keyframe_file.h"
 #include "core/io/keyframe_header.h"
 

@@ -3,9 +3,8 @@
 #include <cassert>
 #include <filesystem>
 
-#include "core/base/format_number.h"
 #include "core/io/dmat_writer.h"
-#include "core/io/eval_json_writer.h"
+#include "core/io/json_writer.h"
 #include "core/io/ply_writer.h"
 #include "core/io/write_file_atomic.h"
 
@@ -15,65 +14,47 @@ namespace {
 namespace fs = std::filesystem;
 
 // rest_T as 4 row-major rows; the last row of a rigid transform is always 0 0 0 1.
-void AppendRestT(const Affine& rest_T, std::string* out) {
-  out->push_back('[');
+void WriteRestT(const Affine& rest_T, JsonWriter* json) {
+  json->BeginArray();
   for (int r = 0; r < 3; ++r) {
-    out->push_back('[');
-    for (int c = 0; c < 4; ++c) {
-      if (c) out->append(", ");
-      AppendNumber(rest_T.matrix()(r, c), out);
-    }
-    out->append("], ");
+    json->BeginArray();
+    for (int c = 0; c < 4; ++c) json->Number(rest_T.matrix()(r, c));
+    json->EndArray();
   }
-  out->append("[0, 0, 0, 1]]");
+  json->BeginArray().Int(0).Int(0).Int(0).Int(1).EndArray().EndArray();
 }
 
-void AppendBone(const rig::Bone& bone, std::string* out) {
-  out->append("  {\"name\": " + JsonString(bone.name) +
-              ", \"parent_id\": " + std::to_string(bone.parent) +
-              ", \"weight_id\": " + std::to_string(bone.weight_column) + ", \"length\": ");
-  AppendNumber(bone.length, out);
-  out->append(",\n   \"rest_T\": ");
-  AppendRestT(bone.rest_T, out);
-  out->append(",\n   \"xzx_min\": ");
-  AppendJsonVec3(bone.xzx_min, out);
-  out->append(", \"xzx_max\": ");
-  AppendJsonVec3(bone.xzx_max, out);
-  if (bone.stiffness != Vec3::Zero()) {
-    out->append(", \"stiffness\": ");
-    AppendJsonVec3(bone.stiffness, out);
-  }
-  if (bone.preferred_xzx) {
-    out->append(", \"preferred_xzx\": ");
-    AppendJsonVec3(*bone.preferred_xzx, out);
-  }
-  out->push_back('}');
+void WriteBone(const rig::Bone& bone, JsonWriter* json) {
+  json->NewLine(2).BeginObject().Key("name").String(bone.name).Key("parent_id").Int(bone.parent);
+  json->Key("weight_id").Int(bone.weight_column).Key("length").Number(bone.length);
+  json->NewLine(3).Key("rest_T");
+  WriteRestT(bone.rest_T, json);
+  json->NewLine(3).Key("xzx_min").Vec3(bone.xzx_min).Key("xzx_max").Vec3(bone.xzx_max);
+  if (bone.stiffness != Vec3::Zero()) json->Key("stiffness").Vec3(bone.stiffness);
+  if (bone.preferred_xzx) json->Key("preferred_xzx").Vec3(*bone.preferred_xzx);
+  json->EndObject();
 }
 
-void AppendBones(const rig::Skeleton& skeleton, std::string* out) {
-  out->append(" \"bones\": [\n");
-  for (int i = 0; i < skeleton.size(); ++i) {
-    if (i) out->append(",\n");
-    AppendBone(skeleton.bone(i), out);
-  }
-  out->append("\n ]");
+void WriteBones(const rig::Skeleton& skeleton, JsonWriter* json) {
+  json->NewLine(1).Key("bones").BeginArray();
+  for (const rig::Bone& bone : skeleton.bones()) WriteBone(bone, json);
+  json->NewLine(1).EndArray();
 }
 
-void AppendIkConstraints([[maybe_unused]] const rig::Skeleton& skeleton,
-                         const std::vector<int>& ik_handle_bones, std::string* out) {
-  out->append(" \"ik_constraints\": [");
-  for (size_t i = 0; i < ik_handle_bones.size(); ++i) {
-    assert(ik_handle_bones[i] >= 0 && ik_handle_bones[i] < skeleton.size());
-    if (i) out->append(", ");
-    out->append(std::to_string(ik_handle_bones[i]));
+void WriteIkConstraints([[maybe_unused]] const rig::Skeleton& skeleton,
+                        const std::vector<int>& ik_handle_bones, JsonWriter* json) {
+  json->NewLine(1).Key("ik_constraints").BeginArray();
+  for (const int bone : ik_handle_bones) {
+    assert(bone >= 0 && bone < skeleton.size());
+    json->Int(bone);
   }
-  out->push_back(']');
+  json->EndArray();
 }
 
-// ` "<section>": {"file": <file>},\n`, or nothing for an empty file name.
-void AppendFileSection(const std::string& section, const std::string& file, std::string* out) {
+// "<section>": {"file": <file>}, or nothing for an empty file name.
+void WriteFileSection(const std::string& section, const std::string& file, JsonWriter* json) {
   if (file.empty()) return;
-  out->append(" \"" + section + "\": {\"file\": " + JsonString(file) + "},\n");
+  json->NewLine(1).Key(section).BeginObject().Key("file").String(file).EndObject();
 }
 
 }  // namespace
@@ -81,16 +62,14 @@ void AppendFileSection(const std::string& section, const std::string& file, std:
 std::string SeedRigJsonText(const rig::Skeleton& skeleton, const std::string& model_file,
                             const std::string& weights_file,
                             const std::vector<int>& ik_handle_bones) {
-  std::string out = "{\n";
-  AppendFileSection("model", model_file, &out);
-  AppendFileSection("weights", weights_file, &out);
-  AppendBones(skeleton, &out);
-  if (!ik_handle_bones.empty()) {
-    out.append(",\n");
-    AppendIkConstraints(skeleton, ik_handle_bones, &out);
-  }
-  out.append("\n}\n");
-  return out;
+  JsonWriter json;
+  json.BeginObject();
+  WriteFileSection("model", model_file, &json);
+  WriteFileSection("weights", weights_file, &json);
+  WriteBones(skeleton, &json);
+  if (!ik_handle_bones.empty()) WriteIkConstraints(skeleton, ik_handle_bones, &json);
+  json.NewLine(0).EndObject();
+  return json.Finish();
 }
 
 Status WriteSeedRig(const rig::Rig& rig, const std::vector<int>& ik_handle_bones,

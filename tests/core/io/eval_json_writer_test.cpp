@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/json_writer.h"
+
 namespace marionette::io {
 namespace {
 
