@@ -7,7 +7,7 @@ add_executable(marionette_core_tests ${MARIONETTE_CORE_TESTS}
   ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp)
 target_include_directories(marionette_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(marionette_core_tests PRIVATE marionette_core GTest::gtest GTest::gtest_main
+target_link_libraries(marionette_core_tests PRIVATE marionette_core GTest::gtest GTest::gmock GTest::gtest_main
   nlohmann_json::nlohmann_json)
 target_compile_options(marionette_core_tests PRIVATE ${MARIONETTE_WARNINGS})
 target_compile_definitions(marionette_core_tests PRIVATE
@@ -31,7 +31,7 @@ if(MARIONETTE_BUILD_APP)
       ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/support/png_image.cpp)
     target_include_directories(marionette_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(marionette_app_tests PRIVATE marionette_app_lib GTest::gtest
+    target_link_libraries(marionette_app_tests PRIVATE marionette_app_lib GTest::gtest GTest::gmock
       GTest::gtest_main nlohmann_json::nlohmann_json)
     target_compile_options(marionette_app_tests PRIVATE ${MARIONETTE_WARNINGS})
     target_compile_definitions(marionette_app_tests PRIVATE

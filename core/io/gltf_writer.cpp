@@ -137,6 +137,7 @@ tinygltf::Primitive WritePrimitive(const GltfPrimitive& p, ModelBuilder* b) {
                                                 TINYGLTF_TARGET_ARRAY_BUFFER, false);
   }
   AddSkinAttributes(p, b, &out);
+  if (p.triangles.rows() == 0) return out;  // no faces: no indices (an accessor needs count ≥ 1)
   std::vector<uint32_t> indices;
   for (Eigen::Index f = 0; f < p.triangles.rows(); ++f) {
     for (int k = 0; k < 3; ++k) indices.push_back(static_cast<uint32_t>(p.triangles(f, k)));
@@ -223,6 +224,9 @@ tinygltf::Model Model(const GltfScene& scene) {
   }
   tinygltf::Scene root;
   root.nodes = scene.scene_roots;
+  for (size_t n = 0; root.nodes.empty() && n < scene.nodes.size(); ++n) {
+    if (scene.nodes[n].parent < 0) root.nodes.push_back(static_cast<int>(n));
+  }  // no scene given: every root of the node forest, as the reader reads such a file
   model.scenes.push_back(root);
   model.defaultScene = 0;
   if (model.buffers[0].data.empty()) model.buffers.clear();

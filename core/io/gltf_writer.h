@@ -6,7 +6,8 @@
 // 4-byte-aligned bufferView (targets ARRAY_BUFFER / ELEMENT_ARRAY_BUFFER for vertex data).
 // POSITION and animation inputs carry min/max as the specification requires. JOINTS_1/WEIGHTS_1
 // are written only when a vertex uses slots 5–8. Node transforms are written as TRS (a node with
-// has_matrix as its matrix). Weights are renormalised in float so they sum to 1 there too.
+// has_matrix as its matrix). Weights are renormalised in float so they sum to 1 there too. The
+// default scene lists scene_roots, or every root node when scene_roots is empty.
 #pragma once
 
 #include <string>
