@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/default_character_path.h"
 #include "app/render/gl_program.h"
 #include "app/render/hidden_gl_context.h"
 #include "app/render/skinned_mesh_gpu.h"
+#include "app/ui/default_character_path.h"
 #include "core/edit/open_rig_file.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "tests/support/dense_rig.h"
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   }
   std::printf("renderer: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   Result<io::RigFile> character =
-      edit::OpenRigFile(cli::DefaultCharacterPath(), {.automatic_weights = true});
+      edit::OpenRigFile(app::DefaultCharacterPath(), {.automatic_weights = true});
   if (!character.ok()) {
     std::fprintf(stderr, "gpu_skinning_bench: %s\n", character.error().message.c_str());
     return 1;

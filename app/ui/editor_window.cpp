@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/default_character_path.h"
 #include "app/ui/app_report.h"
+#include "app/ui/default_character_path.h"
 #include "app/ui/editor_app.h"
 #include "app/ui/key_queue.h"
 #include "core/edit/open_document.h"
@@ -188,7 +188,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
 }  // namespace
 
 int RunEditorWindow(const std::string& file_or_empty, const WindowOptions& options) {
-  const std::string file = file_or_empty.empty() ? cli::DefaultCharacterPath() : file_or_empty;
+  const std::string file = file_or_empty.empty() ? DefaultCharacterPath() : file_or_empty;
   Result<edit::OpenedDocument> opened = edit::OpenDocument(file);
   if (!opened.ok()) {
     std::fprintf(stderr, "marionette: %s\n", opened.error().message.c_str());

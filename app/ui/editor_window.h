@@ -13,7 +13,7 @@ struct WindowOptions {
 };
 
 // Opens `file_or_empty` (a path as typed by the user; "" = the default character,
-// cli::DefaultCharacterPath) as a document, then the editor window on it, and runs its event loop
+// DefaultCharacterPath) as a document, then the editor window on it, and runs its event loop
 // until the user quits (asking first about unsaved changes). Returns the process exit code: 0
 // after a normal close; 2 when the file cannot be opened, 1 when no window can be opened (no
 // display, or no OpenGL 3.3 core context), each after one line on stderr saying why.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/base/angles.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 #include "core/view/trackball.h"
 
@@ -193,7 +194,7 @@ void RotateTool::Apply(edit::Editor& editor, const RotateView& view, double x, d
     const double radius = kTrackballShare * std::min(view.width, view.height);
     const Mat3 world =
         view::TrackballRotation(s.start_x, s.start_y, x, y, cx, cy, radius, *view.camera);
-    s.degrees = Eigen::AngleAxisd(world).angle() * 180 / std::numbers::pi;
+    s.degrees = Degrees(Eigen::AngleAxisd(world).angle());
     angles = view::AnglesAfterWorldRotation(s.start, world, s.requested);
   } else {
     const Vec3 axis = Axis(view);
@@ -286,8 +287,7 @@ void RotateTool::AddDrawings(const edit::Editor& editor, const RotateView& view,
          Dimmed(axis_color)});
   }
   if (!s.modal) {  // the ring drag's needles: where it was grabbed and where it is now
-    const Mat3 turn =
-        Eigen::AngleAxisd(s.degrees * std::numbers::pi / 180, axis).toRotationMatrix();
+    const Mat3 turn = Eigen::AngleAxisd(Radians(s.degrees), axis).toRotationMatrix();
     const Vec3 now = joint + turn * (s.grab - joint);
     frame->gizmo.push_back({{joint, s.grab}, false, 1.5 * mpp, Dimmed(color)});
     frame->gizmo.push_back({{joint, now}, false, 2.0 * mpp, color});

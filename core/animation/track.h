@@ -72,7 +72,9 @@ struct Clip {
   bool operator==(const Clip&) const = default;
 };
 
-// Keys within this many seconds of a time count as keys at that time.
+// Keys within this many seconds of a time count as keys at that time, everywhere (sampling,
+// editing, the dope sheet): half a microsecond, far below a frame at any rate and far above the
+// rounding of frame / fps.
 inline constexpr double kSameKeyTime = 5e-7;
 
 // The earliest key time after t (the latest before t) over all of the clip's tracks; keys

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "core/base/angles.h"
 #include "core/kinematics/rotation_to_euler_angles.h"
 
 namespace marionette::character {
 namespace {
 
-constexpr double kDegrees = std::numbers::pi / 180;
 // Key times, seconds: rise, three sways, down.
 const std::vector<double> kTimes = {0.0, 0.6, 1.0, 1.4, 1.8, 2.2, 3.0};
 // How far the right upper arm is raised above horizontal at each key (degrees); the first and
@@ -28,8 +28,9 @@ Vec3 AnglesForRestSpaceRotation(const rig::Bone& bone, const Mat3& world, const 
 // frontal plane (about +z) from 40° below horizontal to `raise` degrees above it.
 Vec3 RightUpperArm(const rig::Bone& bone, double raise, const Vec3& reference) {
   const Vec3 axis = bone.rest_T.linear().col(0);
-  const Mat3 twist = Eigen::AngleAxisd(90 * kDegrees, axis).toRotationMatrix();
-  const Mat3 lift = Eigen::AngleAxisd(-(40 + raise) * kDegrees, Vec3::UnitZ()).toRotationMatrix();
+  const Mat3 twist = Eigen::AngleAxisd(Radians(90), axis).toRotationMatrix();
+  const Mat3 lift =
+      Eigen::AngleAxisd(-(40 + raise) * kRadiansPerDegree, Vec3::UnitZ()).toRotationMatrix();
   return AnglesForRestSpaceRotation(bone, lift * twist, reference);
 }
 

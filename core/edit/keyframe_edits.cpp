@@ -30,7 +30,7 @@ Track* FindTrack(animation::Clip* clip, int bone) {
 // The key of `track` at `time`, or nullptr.
 Key* FindKey(Track* track, double time) {
   for (Key& key : track->keys) {
-    if (std::abs(key.time - time) <= kSameKeyTime) return &key;
+    if (std::abs(key.time - time) <= animation::kSameKeyTime) return &key;
   }
   return nullptr;
 }
@@ -70,8 +70,9 @@ void DeleteKeys(DocumentState* state, std::span<const KeyRef> keys) {
   for (const KeyRef& ref : keys) {
     Track* track = FindTrack(&state->clip, ref.bone);
     if (track == nullptr) continue;
-    std::erase_if(track->keys,
-                  [&](const Key& k) { return std::abs(k.time - ref.time) <= kSameKeyTime; });
+    std::erase_if(track->keys, [&](const Key& k) {
+      return std::abs(k.time - ref.time) <= animation::kSameKeyTime;
+    });
   }
   DropEmptyTracks(&state->clip);
 }

@@ -11,13 +11,13 @@
 
 namespace marionette::edit {
 
-// A key named by its bone and time (seconds). Times within kSameKeyTime are the same key.
+// A key named by its bone and time (seconds). Times within animation::kSameKeyTime are the same
+// key.
 struct KeyRef {
   int bone = -1;
   double time = 0.0;
   bool operator==(const KeyRef&) const = default;
 };
-inline constexpr double kSameKeyTime = 1e-9;
 
 // Keys at `time` for each of `bones`, with the values of `pose` (#bones xzx degrees). An
 // existing key at that time is overwritten but keeps its interpolation; a new key gets

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "core/base/angles.h"
 #include "core/ik/held_rotations.h"
 #include "core/ik/ik_objective.h"
 #include "core/ik/solver_channels.h"
@@ -16,7 +17,6 @@
 namespace marionette::ik {
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 constexpr double kSingularBendDegrees = 1e-6;  // |θ2| below this counts as a straight joint
 constexpr int kMaxRetries = 12;                // damping increases per iteration before stalling
 constexpr double kStationary = 1e-12;          // relative decrease of E that counts as none

@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <numbers>
 
+#include "core/base/angles.h"
 #include "core/kinematics/tip_jacobian.h"
 
 namespace marionette::ik {
-namespace {
-
-constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 double HeldRotationLever(const rig::Skeleton& skeleton, int bone) {
   return std::max(skeleton.bone(bone).length, 0.1 * skeleton.RestSize());

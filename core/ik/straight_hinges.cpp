@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/base/angles.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/tip_jacobian.h"
 #include "core/kinematics/world_rotation_to_angles.h"
@@ -13,7 +14,6 @@
 namespace marionette::ik {
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 constexpr double kAtStopDegrees = 1e-6;  // a bend this close to a limit sits on it
 
 Vec3 Joint(const rig::Skeleton& skeleton, const AffineList& transforms, int bone) {

@@ -5,14 +5,13 @@
 #include <numbers>
 #include <set>
 
+#include "core/base/angles.h"
 #include "core/base/error_location.h"
 #include "core/io/line_tokens.h"
 #include "core/io/read_file_bytes.h"
 
 namespace marionette::io {
 namespace {
-
-constexpr double kDegrees = std::numbers::pi / 180;
 
 bool ParseChannel(std::string_view name, BvhChannel* channel) {
   static constexpr std::pair<std::string_view, BvhChannel> kNames[] = {
@@ -239,13 +238,16 @@ Affine BvhLocalTransform(const BvhFile& bvh, int joint, int frame) {
         translation.z() += value;
         break;
       case BvhChannel::kXrotation:
-        rotation = rotation * Eigen::AngleAxisd(value * kDegrees, Vec3::UnitX()).toRotationMatrix();
+        rotation = rotation *
+                   Eigen::AngleAxisd(value * kRadiansPerDegree, Vec3::UnitX()).toRotationMatrix();
         break;
       case BvhChannel::kYrotation:
-        rotation = rotation * Eigen::AngleAxisd(value * kDegrees, Vec3::UnitY()).toRotationMatrix();
+        rotation = rotation *
+                   Eigen::AngleAxisd(value * kRadiansPerDegree, Vec3::UnitY()).toRotationMatrix();
         break;
       case BvhChannel::kZrotation:
-        rotation = rotation * Eigen::AngleAxisd(value * kDegrees, Vec3::UnitZ()).toRotationMatrix();
+        rotation = rotation *
+                   Eigen::AngleAxisd(value * kRadiansPerDegree, Vec3::UnitZ()).toRotationMatrix();
         break;
     }
   }

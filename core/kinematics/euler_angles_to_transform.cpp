@@ -3,12 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/base/angles.h"
+
 namespace marionette::kinematics {
-namespace {
-
-double Radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
-
-}  // namespace
 
 Mat3 RotationX(double degrees) {
   const double c = std::cos(Radians(degrees));

@@ -4,14 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/base/angles.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 
 namespace marionette::kinematics {
-namespace {
-
-constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 Affine ChannelFrame(const rig::Skeleton& skeleton, std::span<const Vec3> xzx_degrees,
                     const AffineList& transforms, int bone) {

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <numbers>
 
+#include "core/base/angles.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/world_rotation_to_angles.h"
 
@@ -68,7 +69,7 @@ Vec3 AnglesAfterAxisRotation(const BoneRotationStart& bone, const RotateConstrai
     return bone.angles + Vec3(degrees, 0, 0);
   }
   const Vec3 axis = ConstraintAxis(constraint, bone, eye);
-  const Mat3 world = Eigen::AngleAxisd(degrees * std::numbers::pi / 180, axis).toRotationMatrix();
+  const Mat3 world = Eigen::AngleAxisd(Radians(degrees), axis).toRotationMatrix();
   return AnglesAfterWorldRotation(bone, world, reference);
 }
 

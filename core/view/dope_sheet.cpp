@@ -6,8 +6,8 @@
 namespace marionette::view {
 namespace {
 
+using animation::kSameKeyTime;
 using edit::KeyRef;
-using edit::kSameKeyTime;
 
 // Every key time of the clip, sorted, times within kSameKeyTime of the previous one merged.
 std::vector<double> SummaryTimes(const animation::Clip& clip) {

@@ -20,7 +20,7 @@ struct DopeSheet {
   std::vector<DopeKey> keys;   // every diamond, row by row, in time order within a row
 };
 
-// Summary times closer than edit::kSameKeyTime are one diamond.
+// Summary times closer than animation::kSameKeyTime are one diamond.
 DopeSheet BuildDopeSheet(const animation::Clip& clip);
 
 // The keys the diamonds `indices` (into sheet.keys) stand for: a bone row's diamond is its key,

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/base/angles.h"
+
 namespace marionette::view {
 namespace {
-
-double Radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
 
 double ClampDistance(double distance) {
   return std::clamp(distance, OrbitCamera::kMinDistance, OrbitCamera::kMaxDistance);

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <optional>
 
+#include "core/base/angles.h"
+
 namespace marionette::view {
 namespace {
 
@@ -46,7 +48,7 @@ double RingSweepDegrees(const Vec3& axis_world, const Vec3& pivot_world, double 
   const Eigen::Vector2d b(x1 - centre->x(), centre->y() - y1);
   if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return 0.0;
   const double towards_eye = axis_world.dot(camera.Eye() - pivot_world) >= 0.0 ? 1.0 : -1.0;
-  return towards_eye * SignedAngle(a, b) * 180.0 / std::numbers::pi;
+  return Degrees(towards_eye * SignedAngle(a, b));
 }
 
 Mat3 RingRotation(const Vec3& axis_world, const Vec3& pivot_world, double x0, double y0, double x1,
@@ -54,8 +56,7 @@ Mat3 RingRotation(const Vec3& axis_world, const Vec3& pivot_world, double x0, do
   const double degrees =
       RingSweepDegrees(axis_world, pivot_world, x0, y0, x1, y1, camera, width, height);
   if (degrees == 0.0) return Mat3::Identity();
-  return Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, axis_world.normalized())
-      .toRotationMatrix();
+  return Eigen::AngleAxisd(Radians(degrees), axis_world.normalized()).toRotationMatrix();
 }
 
 }  // namespace marionette::view

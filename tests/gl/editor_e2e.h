@@ -23,7 +23,7 @@
 #include <string>
 #include <thread>
 
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 #include "core/base/math_types.h"
 #include "core/edit/open_document.h"
 #include "tests/support/run_command.h"
@@ -65,7 +65,7 @@ class EditorEndToEnd : public ::testing::Test {
     if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
     if (!HasXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
     dir_ = testing::MakeTempDir("e2e");
-    const fs::path assets = fs::path(cli::DefaultCharacterPath()).parent_path();
+    const fs::path assets = fs::path(app::DefaultCharacterPath()).parent_path();
     for (const auto& entry : fs::directory_iterator(assets)) {
       fs::copy_file(entry.path(), fs::path(dir_) / entry.path().filename());
     }

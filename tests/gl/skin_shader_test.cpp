@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/default_character_path.h"
 #include "app/render/gl_program.h"
 #include "app/render/skinned_mesh_gpu.h"
+#include "app/ui/default_character_path.h"
 #include "core/animation/sample_track.h"
 #include "core/edit/open_rig_file.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -133,7 +133,7 @@ TEST_F(SkinShaderTest, DenseNegativeWeightsMatchTheCpuReference) {
 
 TEST_F(SkinShaderTest, DefaultCharacterMatchesTheCpuReference) {
   Result<io::RigFile> input =
-      edit::OpenRigFile(cli::DefaultCharacterPath(), {.automatic_weights = true});
+      edit::OpenRigFile(app::DefaultCharacterPath(), {.automatic_weights = true});
   ASSERT_TRUE(input.ok()) << input.error().message;
   ExpectGpuMatchesCpu(input->rig, Poses(*input, 4));
 }

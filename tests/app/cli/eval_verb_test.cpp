@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 #include "core/edit/open_rig_file.h"
 #include "core/io/seed_rig_reader.h"
 #include "core/io/seed_rig_writer.h"
@@ -184,7 +184,7 @@ TEST(EvalVerb, DenseNegativeWeightsFollowTheLecturesFormulaExactly) {
 // The same on the default character and the shared seed rigs (the beast gets its automatic
 // weights, as the process does): a random in-limit pose, the plain sum written above.
 TEST(EvalVerb, EveryRigFollowsThePlainWeightedSum) {
-  std::vector<std::string> inputs = {cli::DefaultCharacterPath()};
+  std::vector<std::string> inputs = {app::DefaultCharacterPath()};
   for (const char* name : {"robot-arm", "ikea-lamp", "beast"}) {
     const std::string file = std::string("seed-rigs/") + name + ".json";
     if (testing::HasSharedData(file)) inputs.push_back(testing::SharedDataPath(file));

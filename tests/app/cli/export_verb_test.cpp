@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
 
@@ -61,7 +61,7 @@ void ExpectValid(const std::string& path) {
 }
 
 TEST(ExportVerb, TheDefaultCharacterAsGlbPassesTheValidatorAndReadsBack) {
-  const std::string out = Export(DefaultCharacterPath(), "wave.glb");
+  const std::string out = Export(app::DefaultCharacterPath(), "wave.glb");
   ASSERT_FALSE(out.empty());
   const testing::CommandResult info = testing::RunMarionette("info " + Quoted(out));
   ASSERT_EQ(info.exit_code, 0) << info.err;

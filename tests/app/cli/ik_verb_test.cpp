@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 #include "core/character/humanoid_skeleton.h"
 #include "core/io/seed_rig_reader.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -115,7 +115,7 @@ TEST(IkVerb, ChainsComeFromTheFileAndTheCommandLine) {
   arm[static_cast<size_t>(s.FindBone("upper_arm.L"))] = Vec3(20, 40, 10);
   arm[static_cast<size_t>(s.FindBone("forearm.L"))] = Vec3(0, 60, 0);
   const Vec3 target = TipOf(s, arm, s.FindBone("hand.L"));
-  const std::string args = "ik '" + cli::DefaultCharacterPath() +
+  const std::string args = "ik '" + app::DefaultCharacterPath() +
                            "' --target hand.L=" + std::to_string(target.x()) + "," +
                            std::to_string(target.y()) + "," + std::to_string(target.z()) +
                            " --pin foot.L --pin foot.R -o -";

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 #include "tests/support/png_image.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
@@ -29,7 +29,7 @@ using testing::ReadPng;
 Image Render(const std::string& options, const std::string& name) {
   const std::string out = testing::MakeTempDir("render") + "/" + name + ".png";
   const testing::CommandResult result = testing::RunMarionette(
-      "render '" + DefaultCharacterPath() + "' " + options + " -o '" + out + "'");
+      "render '" + app::DefaultCharacterPath() + "' " + options + " -o '" + out + "'");
   EXPECT_EQ(result.exit_code, 0) << result.err;
   return ReadPng(out);
 }
@@ -63,8 +63,8 @@ TEST(RenderVerb, DefaultCharacterFillsAPlausibleSilhouette) {
 // -o - writes the same PNG to standard output, as eval and ik write their JSON.
 TEST(RenderVerb, DashWritesThePngToStandardOutput) {
   if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
-  const testing::CommandResult result =
-      testing::RunMarionette("render '" + DefaultCharacterPath() + "' --size 64x48 --no-grid -o -");
+  const testing::CommandResult result = testing::RunMarionette(
+      "render '" + app::DefaultCharacterPath() + "' --size 64x48 --no-grid -o -");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   ASSERT_GT(result.out.size(), 8u);
   EXPECT_EQ(result.out.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
@@ -101,7 +101,7 @@ TEST(RenderVerb, ADifferentPoseGivesADifferentImage) {
 TEST(RenderVerb, WithoutADisplaySaysItNeedsOne) {
   const std::string out = testing::MakeTempDir("render") + "/none.png";
   const testing::CommandResult result =
-      testing::RunMarionette("render '" + DefaultCharacterPath() + "' -o '" + out + "'",
+      testing::RunMarionette("render '" + app::DefaultCharacterPath() + "' -o '" + out + "'",
                              /*environment=*/"env -u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("needs a display"), std::string::npos) << result.err;
@@ -110,7 +110,7 @@ TEST(RenderVerb, WithoutADisplaySaysItNeedsOne) {
 }
 
 TEST(RenderVerb, BadArgumentsExit2WithAReason) {
-  const std::string input = "'" + DefaultCharacterPath() + "'";
+  const std::string input = "'" + app::DefaultCharacterPath() + "'";
   const testing::CommandResult size =
       testing::RunMarionette("render " + input + " --size 12 -o x.png");
   EXPECT_EQ(size.exit_code, 2);

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 #include "core/edit/open_rig_file.h"
 #include "core/io/dmat_reader.h"
 #include "core/io/seed_rig_writer.h"
@@ -17,7 +17,7 @@ namespace marionette {
 namespace {
 
 TEST(WeightsVerb, WritesTheBoneHeatWeightsOfTheDefaultCharacter) {
-  const std::string input = cli::DefaultCharacterPath();
+  const std::string input = app::DefaultCharacterPath();
   const std::string out = testing::MakeTempDir("weights") + "/auto.dmat";
   const testing::CommandResult run =
       testing::RunMarionette("weights '" + input + "' -o '" + out + "'");

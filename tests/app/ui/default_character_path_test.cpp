@@ -1,5 +1,5 @@
 // The generated default character, found and opened by the real executable's verbs.
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "tests/support/run_command.h"
 
-namespace marionette::cli {
+namespace marionette::app {
 namespace {
 
 std::string Quoted(const std::string& path) { return "'" + path + "'"; }
@@ -54,4 +54,4 @@ TEST(DefaultCharacterPath, EvalPlaysTheWave) {
 }
 
 }  // namespace
-}  // namespace marionette::cli
+}  // namespace marionette::app

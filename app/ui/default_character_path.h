@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace marionette::cli {
+namespace marionette::app {
 
 // The default character's keyframe file, the first that exists of:
 //   $MARIONETTE_DEFAULT_CHARACTER (when set);
@@ -12,4 +12,4 @@ namespace marionette::cli {
 // When none exists, the last candidate (so the error names where it was looked for).
 std::string DefaultCharacterPath();
 
-}  // namespace marionette::cli
+}  // namespace marionette::app

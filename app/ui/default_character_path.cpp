@@ -1,4 +1,4 @@
-#include "app/cli/default_character_path.h"
+#include "app/ui/default_character_path.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #error "the build defines MARIONETTE_DEFAULT_CHARACTER (assets/CMakeLists.txt)"
 #endif
 
-namespace marionette::cli {
+namespace marionette::app {
 
 std::string DefaultCharacterPath() {
   std::vector<std::string> candidates;
@@ -31,4 +31,4 @@ std::string DefaultCharacterPath() {
   return candidates.back();
 }
 
-}  // namespace marionette::cli
+}  // namespace marionette::app
