@@ -321,39 +321,30 @@ void EditorApp::DispatchEdit(Action action) {
 
 void EditorApp::DispatchTimeline(Action action) {
   edit::Editor& e = *editor_;
-  edit::Timeline& timeline = e.timeline();
-  const animation::TimeRange& range = e.document().state().range;
-  const double before = timeline.playhead();
   switch (action) {
     case Action::kPlayPause:
-      timeline.TogglePlay();
+      e.TogglePlay();
       break;
     case Action::kNextFrame:
-      timeline.StepFrames(1, range);
+      e.StepFrames(1);
       break;
     case Action::kPreviousFrame:
-      timeline.StepFrames(-1, range);
+      e.StepFrames(-1);
       break;
     case Action::kNextKey:
-      timeline.JumpToNextKey(e.document().state().clip, range);
+      e.JumpToNextKey();
       break;
     case Action::kPreviousKey:
-      timeline.JumpToPreviousKey(e.document().state().clip, range);
+      e.JumpToPreviousKey();
       break;
     case Action::kFirstFrame:
-      timeline.JumpToStart(range);
+      e.JumpToStart();
       break;
     case Action::kLastFrame:
-      timeline.JumpToEnd(range);
+      e.JumpToEnd();
       break;
     default:
-      return;
-  }
-  // Through the editor, so an unkeyed pose edit is dropped as the playhead moves (as in Blender).
-  if (timeline.playhead() != before) {
-    const double now = timeline.playhead();
-    timeline.SetPlayhead(before, range);
-    e.SetPlayhead(now);
+      break;
   }
 }
 

@@ -139,7 +139,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
   int width = 0, height = 0;
   glfwGetFramebufferSize(window, &width, &height);
   std::vector<double> play_ms, drag_ms, ik_us;
-  editor.timeline().Play();
+  editor.Play();
   double last = glfwGetTime();
   for (int f = 0; f < frames; ++f) {
     glfwPollEvents();
@@ -148,7 +148,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
     play_ms.push_back(1000 * (glfwGetTime() - now));
     last = now;
   }
-  editor.timeline().Pause();
+  editor.Pause();
   int bone = -1;
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
     if (!handle.pinned && bone < 0) bone = handle.bone;

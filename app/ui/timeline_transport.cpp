@@ -18,21 +18,10 @@ bool ButtonWithTip(const char* label, const char* tip, const ImVec2& size = ImVe
   return clicked;
 }
 
-// The timeline's own jumps move the playhead; the editor then drops an unkeyed pose edit.
-void SyncPlayhead(edit::Editor& editor) { editor.SetPlayhead(editor.timeline().playhead()); }
-
 void DrawJumpBackButtons(edit::Editor& editor) {
-  const animation::TimeRange& range = editor.document().state().range;
-  if (ButtonWithTip("|<", "Jump to the start")) {
-    editor.timeline().JumpToStart(range);
-    SyncPlayhead(editor);
-  }
+  if (ButtonWithTip("|<", "Jump to the start")) editor.JumpToStart();
   ImGui::SameLine();
-  if (ButtonWithTip("<K", "Jump to the previous key")) {
-    if (editor.timeline().JumpToPreviousKey(editor.document().state().clip, range)) {
-      SyncPlayhead(editor);
-    }
-  }
+  if (ButtonWithTip("<K", "Jump to the previous key")) editor.JumpToPreviousKey();
 }
 
 void DrawPlayButton(edit::Editor& editor) {
@@ -42,23 +31,15 @@ void DrawPlayButton(edit::Editor& editor) {
   if (playing) ImGui::PushStyleColor(ImGuiCol_Button, kPlayingColor);
   if (ButtonWithTip(playing ? "Pause###play" : "Play###play", playing ? "Pause playback" : "Play",
                     ImVec2(width, 0))) {
-    editor.timeline().TogglePlay();
+    editor.TogglePlay();
   }
   if (playing) ImGui::PopStyleColor();
 }
 
 void DrawJumpForwardButtons(edit::Editor& editor) {
-  const animation::TimeRange& range = editor.document().state().range;
-  if (ButtonWithTip("K>", "Jump to the next key")) {
-    if (editor.timeline().JumpToNextKey(editor.document().state().clip, range)) {
-      SyncPlayhead(editor);
-    }
-  }
+  if (ButtonWithTip("K>", "Jump to the next key")) editor.JumpToNextKey();
   ImGui::SameLine();
-  if (ButtonWithTip(">|", "Jump to the end")) {
-    editor.timeline().JumpToEnd(range);
-    SyncPlayhead(editor);
-  }
+  if (ButtonWithTip(">|", "Jump to the end")) editor.JumpToEnd();
 }
 
 // The frame nearest the playhead; typing a frame (Enter) or the +/- buttons move the playhead.
@@ -85,7 +66,7 @@ void DrawTimelineTransport(edit::Editor& editor) {
   DrawJumpForwardButtons(editor);
   ImGui::SameLine();
   bool loop = editor.timeline().looping();
-  if (ImGui::Checkbox("Loop", &loop)) editor.timeline().SetLooping(loop);
+  if (ImGui::Checkbox("Loop", &loop)) editor.SetLooping(loop);
   ImGui::SameLine(0.0F, kGroupSpacing);
   DrawFrameField(editor);
   ImGui::SameLine(0.0F, kGroupSpacing);

@@ -47,6 +47,40 @@ bool Editor::AdvancePlayback(double elapsed) {
   return moved;
 }
 
+void Editor::MovePlayheadLike(const std::function<void(Timeline*)>& move) {
+  Timeline moved = timeline_;
+  move(&moved);
+  if (moved.playhead() != timeline_.playhead()) SetPlayhead(moved.playhead());
+}
+
+void Editor::StepFrames(int frames) {
+  MovePlayheadLike([&](Timeline* t) { t->StepFrames(frames, document_->state().range); });
+}
+
+void Editor::JumpToStart() {
+  MovePlayheadLike([&](Timeline* t) { t->JumpToStart(document_->state().range); });
+}
+
+void Editor::JumpToEnd() {
+  MovePlayheadLike([&](Timeline* t) { t->JumpToEnd(document_->state().range); });
+}
+
+bool Editor::JumpToNextKey() {
+  bool found = false;
+  MovePlayheadLike([&](Timeline* t) {
+    found = t->JumpToNextKey(document_->state().clip, document_->state().range);
+  });
+  return found;
+}
+
+bool Editor::JumpToPreviousKey() {
+  bool found = false;
+  MovePlayheadLike([&](Timeline* t) {
+    found = t->JumpToPreviousKey(document_->state().clip, document_->state().range);
+  });
+  return found;
+}
+
 bool Editor::Undo() { return !dragging() && history_.Undo(document_.get()); }
 bool Editor::Redo() { return !dragging() && history_.Redo(document_.get()); }
 

@@ -4,6 +4,7 @@
 // per drag. The GUI holds no document state of its own.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,8 +35,8 @@ class Editor {
 
   const Document& document() const { return *document_; }
   const UndoStack& history() const { return history_; }
+  // Read-only: every playhead move goes through the Editor (below), so none bypasses it.
   const Timeline& timeline() const { return timeline_; }
-  Timeline& timeline() { return timeline_; }
   Selection& selection() { return selection_; }
   const Selection& selection() const { return selection_; }
 
@@ -58,6 +59,17 @@ class Editor {
   void SetPlayhead(double t);
   // Advances playback by elapsed wall time (seconds); returns whether the playhead moved.
   bool AdvancePlayback(double elapsed);
+  // Playback and the timeline's moves (Timeline's, within the document's range); each moves the
+  // playhead as SetPlayhead does. The jumps to keys return false when there is no such key.
+  void Play() { timeline_.Play(); }
+  void Pause() { timeline_.Pause(); }
+  void TogglePlay() { timeline_.TogglePlay(); }
+  void SetLooping(bool loop) { timeline_.SetLooping(loop); }
+  void StepFrames(int frames);
+  void JumpToStart();
+  void JumpToEnd();
+  bool JumpToNextKey();
+  bool JumpToPreviousKey();
 
   // Undo and redo are refused (false) while a drag is open.
   bool Undo();
@@ -110,6 +122,9 @@ class Editor {
   bool dirty() const { return history_.IsDirty(); }
 
  private:
+  // A copy of the timeline moved by `move`; when its playhead changed, SetPlayhead takes it there
+  // (a move that goes nowhere keeps an unkeyed pose edit).
+  void MovePlayheadLike(const std::function<void(Timeline*)>& move);
   enum class DragKind { kRotate, kIk, kMoveKeys };
   struct Drag {
     DragKind kind;

@@ -44,6 +44,30 @@ TEST(Editor, IkDragIsOneStepAndUndoRestoresThePose) {
   EXPECT_EQ(e.CurrentPose(), before);
 }
 
+// Every playhead move goes through the Editor: one that goes nowhere keeps an unkeyed pose edit,
+// one that moves drops it (as in Blender).
+TEST(Editor, PlayheadMovesDropAnUnkeyedEditOnlyWhenThePlayheadMoves) {
+  Editor e(ArmDocument());
+  const std::vector<Vec3> rest = e.CurrentPose();
+  e.BeginIkDrag(2);
+  for (int i = 1; i <= 10; ++i) e.UpdateIkDrag(Vec3(3.0 - 0.03 * i, 0.05 * i, 0));
+  ASSERT_TRUE(e.CommitDrag());
+  const std::vector<Vec3> edited = e.CurrentPose();
+  ASSERT_NE(edited, rest);
+  e.StepFrames(-1);  // already on the first frame
+  e.JumpToStart();
+  EXPECT_FALSE(e.JumpToPreviousKey());  // no keys
+  EXPECT_EQ(e.CurrentPose(), edited);
+  e.StepFrames(1);
+  EXPECT_EQ(e.timeline().CurrentFrame(e.document().state().range), 1);
+  EXPECT_EQ(e.CurrentPose(), rest);
+  e.JumpToEnd();
+  EXPECT_EQ(e.timeline().CurrentFrame(e.document().state().range),
+            e.document().state().range.end_frame);
+  e.TogglePlay();
+  EXPECT_TRUE(e.timeline().playing());
+}
+
 TEST(Editor, PinnedHandleHoldsWhileAnotherIsDragged) {
   Editor e(ArmDocument());
   e.TogglePin(0);
@@ -126,7 +150,7 @@ TEST(Editor, DeleteKeysAtPlayheadTakesTheSelectedBonesKeysWithinHalfAFrame) {
   e.selection().bones = {1};
   ASSERT_TRUE(e.InsertKeys());  // bone 1 at 0.5 s
   e.selection().keys = {{0, 0.0}, {1, 0.5}};
-  e.timeline().SetPlayhead(0.51, e.document().state().range);  // off the frame, within 1/48 s
+  e.SetPlayhead(0.51);  // off the frame, within 1/48 s
   EXPECT_TRUE(e.DeleteKeysAtPlayhead());
   ASSERT_EQ(e.document().state().clip.FindTrack(1)->keys.size(), 1u);
   EXPECT_EQ(e.document().state().clip.FindTrack(1)->keys[0].time, 0.0);
