@@ -1,6 +1,8 @@
 // The editor application inside its window: one open document (edit::Editor), the 3D viewport,
-// the panels, the menu bar and shortcuts, file open/save with the unsaved-changes prompt, and the
-// status bar. It holds no document state of its own: everything goes through the Editor.
+// the panels, and the shell around them: the menu bar (menu_bar.h), the file flow with its
+// unsaved-changes prompt (file_flow.h), the status bar (status_bar.h) and the platform glue
+// (platform_frame.h). It holds no document state of its own: everything goes through the
+// Editor, and every file operation through the FileFlow.
 #pragma once
 
 #include <GLFW/glfw3.h>
@@ -11,13 +13,14 @@
 
 #include "app/ui/app_action.h"
 #include "app/ui/file_browser.h"
+#include "app/ui/file_flow.h"
 #include "app/ui/recent_files.h"
 #include "app/ui/viewport.h"
 #include "core/edit/editor.h"
 
 namespace marionette::app {
 
-class EditorApp {
+class EditorApp : private FileFlowHost {
  public:
   // `window` has a current GL context with ImGui initialised on it. Errors when the renderer
   // cannot be built.
@@ -35,32 +38,28 @@ class EditorApp {
   std::string OpenModal() const;
 
  private:
-  enum class Pending { kNone, kQuit, kOpen };
-  EditorApp() = default;
+  EditorApp() : flow_(this) {}
 
-  void Dispatch(Action action);
+  void Dispatch(Action action, const std::string& path = "");
   void DispatchEdit(Action action);
   void DispatchTimeline(Action action);
   void DispatchView(Action action);
-  void DrawMenuBar();
-  void DrawModals();
-  void DrawUnsavedChangesModal();
-  void DrawErrorModal();
-  void DrawShortcutsWindow();
-  void DrawStatusBar(float y, float width, float height);
   void DrawPanels();
+  void DrawModals();
+  void DrawFileBrowser();
+  void DrawUnsavedChangesModal();
+  void DrawMessageModal();
+  void DrawShortcutsWindow();
+  void DrawAboutWindow();
 
-  void RequestQuit();
-  void RequestOpen(const std::string& path);    // "" = choose with the file browser
-  void ProceedToOpen(const std::string& path);  // after the unsaved-changes prompt
-  void OpenFile(const std::string& path);
-  bool Save();  // false when cancelled into Save As or failed
-  // The document as glTF at `path` (".glb" added unless it ends in .glb or .gltf); errors in the
-  // error modal.
-  void Export(const std::string& path);
-  bool SaveTo(const std::string& path);
-  void UpdateTitle();
-  void ShowError(const std::string& message);
+  // FileFlowHost: what the file flow does to the document and the window.
+  bool Dirty() const override { return editor_->dirty(); }
+  std::string DocumentPath() const override { return editor_->document().path(); }
+  FileOutcome Open(const std::string& path) override;
+  FileOutcome SaveTo(const std::string& path) override;
+  FileOutcome ExportTo(const std::string& path) override;
+  void ChoosePath(PathPurpose purpose, const std::string& folder, const std::string& name) override;
+  void Quit() override { quit_ = true; }
 
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<edit::Editor> editor_;
@@ -68,11 +67,8 @@ class EditorApp {
   ViewOptions view_;
   FileBrowser browser_;
   RecentFiles recent_;
-  Pending pending_ = Pending::kNone;
-  std::string pending_path_;
-  bool ask_unsaved_ = false, unsaved_open_ = false;
-  std::string error_;
-  bool error_open_ = false;
+  FileFlow flow_;
+  bool unsaved_open_ = false;  // the prompt's popup is up
   bool show_shortcuts_ = false, show_about_ = false;
   bool quit_ = false;
   bool frame_on_first_draw_ = true;
