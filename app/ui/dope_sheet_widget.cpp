@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/tools/item_drag.h"
 #include "app/ui/key_diamond.h"
 #include "app/ui/key_queue.h"
 #include "core/view/dope_sheet.h"
@@ -32,7 +33,7 @@ enum class Gesture {
   kNone,
   kPressedKey,          // on a key, now selected; a drag moves the selection
   kPressedSelectedKey,  // on a key already selected; released in place, selects only it
-  kMovingKeys,          // the editor's move-keys drag is open
+  kMovingKeys,          // the editor's move-keys drag is open (an ItemDrag)
   kBoxSelect,           // from empty space
   kCancelled,           // the drag was cancelled; nothing happens until release
 };
@@ -52,10 +53,6 @@ view::ScreenPoint ToPoint(const ImVec2& v) { return {v.x, v.y}; }
 bool DraggedPastThreshold() {
   const ImGuiIO& io = ImGui::GetIO();
   return io.MouseDragMaxDistanceSqr[0] >= io.MouseDragThreshold * io.MouseDragThreshold;
-}
-
-bool CancelPressed() {
-  return PressedThisFrame(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(ImGuiMouseButton_Right);
 }
 
 bool IsSelected(const std::vector<KeyRef>& selection, const KeyRef& key) {
@@ -128,16 +125,15 @@ void UpdateMove(edit::Editor& editor, const view::TimelineLayout& layout) {
 Gesture Hold(edit::Editor& editor, const view::TimelineLayout& layout, Gesture gesture) {
   if (gesture == Gesture::kPressedKey || gesture == Gesture::kPressedSelectedKey) {
     if (!DraggedPastThreshold()) return gesture;
-    if (editor.dragging() || editor.selection().keys.empty()) return Gesture::kCancelled;
-    editor.BeginMoveKeys();
+    ItemDrag drag;
+    if (editor.selection().keys.empty() || !drag.Begin(editor, [&] { editor.BeginMoveKeys(); })) {
+      return Gesture::kCancelled;
+    }
     gesture = Gesture::kMovingKeys;
   }
   if (gesture != Gesture::kMovingKeys) return gesture;
-  if (!editor.dragging()) return Gesture::kCancelled;  // closed elsewhere (a global Esc)
-  if (CancelPressed()) {
-    editor.CancelDrag();
-    return Gesture::kCancelled;
-  }
+  ItemDrag drag(ItemDrag::Phase::kOpen);
+  if (!drag.Hold(editor, DragCancelPressed())) return Gesture::kCancelled;
   UpdateMove(editor, layout);
   return gesture;
 }
@@ -150,7 +146,7 @@ void Release(edit::Editor& editor, const view::TimelineLayout& layout, const vie
       selection = KeysAt(layout, sheet, ToPoint(ImGui::GetIO().MouseClickedPos[0]));
       break;
     case Gesture::kMovingKeys:
-      if (editor.dragging()) editor.CommitDrag();
+      ItemDrag(ItemDrag::Phase::kOpen).End(editor);
       break;
     case Gesture::kBoxSelect:
       if (DraggedPastThreshold()) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/tools/item_drag.h"
 #include "app/ui/key_queue.h"
 #include "app/ui/panel_window.h"
 
@@ -29,45 +30,54 @@ bool HasKeyAtPlayhead(const edit::Editor& editor, int bone) {
   return false;
 }
 
-// Which slider opened the editor's rotate drag: 0 for none, else its channel + 1. Kept in the
-// window's ImGui storage from one frame to the next (the panel holds no state of its own).
+// The rotation sliders' drag (ItemDrag) and which slider opened it: 0 for none, else its
+// channel + 1. Both live in the window's ImGui storage from one frame to the next (the panel
+// holds no state of its own).
 class SliderDrag {
  public:
   explicit SliderDrag(edit::Editor& editor)
-      : editor_(editor), id_(ImGui::GetID("rotate slider drag")) {}
+      : editor_(editor),
+        owner_id_(ImGui::GetID("rotate slider owner")),
+        phase_id_(ImGui::GetID("rotate slider drag")),
+        owner_(ImGui::GetStateStorage()->GetInt(owner_id_, 0)),
+        drag_(static_cast<ItemDrag::Phase>(ImGui::GetStateStorage()->GetInt(phase_id_, 0))) {}
+  ~SliderDrag() {
+    ImGui::GetStateStorage()->SetInt(owner_id_, owner_);
+    ImGui::GetStateStorage()->SetInt(phase_id_, static_cast<int>(drag_.phase()));
+  }
+  SliderDrag(const SliderDrag&) = delete;
+  SliderDrag& operator=(const SliderDrag&) = delete;
 
   // Closes a drag whose slider went away without being released (the active bone changed), and
-  // cancels the drag on Esc.
+  // cancels the drag on Esc (the slider stays active until released, but changes nothing more).
   void Settle() {
-    if (owner() == 0) return;
+    if (owner_ == 0) return;
     if (!ImGui::IsAnyItemActive()) {
-      if (editor_.dragging()) editor_.CommitDrag();
-      SetOwner(0);
-    } else if (editor_.dragging() && PressedThisFrame(GLFW_KEY_ESCAPE)) {
-      editor_.CancelDrag();  // the slider stays active until released, but changes nothing more
+      drag_.End(editor_);
+      owner_ = 0;
+    } else {
+      drag_.Hold(editor_, PressedThisFrame(GLFW_KEY_ESCAPE));
     }
   }
 
   // After the slider of `channel` of `bone`, whose value is now xzx[channel].
   void Track(int bone, int channel, const Vec3& xzx, bool changed) {
-    if (ImGui::IsItemActivated() && !editor_.dragging()) {
-      editor_.BeginRotate(bone);
-      SetOwner(channel + 1);
+    if (ImGui::IsItemActivated() && drag_.Begin(editor_, [&] { editor_.BeginRotate(bone); })) {
+      owner_ = channel + 1;
     }
-    const bool mine = owner() == channel + 1 && editor_.dragging();
+    const bool mine = owner_ == channel + 1 && drag_.open() && editor_.dragging();
     if (mine && (changed || ImGui::IsItemDeactivatedAfterEdit())) editor_.UpdateRotate(xzx);
-    if (ImGui::IsItemDeactivated() && owner() == channel + 1) {
-      if (mine) editor_.CommitDrag();
-      SetOwner(0);
+    if (ImGui::IsItemDeactivated() && owner_ == channel + 1) {
+      drag_.End(editor_);
+      owner_ = 0;
     }
   }
 
  private:
-  int owner() const { return ImGui::GetStateStorage()->GetInt(id_, 0); }
-  void SetOwner(int owner) { ImGui::GetStateStorage()->SetInt(id_, owner); }
-
   edit::Editor& editor_;
-  ImGuiID id_;
+  ImGuiID owner_id_, phase_id_;
+  int owner_;
+  ItemDrag drag_;
 };
 
 void DrawBoneHeader(const edit::Editor& editor, int bone) {

@@ -63,10 +63,10 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
   const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;
   if (HandleRotateTool(editor, mx, my, inside && !io.WantCaptureMouse)) return;
   if (tool_ != Tool::kNone) {
-    const bool cancel =
-        PressedThisFrame(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(ImGuiMouseButton_Right);
-    if (cancel) {
-      if (tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag) editor.CancelDrag();
+    const bool cancel = DragCancelPressed();
+    const bool drags = tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag;
+    if (drags ? !drag_.Hold(editor, cancel) : cancel) {
+      drag_ = ItemDrag();
       tool_ = Tool::kNone;
       last_ik_.reset();
       return;
@@ -166,7 +166,7 @@ void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shi
     tool_bone_ = editor.document().state().handles[static_cast<size_t>(handle)].bone;
     drag_anchor_ = handle_points[static_cast<size_t>(handle)];
     editor.selection().bones = {tool_bone_};
-    editor.BeginIkDrag(tool_bone_);
+    if (!drag_.Begin(editor, [&] { editor.BeginIkDrag(tool_bone_); })) return;
     tool_ = Tool::kIkDrag;
     last_ik_.reset();
     return;
@@ -211,7 +211,7 @@ void Viewport::UpdateTool(edit::Editor& editor, double x, double y) {
         parent_frame_ = (parent * bone.rest_T).linear();
         start_angles_ = editor.CurrentPose()[static_cast<size_t>(tool_bone_)];
         drag_anchor_ = parent * bone.rest_T.translation();  // the joint, posed space
-        editor.BeginRotate(tool_bone_);
+        if (!drag_.Begin(editor, [&] { editor.BeginRotate(tool_bone_); })) break;
         tool_ = Tool::kRotateBone;
         UpdateRotate(editor, x, y);
       }
@@ -242,7 +242,7 @@ void Viewport::UpdateRotate(edit::Editor& editor, double x, double y) {
 }
 
 void Viewport::EndTool(edit::Editor& editor) {
-  if (tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag) editor.CommitDrag();
+  drag_.End(editor);
   tool_ = Tool::kNone;
 }
 

@@ -18,7 +18,8 @@
 #include <vector>
 
 #include "app/render/scene_renderer.h"
-#include "app/ui/rotate_tool.h"
+#include "app/tools/item_drag.h"
+#include "app/tools/rotate_tool.h"
 #include "core/base/result.h"
 #include "core/edit/editor.h"
 #include "core/ik/ik_result.h"
@@ -108,6 +109,7 @@ class Viewport {
   std::optional<ik::IkResult> last_ik_;
   int nonrigid_bones_ = 0;
   RotateTool rotate_;
+  ItemDrag drag_;  // the editor drag of kRotateBone and kIkDrag
 
   view::MotionTrail motion_trail_;  // cached per document revision
   view::OnionSkin onion_skin_;

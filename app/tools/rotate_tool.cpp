@@ -1,4 +1,4 @@
-#include "app/ui/rotate_tool.h"
+#include "app/tools/rotate_tool.h"
 
 #include <GLFW/glfw3.h>
 
@@ -122,12 +122,12 @@ void RotateTool::Begin(edit::Editor& editor, int bone, double x, double y) {
   s.start_y = s.last_y = y;
   s.requested = s.start.angles;
   session_ = std::move(s);
-  editor.BeginRotate(bone);
+  drag_.Begin(editor, [&] { editor.BeginRotate(bone); });
 }
 
 void RotateTool::Update(edit::Editor& editor, const RotateView& view, const RotateInput& input) {
   if (!active()) return;
-  if (!editor.dragging()) {  // closed elsewhere
+  if (!drag_.Hold(editor, false)) {  // closed elsewhere
     session_.reset();
     return;
   }
@@ -214,12 +214,13 @@ void RotateTool::Apply(edit::Editor& editor, const RotateView& view, double x, d
 }
 
 void RotateTool::Confirm(edit::Editor& editor) {
-  editor.CommitDrag();
+  drag_.End(editor);
   session_.reset();
 }
 
 void RotateTool::Cancel(edit::Editor& editor) {
-  editor.CancelDrag();
+  drag_.Hold(editor, true);
+  drag_ = ItemDrag();
   session_.reset();
 }
 

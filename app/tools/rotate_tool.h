@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "app/render/scene_renderer.h"
+#include "app/tools/item_drag.h"
 #include "app/ui/key_queue.h"
 #include "core/edit/editor.h"
 #include "core/view/constrained_rotation.h"
@@ -120,6 +121,7 @@ class RotateTool {
   Vec3 Axis(const RotateView& view) const;
 
   std::optional<Session> session_;
+  ItemDrag drag_;  // the editor's rotate drag of the session
 };
 
 }  // namespace marionette::app

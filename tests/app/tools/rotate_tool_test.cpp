@@ -1,6 +1,6 @@
 // The viewport's rotate tool driven by synthetic frames of input (no window): the R-key modal
 // rotate and the ring drag, through a real edit::Editor.
-#include "app/ui/rotate_tool.h"
+#include "app/tools/rotate_tool.h"
 
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
