@@ -7,27 +7,19 @@
 #include <cmath>
 
 #include "app/render/bone_drawings.h"
+#include "app/tools/pick_tool.h"
 #include "app/ui/key_queue.h"
-#include "core/animation/sample_track.h"
-#include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
-#include "core/kinematics/world_rotation_to_angles.h"
 #include "core/skinning/dual_quaternion.h"
-#include "core/view/picking.h"
-#include "core/view/trackball.h"
 
 namespace marionette::app {
 namespace {
 
-constexpr double kHandlePickPixels = 10;
-constexpr double kBonePickPixels = 6;
-constexpr double kDragThresholdPixels = 3;
 constexpr double kHandleSizePixels = 7;
 const render::Color kFreeHandle{1.0F, 0.85F, 0.15F, 1.0F};
 const render::Color kPinnedHandle{0.95F, 0.25F, 0.2F, 1.0F};
 const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
 
-// Key times of the clip just before and after t (over all tracks), earlier first.
 // Dashes of 5 px every 10 px from a to b (window pixels).
 void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double length = (b - a).norm();
@@ -63,35 +55,52 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
   const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;
   if (HandleRotateTool(editor, mx, my, inside && !io.WantCaptureMouse)) return;
   if (tool_ != Tool::kNone) {
-    const bool cancel = DragCancelPressed();
-    const bool drags = tool_ == Tool::kRotateBone || tool_ == Tool::kIkDrag;
-    if (drags ? !drag_.Hold(editor, cancel) : cancel) {
-      drag_ = ItemDrag();
-      tool_ = Tool::kNone;
-      last_ik_.reset();
-      return;
-    }
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
-        !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-      EndTool(editor);
-      return;
-    }
-    UpdateTool(editor, mx, my);
+    ContinueTool(editor, mx, my);
     return;
   }
   if (!inside || io.WantCaptureMouse) return;
   if (io.MouseWheel != 0) camera_.Zoom(io.MouseWheel);
-  press_x_ = last_x_ = mx;
-  press_y_ = last_y_ = my;
-  if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-    tool_ = io.KeyShift || io.KeyAlt ? Tool::kPan : Tool::kOrbit;
-  } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    if (io.KeyAlt) {
-      tool_ = io.KeyShift ? Tool::kPan : Tool::kOrbit;
-    } else {
-      BeginLeftPress(editor, mx, my, io.KeyShift);
+  last_x_ = mx;
+  last_y_ = my;
+  const MousePress press{ImGui::IsMouseClicked(ImGuiMouseButton_Left),
+                         ImGui::IsMouseClicked(ImGuiMouseButton_Middle), io.KeyShift, io.KeyAlt};
+  if (camera_tool_.Begin(press)) {
+    tool_ = Tool::kCamera;
+  } else if (press.left) {
+    BeginLeftPress(editor, mx, my, io.KeyShift);
+  }
+}
+
+void Viewport::ContinueTool(edit::Editor& editor, double x, double y) {
+  const bool cancel = DragCancelPressed();
+  const bool held = tool_ == Tool::kBone     ? bone_tool_.Hold(editor, cancel)
+                    : tool_ == Tool::kIkDrag ? ik_tool_.Hold(editor, cancel)
+                                             : !cancel;
+  if (!held) {
+    EndTool(editor);
+    last_ik_.reset();
+    return;
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+    EndTool(editor);
+    return;
+  }
+  if (tool_ == Tool::kCamera) camera_tool_.Drag(&camera_, x - last_x_, y - last_y_, height_);
+  if (tool_ == Tool::kBone) bone_tool_.Update(editor, camera_, x, y, width_, height_);
+  if (tool_ == Tool::kIkDrag) {
+    if (std::optional<ik::IkResult> ik = ik_tool_.Update(editor, camera_, x, y, width_, height_)) {
+      last_ik_ = std::move(ik);
     }
   }
+  last_x_ = x;
+  last_y_ = y;
+}
+
+void Viewport::EndTool(edit::Editor& editor) {
+  camera_tool_.End();
+  bone_tool_.End(editor);
+  ik_tool_.End(editor);
+  tool_ = Tool::kNone;
 }
 
 bool Viewport::HandleRotateTool(edit::Editor& editor, double x, double y, bool inside) {
@@ -153,97 +162,18 @@ void Viewport::DrawRotateHint(const edit::Editor& editor) const {
 
 void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shift) {
   if (rotate_.BeginRingDrag(editor, RotateArea(), x, y)) return;
-  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-  const AffineList transforms = editor.CurrentTransforms();
-  const std::vector<Vec3> tips = kinematics::TransformedTips(skeleton, transforms);
-  std::vector<Vec3> handle_points;
-  for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
-    handle_points.push_back(tips[static_cast<size_t>(handle.bone)]);
-  }
-  const int handle =
-      view::PickPoint(handle_points, camera_, x, y, width_, height_, kHandlePickPixels);
-  if (handle >= 0) {
-    tool_bone_ = editor.document().state().handles[static_cast<size_t>(handle)].bone;
-    drag_anchor_ = handle_points[static_cast<size_t>(handle)];
-    editor.selection().bones = {tool_bone_};
-    if (!drag_.Begin(editor, [&] { editor.BeginIkDrag(tool_bone_); })) return;
+  const PickHit hit = PickAt(editor, camera_, x, y, width_, height_);
+  if (hit.kind == PickHit::Kind::kHandle) {
+    editor.selection().bones = {hit.bone};
+    if (!ik_tool_.Begin(editor, hit.bone, hit.point, x, y)) return;
     tool_ = Tool::kIkDrag;
     last_ik_.reset();
     return;
   }
-  const std::vector<Vec3> tails = kinematics::TransformedTails(skeleton, transforms);
-  const int bone = view::PickSegment(tails, tips, camera_, x, y, width_, height_, kBonePickPixels);
-  std::vector<int>& selected = editor.selection().bones;
-  if (bone < 0) {
-    if (!shift) selected.clear();
-    return;
-  }
-  auto it = std::find(selected.begin(), selected.end(), bone);
-  if (shift && it != selected.end() && bone == editor.selection().active_bone()) {
-    selected.erase(it);
-    return;
-  }
-  if (it != selected.end()) selected.erase(it);
-  if (!shift) selected.clear();
-  selected.push_back(bone);
-  tool_ = Tool::kPressedOnBone;
-  tool_bone_ = bone;
-}
-
-void Viewport::UpdateTool(edit::Editor& editor, double x, double y) {
-  const double dx = x - last_x_, dy = y - last_y_;
-  last_x_ = x;
-  last_y_ = y;
-  switch (tool_) {
-    case Tool::kOrbit:
-      camera_.Orbit(dx, dy);
-      break;
-    case Tool::kPan:
-      camera_.Pan(dx, dy, height_);
-      break;
-    case Tool::kPressedOnBone:
-      if (std::hypot(x - press_x_, y - press_y_) >= kDragThresholdPixels) {
-        const rig::Skeleton& skeleton = editor.document().rig().skeleton;
-        const rig::Bone& bone = skeleton.bone(tool_bone_);
-        const AffineList transforms = editor.CurrentTransforms();
-        const Affine parent =
-            bone.parent < 0 ? Affine::Identity() : transforms[static_cast<size_t>(bone.parent)];
-        parent_frame_ = (parent * bone.rest_T).linear();
-        start_angles_ = editor.CurrentPose()[static_cast<size_t>(tool_bone_)];
-        drag_anchor_ = parent * bone.rest_T.translation();  // the joint, posed space
-        if (!drag_.Begin(editor, [&] { editor.BeginRotate(tool_bone_); })) break;
-        tool_ = Tool::kRotateBone;
-        UpdateRotate(editor, x, y);
-      }
-      break;
-    case Tool::kRotateBone:
-      UpdateRotate(editor, x, y);
-      break;
-    case Tool::kIkDrag: {
-      const Vec3 grab = camera_.DragOnViewPlane(drag_anchor_, press_x_, press_y_, width_, height_);
-      const Vec3 now = camera_.DragOnViewPlane(drag_anchor_, x, y, width_, height_);
-      last_ik_ = editor.UpdateIkDrag(drag_anchor_ + (now - grab));
-      break;
-    }
-    case Tool::kNone:
-      break;
-  }
-}
-
-void Viewport::UpdateRotate(edit::Editor& editor, double x, double y) {
-  const std::optional<Eigen::Vector3d> centre =
-      camera_.WorldToScreen(drag_anchor_, width_, height_);
-  const double cx = centre ? (*centre)[0] : width_ / 2, cy = centre ? (*centre)[1] : height_ / 2;
-  const double radius = 0.35 * std::min(width_, height_);
-  const Mat3 world = view::TrackballRotation(press_x_, press_y_, x, y, cx, cy, radius, camera_);
-  // The world rotation W about the joint, as a new local rotation: R' = Fᵀ W F R.
-  editor.UpdateRotate(
-      kinematics::AnglesAfterWorldRotation(parent_frame_, start_angles_, world, start_angles_));
-}
-
-void Viewport::EndTool(edit::Editor& editor) {
-  drag_.End(editor);
-  tool_ = Tool::kNone;
+  const int bone = hit.kind == PickHit::Kind::kBone ? hit.bone : -1;
+  if (!SelectByClick(editor, bone, shift)) return;
+  bone_tool_.Press(bone, x, y);
+  tool_ = Tool::kBone;
 }
 
 void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
@@ -292,7 +222,7 @@ void Viewport::AddHandles(const edit::Editor& editor, const std::vector<Vec3>& t
     point.position = tips[static_cast<size_t>(handle.bone)];
     const double depth = (point.position - camera_.Eye()).dot(camera_.Forward());
     point.size = kHandleSizePixels * camera_.MetresPerPixel(depth, height_);
-    const bool dragged = tool_ == Tool::kIkDrag && handle.bone == tool_bone_;
+    const bool dragged = ik_tool_.active() && handle.bone == ik_tool_.bone();
     point.color = dragged ? kDraggedHandle : handle.pinned ? kPinnedHandle : kFreeHandle;
     frame->handles.push_back(point);
   }

@@ -1,4 +1,4 @@
-// The 3D view: the orbit camera, the GPU-drawn scene, and the mouse tools that pose the
+// The 3D view: the orbit camera, the GPU-drawn scene, and the mouse tools (app/tools) that pose the
 // character (bone picking, rotation by trackball, rotation rings and the R key, IK handle
 // dragging), all through the edit::Editor (one undo step per drag or rotate). Mouse and keys
 // (Blender-like; Maya's Alt combinations too):
@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "app/render/scene_renderer.h"
-#include "app/tools/item_drag.h"
+#include "app/tools/bone_drag_tool.h"
+#include "app/tools/camera_tool.h"
+#include "app/tools/ik_drag_tool.h"
 #include "app/tools/rotate_tool.h"
 #include "core/base/result.h"
 #include "core/edit/editor.h"
@@ -80,12 +82,12 @@ class Viewport {
   view::OrbitCamera& camera() { return camera_; }
 
  private:
-  enum class Tool { kNone, kOrbit, kPan, kRotateBone, kIkDrag, kPressedOnBone };
+  enum class Tool { kNone, kCamera, kBone, kIkDrag };  // the mouse tool held down (app/tools)
   Viewport() = default;
   void BeginLeftPress(edit::Editor& editor, double x, double y, bool shift);
-  void UpdateTool(edit::Editor& editor, double x, double y);
+  // The held tool's share of HandleInput: cancel, release or move.
+  void ContinueTool(edit::Editor& editor, double x, double y);
   void EndTool(edit::Editor& editor);
-  void UpdateRotate(edit::Editor& editor, double x, double y);
   // The rotate tool's share of HandleInput: runs it, or starts it on R; true when it took the
   // frame's input.
   bool HandleRotateTool(edit::Editor& editor, double x, double y, bool inside);
@@ -101,15 +103,13 @@ class Viewport {
   std::unique_ptr<render::SceneRenderer> renderer_;
   double x_ = 0, y_ = 0, width_ = 1, height_ = 1;  // the area, window pixels
   Tool tool_ = Tool::kNone;
-  double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;  // viewport pixels
-  int tool_bone_ = -1;
-  Vec3 drag_anchor_ = Vec3::Zero();       // IK: the handle's tip when the drag began
-  Mat3 parent_frame_ = Mat3::Identity();  // rotate: rotation of T_parent · rest_T at drag begin
-  Vec3 start_angles_ = Vec3::Zero();
+  double last_x_ = 0, last_y_ = 0;  // the mouse last frame, viewport pixels
+  CameraTool camera_tool_;
+  BoneDragTool bone_tool_;
+  IkDragTool ik_tool_;
+  RotateTool rotate_;
   std::optional<ik::IkResult> last_ik_;
   int nonrigid_bones_ = 0;
-  RotateTool rotate_;
-  ItemDrag drag_;  // the editor drag of kRotateBone and kIkDrag
 
   view::MotionTrail motion_trail_;  // cached per document revision
   view::OnionSkin onion_skin_;
