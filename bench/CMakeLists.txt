@@ -13,6 +13,9 @@ endforeach()
 target_sources(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/dense_rig.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
 target_include_directories(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR})
+# The IK benchmark's generated chain is the tests' (tests/support/rig_builders.h).
+target_sources(ik_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
+target_include_directories(ik_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
 if(TARGET marionette_app_lib)
   add_executable(gpu_skinning_bench gpu_skinning_bench.cpp

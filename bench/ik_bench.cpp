@@ -51,6 +51,7 @@
 #include "core/rig/bone.h"
 #include "core/rig/make_bone.h"
 #include "core/rig/skeleton.h"
+#include "tests/support/rig_builders.h"
 
 namespace marionette {
 namespace {
@@ -101,21 +102,10 @@ rig::Skeleton CreateOrDie(std::vector<rig::Bone> bones, const std::string& name)
   return std::move(skeleton).value();
 }
 
-// `count` bones along +x, each 1/count long (total length 1), ±170° on every channel.
-rig::Skeleton MakeChain(int count) {
-  const double length = 1.0 / count;
-  std::vector<rig::Bone> bones;
-  for (int i = 0; i < count; ++i) {
-    bones.push_back(MakeBone("link_" + std::to_string(i), i - 1, Vec3(i * length, 0, 0),
-                             Vec3((i + 1) * length, 0, 0), Vec3::UnitY(), Vec3::Constant(-170),
-                             Vec3::Constant(170)));
-  }
-  return CreateOrDie(std::move(bones), "chain-60");
-}
-
-// A 22-bone humanoid in a T-pose, metres, y up, facing +z: hips (root), 3 spine bones, neck,
-// head, and per side clavicle, upper arm, forearm, hand, thigh, shin, foot, toes. Elbows and
-// knees bend one way (θ2 in [0, 150]°) with locked or small twists.
+// A 22-bone humanoid in a T-pose (a lighter rig than the default character's 32 bones of
+// core/character, and without its stiffness: the solver's plain case), metres, y up, facing +z:
+// hips (root), 3 spine bones, neck, head, and per side clavicle, upper arm, forearm, hand, thigh,
+// shin, foot, toes. Elbows and knees bend one way (θ2 in [0, 150]°) with locked or small twists.
 rig::Skeleton MakeHumanoid() {
   const Vec3 up = Vec3::UnitY(), forward = Vec3::UnitZ(), back = -Vec3::UnitZ();
   std::vector<rig::Bone> b;
@@ -222,7 +212,7 @@ std::vector<BenchRig> MakeRigs() {
   rigs.push_back(SharedRig(data, "ikea-lamp", true, 1002, 20));
   BenchRig chain;
   chain.name = "chain-60";
-  chain.skeleton = MakeChain(60);
+  chain.skeleton = testing::MakeChain(60, 1.0 / 60, 170);  // total length 1, ±170° per channel
   chain.handle_bones = {59};
   MakeTargets(&chain, 1003, 20);
   rigs.push_back(std::move(chain));

@@ -30,9 +30,13 @@ Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot) {
          Eigen::Translation3d(-pivot);
 }
 
-rig::Skeleton MakeChain(int count, double length) {
+rig::Skeleton MakeChain(int count, double length, double limit_degrees) {
   std::vector<rig::Bone> bones;
-  for (int i = 0; i < count; ++i) bones.push_back(MakeBone(i - 1, Vec3(i * length, 0, 0), length));
+  for (int i = 0; i < count; ++i) {
+    bones.push_back(MakeBone(i - 1, Vec3(i * length, 0, 0), length));
+    bones.back().xzx_min = Vec3::Constant(-limit_degrees);
+    bones.back().xzx_max = Vec3::Constant(limit_degrees);
+  }
   Result<rig::Skeleton> skeleton = rig::Skeleton::Create(std::move(bones), "chain");
   assert(skeleton.ok());
   return std::move(skeleton).value();

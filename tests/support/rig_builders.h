@@ -18,8 +18,9 @@ Affine RigidTransform(const Vec3& axis, double degrees, const Vec3& translation)
 // Rotation by `degrees` about the line through `pivot` along `axis`.
 Affine RotationAbout(const Vec3& axis, double degrees, const Vec3& pivot);
 
-// A straight chain of `count` bones along +x, each of length `length`, bone 0 at the origin.
-rig::Skeleton MakeChain(int count, double length);
+// A straight chain of `count` bones along +x, each of length `length`, bone 0 at the origin,
+// every channel limited to ±`limit_degrees`.
+rig::Skeleton MakeChain(int count, double length, double limit_degrees = 180);
 
 // MakeChain as a rig named "chain", without a mesh.
 rig::Rig MakeChainRig(int count, double length);
