@@ -25,4 +25,11 @@ rig::Skeleton MakeChain(int count, double length, double limit_degrees = 180);
 // MakeChain as a rig named "chain", without a mesh.
 rig::Rig MakeChainRig(int count, double length);
 
+// A 22-bone humanoid in a T-pose, for the IK benchmark and tests (lighter than the default
+// character's 32 bones of core/character, and without its stiffness: the solver's plain case).
+// Metres, y up, facing +z: hips (root), 3 spine bones, neck, head, and per side clavicle, upper
+// arm, forearm, hand, thigh, shin, foot, toes (names "hand_l", "foot_r", ...). Elbows and knees
+// bend one way (θ2 in [0, 150]°) with locked or small twists.
+rig::Skeleton MakeTPoseHumanoid();
+
 }  // namespace marionette::testing

@@ -101,6 +101,21 @@ TEST(FastSolver, ReachesReachableTargetsOnEverySeedRig) {
   if (rigs == 0) GTEST_SKIP() << "shared seed rigs not found";
 }
 
+// Four handles at once (hands and feet) on the generated T-pose humanoid of the IK benchmark.
+TEST(FastSolver, ReachesFourLimbTargetsOnTheTPoseHumanoid) {
+  std::mt19937 rng(47);
+  const rig::Skeleton humanoid = testing::MakeTPoseHumanoid();
+  ASSERT_EQ(humanoid.size(), 22);
+  std::vector<int> handles;
+  for (const char* bone : {"hand_l", "hand_r", "foot_l", "foot_r"}) {
+    handles.push_back(humanoid.FindBone(bone));
+    ASSERT_GE(handles.back(), 0) << bone;
+  }
+  const double rate = ReachableSuccessRate(humanoid, handles, false, 200, &rng);
+  EXPECT_GE(rate, 0.95);
+  std::printf("humanoid, four handles from rest: %.1f%% of 200 reached\n", 100 * rate);
+}
+
 TEST(FastSolver, SwingsAStraightBoneOutOfItsBendPlane) {
   // One bone along +x at rest (θ2 = 0): the target (0.6, 0, 0.8) lies out of its xy bend plane,
   // where the gradient of θ2 (and of θ1, θ3) is exactly zero.
