@@ -1,0 +1,134 @@
+#include "core/animation/bezier_segment.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace marionette::animation {
+namespace {
+
+// The cubic Bernstein form of one coordinate, as a s³ + b s² + c s + d.
+struct Cubic {
+  double a, b, c, d;
+  double At(double s) const { return ((a * s + b) * s + c) * s + d; }
+  double Slope(double s) const { return (3 * a * s + 2 * b) * s + c; }
+};
+
+Cubic PowerForm(double x0, double x1, double x2, double x3) {
+  return {x3 - 3 * x2 + 3 * x1 - x0, 3 * x2 - 6 * x1 + 3 * x0, 3 * x1 - 3 * x0, x0};
+}
+
+// The roots of a s³ + b s² + c s + d in [0, 1] (with a little slack), closed form.
+std::vector<double> RootsInUnit(const Cubic& q) {
+  constexpr double kTiny = 1e-14;
+  std::vector<double> roots;
+  const double scale = std::max({std::abs(q.a), std::abs(q.b), std::abs(q.c), 1e-300});
+  if (std::abs(q.a) <= kTiny * scale) {  // quadratic or linear
+    if (std::abs(q.b) <= kTiny * scale) {
+      if (q.c != 0) roots.push_back(-q.d / q.c);
+    } else {
+      const double disc = q.c * q.c - 4 * q.b * q.d;
+      if (disc >= 0) {
+        const double r = std::sqrt(disc);
+        roots.push_back((-q.c + r) / (2 * q.b));
+        roots.push_back((-q.c - r) / (2 * q.b));
+      }
+    }
+  } else {  // depressed cubic s = y − b/3a: y³ + p y + r = 0
+    const double b = q.b / q.a, c = q.c / q.a, d = q.d / q.a;
+    const double p = c - b * b / 3, r = 2 * b * b * b / 27 - b * c / 3 + d;
+    const double disc = r * r / 4 + p * p * p / 27;
+    if (disc > 0) {
+      const double u = std::cbrt(-r / 2 + std::sqrt(disc)), v = std::cbrt(-r / 2 - std::sqrt(disc));
+      roots.push_back(u + v - b / 3);
+    } else if (p == 0) {
+      roots.push_back(-b / 3);
+    } else {  // three real roots
+      const double m = 2 * std::sqrt(-p / 3);
+      const double theta = std::acos(std::clamp(3 * r / (p * m), -1.0, 1.0)) / 3;
+      for (int k = 0; k < 3; ++k) {
+        roots.push_back(m * std::cos(theta - 2 * std::numbers::pi * k / 3) - b / 3);
+      }
+    }
+  }
+  std::vector<double> inside;
+  for (const double s : roots) {
+    if (s >= -1e-9 && s <= 1 + 1e-9) inside.push_back(std::clamp(s, 0.0, 1.0));
+  }
+  return inside;
+}
+
+// `handle` moved toward `key` along their line until its time is within [lo, hi].
+CurvePoint ClampHandle(const CurvePoint& key, const CurvePoint& handle, double lo, double hi) {
+  const double dt = handle.time - key.time;
+  const double limit = dt > 0 ? hi - key.time : key.time - lo;
+  if (std::abs(dt) <= limit || dt == 0) return handle;
+  const double f = limit / std::abs(dt);
+  return {key.time + f * dt, key.value + f * (handle.value - key.value)};
+}
+
+}  // namespace
+
+BezierSegment MonotoneInTime(const BezierSegment& segment) {
+  BezierSegment out = segment;
+  const double t0 = segment.p0.time, t1 = segment.p1.time;
+  out.h0 = ClampHandle(segment.p0, segment.h0, t0, t1);
+  out.h1 = ClampHandle(segment.p1, segment.h1, t0, t1);
+  if (out.h0.time < t0) out.h0 = {t0, out.h0.value};  // a handle pointing backwards: flat
+  if (out.h1.time > t1) out.h1 = {t1, out.h1.value};
+  return out;
+}
+
+double ParameterAtTime(const BezierSegment& segment, double t) {
+  const double t0 = segment.p0.time, t1 = segment.p1.time;
+  assert(t0 < t1 && "a Bézier segment needs increasing key times");
+  if (t <= t0) return 0;
+  if (t >= t1) return 1;
+  const Cubic time = PowerForm(t0, segment.h0.time, segment.h1.time, t1);
+  const Cubic shifted{time.a, time.b, time.c, time.d - t};
+  const std::vector<double> roots = RootsInUnit(shifted);
+  double s = roots.empty() ? (t - t0) / (t1 - t0) : roots.front();
+  for (const double root : roots) {
+    if (std::abs(shifted.At(root)) < std::abs(shifted.At(s))) s = root;
+  }
+  const double slope = time.Slope(s);
+  if (slope > 0) s = std::clamp(s - shifted.At(s) / slope, 0.0, 1.0);  // rounding only
+  return s;
+}
+
+double SampleBezier(const BezierSegment& segment, double t) {
+  if (!(t > segment.p0.time)) return segment.p0.value;  // also NaN
+  if (t >= segment.p1.time) return segment.p1.value;
+  const double s = ParameterAtTime(segment, t);
+  return PowerForm(segment.p0.value, segment.h0.value, segment.h1.value, segment.p1.value).At(s);
+}
+
+std::vector<double> AutoClampedSlopes(const std::vector<double>& times,
+                                      const std::vector<double>& values) {
+  assert(times.size() == values.size());
+  const size_t n = times.size();
+  std::vector<double> slopes(n, 0.0);
+  for (size_t k = 1; k + 1 < n; ++k) {
+    const double before = (values[k] - values[k - 1]) / (times[k] - times[k - 1]);
+    const double after = (values[k + 1] - values[k]) / (times[k + 1] - times[k]);
+    if (before * after <= 0) continue;  // an extremum (or flat): a flat tangent
+    const double through = (values[k + 1] - values[k - 1]) / (times[k + 1] - times[k - 1]);
+    // A handle a third of a segment long moves the value by slope · Δt / 3: at most the
+    // segment's rise, so neither handle leaves the range of its segment's keys.
+    const double limit = 3 * std::min(std::abs(before), std::abs(after));
+    slopes[k] = std::copysign(std::min(std::abs(through), limit), through);
+  }
+  return slopes;
+}
+
+BezierSegment SegmentFromSlopes(const std::vector<double>& times, const std::vector<double>& values,
+                                const std::vector<double>& slopes, std::size_t k) {
+  const double dt = (times[k + 1] - times[k]) / 3;
+  return {{times[k], values[k]},
+          {times[k] + dt, values[k] + slopes[k] * dt},
+          {times[k + 1] - dt, values[k + 1] - slopes[k + 1] * dt},
+          {times[k + 1], values[k + 1]}};
+}
+
+}  // namespace marionette::animation
