@@ -34,20 +34,22 @@ std::optional<Error> CheckFile(const std::string& path) {
 // Automatic weights come right after the rig, so their note precedes the keys' warnings.
 Result<io::RigFile> ReadRig(const std::string& path, const io::JsonDocument* seed_json,
                             const OpenRigFileOptions& options) {
-  Result<io::RigFile> file = io::IsBvhPath(path)    ? io::ReadBvhRig(path)
-                             : io::IsGltfPath(path) ? gltf::ReadGltfRig(path)
-                             : seed_json            ? io::ReadSeedRig(*seed_json, path)
-                                                    : io::ReadSeedRig(path);
+  const io::RigFileKind kind = io::IsBvhPath(path)    ? io::RigFileKind::kBvhMotion
+                               : io::IsGltfPath(path) ? io::RigFileKind::kGltf
+                                                      : io::RigFileKind::kSeedRig;
+  Result<io::RigFile> file = kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
+                             : kind == io::RigFileKind::kGltf    ? gltf::ReadGltfRig(path)
+                             : seed_json                         ? io::ReadSeedRig(*seed_json, path)
+                                                                 : io::ReadSeedRig(path);
   if (!file.ok()) return file.error();
   file->path = file->rig_path = path;
-  file->kind = io::IsBvhPath(path)    ? io::RigFileKind::kBvhMotion
-               : io::IsGltfPath(path) ? io::RigFileKind::kGltf
-                                      : io::RigFileKind::kSeedRig;
+  file->kind = kind;
   if (options.automatic_weights) skinning::EnsureSkinWeights(&file->rig, &file->warnings);
   return file;
 }
 
 // The keys of `keys` on `file`'s rig: the clip, handles and range replaced, warnings appended.
+// Nothing is touched until the keys have matched, so on error *file is as it was.
 Status ApplyKeys(const io::KeyframeJson& keys, io::RigFile* file) {
   Result<io::KeyframeLoad> load = io::MatchKeyframeJson(keys, file->rig.skeleton);
   if (!load.ok()) return load.error();
@@ -112,11 +114,7 @@ Result<io::RigFile> OpenKeyframeFile(const std::string& path, const OpenRigFileO
 Status ApplyKeyframeFile(const std::string& path, io::RigFile* file) {
   Result<io::KeyframeJson> keys = io::ReadKeyframeJson(path);
   if (!keys.ok()) return keys.error();
-  io::RigFile changed = *file;
-  const Status applied = ApplyKeys(*keys, &changed);
-  if (!applied.ok()) return applied.error();
-  *file = std::move(changed);
-  return Status::Ok();
+  return ApplyKeys(*keys, file);  // no copy of the rig: ApplyKeys changes nothing on error
 }
 
 }  // namespace marionette::edit

@@ -63,13 +63,21 @@ TEST(MotionTrail, IsRecomputedOnlyWhenTheDocumentOrTheBoneChanges) {
   EXPECT_NEAR((trail.Points(*document, 1).back() - end).norm(), 0, 1e-12);
 }
 
-// Two documents never share a revision, so a trail cached for one is not shown for another.
+// Two documents never share a revision, so a trail cached for one is not shown for another, even
+// when the other is opened in its place with the same bone selected.
 TEST(MotionTrail, ANewDocumentIsNeverMistakenForTheOldOne) {
   MotionTrail trail;
   const std::unique_ptr<edit::Document> first = BendingChain();
-  trail.Points(*first, 1);
-  const std::unique_ptr<edit::Document> second = BendingChain();
+  const Vec3 bent = trail.Points(*first, 1).back();
+  std::unique_ptr<edit::Document> second = BendingChain();
+  edit::DocumentState still = second->state();
+  still.clip.tracks[0].keys[1].xzx = Vec3::Zero();  // the second one does not bend
+  edit::UndoStack stack;
+  ASSERT_TRUE(
+      stack.Execute(second.get(), edit::Command::FromStates("Flatten", second->state(), still)));
   EXPECT_NE(first->revision(), second->revision());
+  EXPECT_NEAR((bent - Vec3(0, 2, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((trail.Points(*second, 1).back() - Vec3(2, 0, 0)).norm(), 0, 1e-12);
 }
 
 }  // namespace
