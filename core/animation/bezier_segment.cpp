@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace marionette::animation {
@@ -19,44 +20,49 @@ Cubic PowerForm(double x0, double x1, double x2, double x3) {
   return {x3 - 3 * x2 + 3 * x1 - x0, 3 * x2 - 6 * x1 + 3 * x0, 3 * x1 - 3 * x0, x0};
 }
 
+// Up to three roots of a cubic in [0, 1], without allocating.
+struct Roots {
+  double s[3] = {0, 0, 0};
+  int count = 0;
+  void Add(double root) {
+    if (root >= -1e-9 && root <= 1 + 1e-9) s[count++] = std::clamp(root, 0.0, 1.0);
+  }
+};
+
 // The roots of a s³ + b s² + c s + d in [0, 1] (with a little slack), closed form.
-std::vector<double> RootsInUnit(const Cubic& q) {
+Roots RootsInUnit(const Cubic& q) {
   constexpr double kTiny = 1e-14;
-  std::vector<double> roots;
+  Roots roots;
   const double scale = std::max({std::abs(q.a), std::abs(q.b), std::abs(q.c), 1e-300});
   if (std::abs(q.a) <= kTiny * scale) {  // quadratic or linear
     if (std::abs(q.b) <= kTiny * scale) {
-      if (q.c != 0) roots.push_back(-q.d / q.c);
+      if (q.c != 0) roots.Add(-q.d / q.c);
     } else {
       const double disc = q.c * q.c - 4 * q.b * q.d;
       if (disc >= 0) {
         const double r = std::sqrt(disc);
-        roots.push_back((-q.c + r) / (2 * q.b));
-        roots.push_back((-q.c - r) / (2 * q.b));
+        roots.Add((-q.c + r) / (2 * q.b));
+        roots.Add((-q.c - r) / (2 * q.b));
       }
     }
-  } else {  // depressed cubic s = y − b/3a: y³ + p y + r = 0
-    const double b = q.b / q.a, c = q.c / q.a, d = q.d / q.a;
-    const double p = c - b * b / 3, r = 2 * b * b * b / 27 - b * c / 3 + d;
-    const double disc = r * r / 4 + p * p * p / 27;
-    if (disc > 0) {
-      const double u = std::cbrt(-r / 2 + std::sqrt(disc)), v = std::cbrt(-r / 2 - std::sqrt(disc));
-      roots.push_back(u + v - b / 3);
-    } else if (p == 0) {
-      roots.push_back(-b / 3);
-    } else {  // three real roots
-      const double m = 2 * std::sqrt(-p / 3);
-      const double theta = std::acos(std::clamp(3 * r / (p * m), -1.0, 1.0)) / 3;
-      for (int k = 0; k < 3; ++k) {
-        roots.push_back(m * std::cos(theta - 2 * std::numbers::pi * k / 3) - b / 3);
-      }
-    }
+    return roots;
   }
-  std::vector<double> inside;
-  for (const double s : roots) {
-    if (s >= -1e-9 && s <= 1 + 1e-9) inside.push_back(std::clamp(s, 0.0, 1.0));
+  // The depressed cubic s = y − b/3a: y³ + p y + r = 0.
+  const double b = q.b / q.a, c = q.c / q.a, d = q.d / q.a;
+  const double p = c - b * b / 3, r = 2 * b * b * b / 27 - b * c / 3 + d;
+  const double disc = r * r / 4 + p * p * p / 27;
+  if (disc > 0) {
+    const double u = std::cbrt(-r / 2 + std::sqrt(disc)), v = std::cbrt(-r / 2 - std::sqrt(disc));
+    roots.Add(u + v - b / 3);
+  } else if (p == 0) {
+    roots.Add(-b / 3);
+  } else {  // three real roots
+    const double m = 2 * std::sqrt(-p / 3);
+    const double theta = std::acos(std::clamp(3 * r / (p * m), -1.0, 1.0)) / 3;
+    for (int k = 0; k < 3; ++k)
+      roots.Add(m * std::cos(theta - 2 * std::numbers::pi * k / 3) - b / 3);
   }
-  return inside;
+  return roots;
 }
 
 // `handle` moved toward `key` along their line until its time is within [lo, hi].
@@ -85,12 +91,21 @@ double ParameterAtTime(const BezierSegment& segment, double t) {
   assert(t0 < t1 && "a Bézier segment needs increasing key times");
   if (t <= t0) return 0;
   if (t >= t1) return 1;
-  const Cubic time = PowerForm(t0, segment.h0.time, segment.h1.time, t1);
-  const Cubic shifted{time.a, time.b, time.c, time.d - t};
-  const std::vector<double> roots = RootsInUnit(shifted);
-  double s = roots.empty() ? (t - t0) / (t1 - t0) : roots.front();
-  for (const double root : roots) {
-    if (std::abs(shifted.At(root)) < std::abs(shifted.At(s))) s = root;
+  // In time since t0, so the coefficients carry the span's rounding rather than t's.
+  const double span = t1 - t0;
+  const Cubic time = PowerForm(0, segment.h0.time - t0, segment.h1.time - t0, span);
+  // Handles at a third and two thirds of the span (every computed handle type) make time linear
+  // in s: no cubic to solve. The tolerance is the rounding of the handle times themselves.
+  const double rounding =
+      8 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::abs(t1));
+  if (std::abs(time.a) <= rounding + 1e-14 * span && std::abs(time.b) <= rounding + 1e-14 * span) {
+    return std::clamp((t - t0) / span, 0.0, 1.0);
+  }
+  const Cubic shifted{time.a, time.b, time.c, time.d - (t - t0)};
+  const Roots roots = RootsInUnit(shifted);
+  double s = roots.count == 0 ? (t - t0) / span : roots.s[0];
+  for (int i = 1; i < roots.count; ++i) {
+    if (std::abs(shifted.At(roots.s[i])) < std::abs(shifted.At(s))) s = roots.s[i];
   }
   const double slope = time.Slope(s);
   if (slope > 0) s = std::clamp(s - shifted.At(s) / slope, 0.0, 1.0);  // rounding only
@@ -100,8 +115,22 @@ double ParameterAtTime(const BezierSegment& segment, double t) {
 double SampleBezier(const BezierSegment& segment, double t) {
   if (!(t > segment.p0.time)) return segment.p0.value;  // also NaN
   if (t >= segment.p1.time) return segment.p1.value;
-  const double s = ParameterAtTime(segment, t);
+  return BezierValueAt(segment, ParameterAtTime(segment, t));
+}
+
+double BezierValueAt(const BezierSegment& segment, double s) {
   return PowerForm(segment.p0.value, segment.h0.value, segment.h1.value, segment.p1.value).At(s);
+}
+
+double AutoClampedSlope(double t0, double v0, double t1, double v1, double t2, double v2) {
+  const double before = (v1 - v0) / (t1 - t0);
+  const double after = (v2 - v1) / (t2 - t1);
+  if (before * after <= 0) return 0.0;  // an extremum (or flat): a flat tangent
+  const double through = (v2 - v0) / (t2 - t0);
+  // A handle a third of a segment long moves the value by slope · Δt / 3: at most the segment's
+  // rise, so neither handle leaves the range of its segment's keys.
+  const double limit = 3 * std::min(std::abs(before), std::abs(after));
+  return std::copysign(std::min(std::abs(through), limit), through);
 }
 
 std::vector<double> AutoClampedSlopes(const std::vector<double>& times,
@@ -110,14 +139,8 @@ std::vector<double> AutoClampedSlopes(const std::vector<double>& times,
   const size_t n = times.size();
   std::vector<double> slopes(n, 0.0);
   for (size_t k = 1; k + 1 < n; ++k) {
-    const double before = (values[k] - values[k - 1]) / (times[k] - times[k - 1]);
-    const double after = (values[k + 1] - values[k]) / (times[k + 1] - times[k]);
-    if (before * after <= 0) continue;  // an extremum (or flat): a flat tangent
-    const double through = (values[k + 1] - values[k - 1]) / (times[k + 1] - times[k - 1]);
-    // A handle a third of a segment long moves the value by slope · Δt / 3: at most the
-    // segment's rise, so neither handle leaves the range of its segment's keys.
-    const double limit = 3 * std::min(std::abs(before), std::abs(after));
-    slopes[k] = std::copysign(std::min(std::abs(through), limit), through);
+    slopes[k] = AutoClampedSlope(times[k - 1], values[k - 1], times[k], values[k], times[k + 1],
+                                 values[k + 1]);
   }
   return slopes;
 }

@@ -32,6 +32,14 @@ double ParameterAtTime(const BezierSegment& segment, double t);
 // The value at time t: the segment at ParameterAtTime(t); p0's value before t0, p1's after t1.
 double SampleBezier(const BezierSegment& segment, double t);
 
+// The slope of an auto-clamped handle at the middle of three keys (times t0 < t1 < t2, values
+// v0, v1, v2): the slope through the neighbours, zero at an extremum, limited to three times the
+// smaller neighbouring segment slope. AutoClampedSlopes applies it to every interior key.
+double AutoClampedSlope(double t0, double v0, double t1, double v1, double t2, double v2);
+
+// The segment's value at parameter s in [0, 1] (not time: see ParameterAtTime).
+double BezierValueAt(const BezierSegment& segment, double s);
+
 // Auto-clamped tangents (Blender's default for new keys), degrees per second, one per key of
 // strictly increasing `times` with `values`: the slope through the neighbours, zero at a local
 // extremum and at the ends, and limited so that handles one third of each segment long stay

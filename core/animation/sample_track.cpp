@@ -3,10 +3,28 @@
 #include <algorithm>
 
 #include "core/animation/catmull_rom.h"
+#include "core/animation/key_handles.h"
 #include "core/kinematics/rotation_to_euler_angles.h"
 
 namespace marionette::animation {
 namespace {
+
+// The Bézier segments of the three channels at t: the time cubic is solved once when the
+// channels' handle times agree (always for computed handle types).
+Vec3 BezierValue(const std::vector<Key>& keys, size_t k, double t) {
+  Vec3 value;
+  double s = 0.0;
+  BezierSegment previous{};
+  for (int c = 0; c < 3; ++c) {
+    const BezierSegment segment = ChannelSegment(keys, k, c);
+    if (c == 0 || segment.h0.time != previous.h0.time || segment.h1.time != previous.h1.time) {
+      s = ParameterAtTime(segment, t);
+    }
+    value[c] = BezierValueAt(segment, s);
+    previous = segment;
+  }
+  return value;
+}
 
 // Value inside segment k (t_k ≤ t ≤ t_{k+1}) by the left key's interpolation.
 Vec3 SegmentValue(const std::vector<Key>& keys, size_t k, double t) {
@@ -18,6 +36,8 @@ Vec3 SegmentValue(const std::vector<Key>& keys, size_t k, double t) {
       const double s = (t - left.time) / (keys[k + 1].time - left.time);
       return left.xzx + s * (keys[k + 1].xzx - left.xzx);
     }
+    case Interpolation::kBezier:
+      return BezierValue(keys, k, t);
     case Interpolation::kCatmullRom:
     case Interpolation::kCubicSpline:
       break;
@@ -42,6 +62,7 @@ Quat QuaternionSegment(const std::vector<Key>& keys, size_t k, double t) {
     }
     case Interpolation::kLinear:
     case Interpolation::kCatmullRom:
+    case Interpolation::kBezier:
       break;
   }
   const Quat qa = ToQuat(a.rotation).normalized();

@@ -16,15 +16,45 @@ std::string_view InterpolationName(Interpolation interpolation) {
       return "step";
     case Interpolation::kCubicSpline:
       return "cubic-spline";
+    case Interpolation::kBezier:
+      return "bezier";
   }
   return "catmull-rom";
 }
 
 bool ParseInterpolation(std::string_view name, Interpolation* interpolation) {
-  for (Interpolation candidate : {Interpolation::kCatmullRom, Interpolation::kLinear,
-                                  Interpolation::kStep, Interpolation::kCubicSpline}) {
+  for (Interpolation candidate :
+       {Interpolation::kCatmullRom, Interpolation::kLinear, Interpolation::kStep,
+        Interpolation::kCubicSpline, Interpolation::kBezier}) {
     if (InterpolationName(candidate) == name) {
       *interpolation = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string_view HandleTypeName(HandleType type) {
+  switch (type) {
+    case HandleType::kAutoClamped:
+      return "auto-clamped";
+    case HandleType::kAuto:
+      return "auto";
+    case HandleType::kVector:
+      return "vector";
+    case HandleType::kAligned:
+      return "aligned";
+    case HandleType::kFree:
+      return "free";
+  }
+  return "auto-clamped";
+}
+
+bool ParseHandleType(std::string_view name, HandleType* type) {
+  for (HandleType candidate : {HandleType::kAutoClamped, HandleType::kAuto, HandleType::kVector,
+                               HandleType::kAligned, HandleType::kFree}) {
+    if (HandleTypeName(candidate) == name) {
+      *type = candidate;
       return true;
     }
   }

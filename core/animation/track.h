@@ -2,6 +2,7 @@
 // (seconds); tracks imported from glTF keep their quaternions instead (Track::quaternion).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,13 +15,54 @@ namespace marionette::animation {
 // How the segment that starts at a key is interpolated (as in Blender: the left key decides).
 // On quaternion tracks kLinear is shortest-path slerp, kCubicSpline glTF's CUBICSPLINE (the
 // keys' tangents), and kCatmullRom samples as kLinear; kCubicSpline is for quaternion tracks
-// only (on an angle track it samples as kCatmullRom).
-enum class Interpolation { kCatmullRom, kLinear, kStep, kCubicSpline };
+// only (on an angle track it samples as kCatmullRom). kBezier is for angle tracks only: each
+// channel's segment is the cubic Bézier through the left key's out-handle and the right key's
+// in-handle (Key::handles, core/animation/key_handles.h); on a quaternion track it samples as
+// kLinear.
+enum class Interpolation { kCatmullRom, kLinear, kStep, kCubicSpline, kBezier };
 
-// "catmull-rom", "linear", "step", "cubic-spline".
+// "catmull-rom", "linear", "step", "cubic-spline", "bezier".
 std::string_view InterpolationName(Interpolation interpolation);
 // Inverse of InterpolationName; false for an unknown name.
 bool ParseInterpolation(std::string_view name, Interpolation* interpolation);
+
+// How one side of a key's Bézier handle on one channel is placed (Blender's F-curve handle
+// types). The first three are computed from the neighbouring keys whenever the curve is sampled
+// (KeyHandlePoints), so they follow every edit; kAligned and kFree keep the offset stored in the
+// key. kAutoClamped is the default for new keys.
+enum class HandleType {
+  kAutoClamped,  // the slope through the neighbours, flat at extremes, never overshooting
+  kAuto,         // the Catmull-Rom tangent: a Catmull-Rom segment made Bézier keeps its curve
+  kVector,       // a third of the way towards the neighbouring key on its side
+  kAligned,      // stored length, direction kept opposite to the other side's
+  kFree,         // stored offset
+};
+
+// "auto-clamped", "auto", "vector", "aligned", "free".
+std::string_view HandleTypeName(HandleType type);
+// Inverse of HandleTypeName; false for an unknown name.
+bool ParseHandleType(std::string_view name, HandleType* type);
+
+// One side of a key's handle on one channel, relative to the key: dt seconds (≤ 0 for the
+// in-handle, ≥ 0 for the out-handle) and dv degrees.
+struct HandleOffset {
+  double dt = 0.0;
+  double dv = 0.0;
+
+  bool operator==(const HandleOffset&) const = default;
+};
+
+// A key's Bézier handles on one channel: the in-handle (towards the previous key) and the
+// out-handle (towards the next). Offsets are stored only for kAligned and kFree sides; the
+// offset of a computed side is kept zero.
+struct ChannelHandles {
+  HandleType in_type = HandleType::kAutoClamped;
+  HandleType out_type = HandleType::kAutoClamped;
+  HandleOffset in;
+  HandleOffset out;
+
+  bool operator==(const ChannelHandles&) const = default;
+};
 
 struct Key {
   double time = 0.0;        // seconds
@@ -32,6 +74,9 @@ struct Key {
   Vec4 rotation = Vec4(0, 0, 0, 1);
   Vec4 in_tangent = Vec4::Zero();
   Vec4 out_tangent = Vec4::Zero();
+  // Angle tracks: the Bézier handles of channels θ1, θ2, θ3. Used by the segments on either side
+  // that are kBezier (this key's segment takes the out-handles, the previous key's the in-handles).
+  std::array<ChannelHandles, 3> handles{};
 
   bool operator==(const Key&) const = default;
 };

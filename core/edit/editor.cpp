@@ -168,6 +168,53 @@ void Editor::UpdateMoveKeys(double dt, bool snap) {
   selection_.keys = moved;
 }
 
+void Editor::BeginGraphDrag() {
+  BeginDrag(DragKind::kGraph, -1, "Move keys and handles");
+  drag_->graph = selection_.graph;
+}
+
+void Editor::UpdateGraphDrag(std::span<const animation::CurvePoint> targets, bool snap) {
+  assert(dragging() && drag_->kind == DragKind::kGraph);
+  assert(targets.size() == drag_->graph.size());
+  const double fps = snap ? document_->state().range.fps : 0.0;
+  std::vector<animation::GraphPoint> moved;
+  drag_->interaction->Update(
+      [&](DocumentState* s) { moved = PlaceGraphPoints(s, drag_->graph, targets, fps); });
+  selection_.graph = moved;
+}
+
+const std::vector<animation::GraphPoint>& Editor::GraphDragPoints() const {
+  static const std::vector<animation::GraphPoint> kNone;
+  return dragging() && drag_->kind == DragKind::kGraph ? drag_->graph : kNone;
+}
+
+std::vector<KeyRef> Editor::SelectedKeys() const {
+  std::vector<KeyRef> keys = selection_.keys;
+  for (const animation::GraphPoint& point : selection_.graph) {
+    const bool listed = std::any_of(keys.begin(), keys.end(), [&](const KeyRef& key) {
+      return key.bone == point.bone && std::abs(key.time - point.time) <= animation::kSameKeyTime;
+    });
+    if (!listed) keys.push_back({point.bone, point.time});
+  }
+  return keys;
+}
+
+bool Editor::SetKeyInterpolation(animation::Interpolation interpolation) {
+  const std::vector<KeyRef> keys = SelectedKeys();
+  return Apply("Interpolation: " + std::string(animation::InterpolationName(interpolation)),
+               [&](DocumentState* s) { SetInterpolation(s, keys, interpolation); });
+}
+
+bool Editor::SetGraphHandleType(animation::HandleType type) {
+  return Apply("Handle type: " + std::string(animation::HandleTypeName(type)),
+               [&](DocumentState* s) { edit::SetGraphHandleType(s, selection_.graph, type); });
+}
+
+bool Editor::ApplyEase(EasePreset preset) {
+  const std::vector<KeyRef> keys = SelectedKeys();
+  return Apply("Ease", [&](DocumentState* s) { ApplyEasePreset(s, keys, preset); });
+}
+
 void Editor::AutoKey(DocumentState* state, const std::vector<int>& bones) const {
   if (!auto_key || state->pose_override.empty()) return;
   const std::vector<Vec3> pose = state->pose_override;
@@ -177,7 +224,7 @@ void Editor::AutoKey(DocumentState* state, const std::vector<int>& bones) const 
 
 bool Editor::CommitDrag() {
   assert(dragging());
-  if (auto_key && drag_->kind != DragKind::kMoveKeys) {
+  if (auto_key && drag_->kind != DragKind::kMoveKeys && drag_->kind != DragKind::kGraph) {
     std::vector<int> changed;
     const std::vector<Vec3>& now = document_->state().pose_override;
     for (size_t b = 0; b < now.size(); ++b) {
@@ -196,6 +243,7 @@ void Editor::CancelDrag() {
   assert(dragging());
   drag_->interaction->Cancel();
   if (drag_->kind == DragKind::kMoveKeys) selection_.keys = drag_->keys;
+  if (drag_->kind == DragKind::kGraph) selection_.graph = drag_->graph;
   drag_.reset();
 }
 

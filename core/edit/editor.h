@@ -7,10 +7,13 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/animation/graph_point.h"
 #include "core/edit/document.h"
+#include "core/edit/graph_edits.h"
 #include "core/edit/interaction.h"
 #include "core/edit/keyframe_edits.h"
 #include "core/edit/pose_mirror.h"
@@ -24,8 +27,9 @@
 namespace marionette::edit {
 
 struct Selection {
-  std::vector<int> bones;    // selected bones, the active one last
-  std::vector<KeyRef> keys;  // selected keys on the dope sheet
+  std::vector<int> bones;                    // selected bones, the active one last
+  std::vector<KeyRef> keys;                  // selected keys on the dope sheet
+  std::vector<animation::GraphPoint> graph;  // selected keys and handles in the graph editor
   int active_bone() const { return bones.empty() ? -1 : bones.back(); }
 };
 
@@ -93,6 +97,13 @@ class Editor {
   // Moving the selected keys by dt seconds (snapped to frames when snap is on).
   void BeginMoveKeys();
   void UpdateMoveKeys(double dt, bool snap);
+  // Moving the graph editor's selected points: each to its target (curve space, the order of
+  // selection().graph when the drag began; graph_edits.h PlaceGraphPoints), keys snapped to
+  // frames when snap is on. The selection follows the points.
+  void BeginGraphDrag();
+  void UpdateGraphDrag(std::span<const animation::CurvePoint> targets, bool snap);
+  // The points the open graph drag moves, as they were when it began (empty otherwise).
+  const std::vector<animation::GraphPoint>& GraphDragPoints() const;
   // Closes the open drag: Commit records one step (none when nothing changed), Cancel restores.
   bool CommitDrag();
   void CancelDrag();
@@ -114,6 +125,16 @@ class Editor {
   // the tip only. False (no step) when there is no handle on `bone` or nothing changes.
   bool SetHandleChain(int bone, int chain);
   bool SetPinPositionOnly(int bone, bool position_only);
+  // The keys the key menu acts on: the dope sheet's selected keys and the keys of the graph
+  // editor's selected points, each once.
+  std::vector<KeyRef> SelectedKeys() const;
+  // The interpolation of the segments starting at SelectedKeys (keeping the curve where the
+  // target can represent it: keyframe_edits.h SetInterpolation).
+  bool SetKeyInterpolation(animation::Interpolation interpolation);
+  // The handle type of the graph editor's selected points (both sides of a selected key).
+  bool SetGraphHandleType(animation::HandleType type);
+  // An ease preset on the segments starting at SelectedKeys.
+  bool ApplyEase(EasePreset preset);
   void CopyPose();  // the selected bones (all when none), by name
   bool PastePose(bool mirrored);
 
@@ -125,14 +146,15 @@ class Editor {
   // A copy of the timeline moved by `move`; when its playhead changed, SetPlayhead takes it there
   // (a move that goes nowhere keeps an unkeyed pose edit).
   void MovePlayheadLike(const std::function<void(Timeline*)>& move);
-  enum class DragKind { kRotate, kIk, kMoveKeys };
+  enum class DragKind { kRotate, kIk, kMoveKeys, kGraph };
   struct Drag {
     DragKind kind;
     int bone = -1;
     std::unique_ptr<Interaction> interaction;
-    std::vector<KeyRef> keys;         // kMoveKeys: the keys as they were
-    std::vector<Vec3> pose;           // the pose when the drag began
-    std::optional<Vec3> last_target;  // kIk: the target of the last update
+    std::vector<KeyRef> keys;                  // kMoveKeys: the keys as they were
+    std::vector<animation::GraphPoint> graph;  // kGraph: the points as they were
+    std::vector<Vec3> pose;                    // the pose when the drag began
+    std::optional<Vec3> last_target;           // kIk: the target of the last update
   };
   bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
   void BeginDrag(DragKind kind, int bone, const std::string& label);

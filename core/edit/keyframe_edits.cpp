@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/animation/handle_edits.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 
 namespace marionette::edit {
@@ -20,23 +21,8 @@ Track* TrackFor(animation::Clip* clip, int bone) {
   return &*it;
 }
 
-Track* FindTrack(animation::Clip* clip, int bone) {
-  for (Track& t : clip->tracks) {
-    if (t.bone == bone) return &t;
-  }
-  return nullptr;
-}
-
-// The key of `track` at `time`, or nullptr.
-Key* FindKey(Track* track, double time) {
-  for (Key& key : track->keys) {
-    if (std::abs(key.time - time) <= animation::kSameKeyTime) return &key;
-  }
-  return nullptr;
-}
-
 // Puts `key` into `track` in time order, replacing a key at the same time.
-void PlaceKey(Track* track, const Key& key) {
+void PlaceKeyIn(Track* track, const Key& key) {
   if (Key* existing = FindKey(track, key.time)) {
     *existing = key;
     return;
@@ -52,6 +38,24 @@ void DropEmptyTracks(animation::Clip* clip) {
 
 }  // namespace
 
+Track* FindTrack(animation::Clip* clip, int bone) {
+  for (Track& t : clip->tracks) {
+    if (t.bone == bone) return &t;
+  }
+  return nullptr;
+}
+
+Key* FindKey(Track* track, double time) {
+  for (Key& key : track->keys) {
+    if (std::abs(key.time - time) <= animation::kSameKeyTime) return &key;
+  }
+  return nullptr;
+}
+
+void PlaceKey(animation::Clip* clip, int bone, const Key& key) {
+  PlaceKeyIn(TrackFor(clip, bone), key);
+}
+
 void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
                 const std::vector<Vec3>& pose, animation::Interpolation interpolation) {
   for (int bone : bones) {
@@ -61,8 +65,11 @@ void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
       key.rotation = Quat(kinematics::EulerAnglesToRotation(key.xzx)).coeffs();
       key.interpolation = animation::Interpolation::kLinear;
     }
-    if (const Key* existing = FindKey(track, time)) key.interpolation = existing->interpolation;
-    PlaceKey(track, key);
+    if (const Key* existing = FindKey(track, time)) {
+      key.interpolation = existing->interpolation;
+      key.handles = existing->handles;
+    }
+    PlaceKeyIn(track, key);
   }
 }
 
@@ -93,7 +100,7 @@ std::vector<KeyRef> MoveKeys(DocumentState* state, std::span<const KeyRef> keys,
     double t = std::max(0.0, key.time + dt);
     if (snap_fps > 0) t = std::max(0.0, std::round(t * snap_fps) / snap_fps);
     key.time = t;
-    PlaceKey(TrackFor(&state->clip, bone), key);
+    PlaceKey(&state->clip, bone, key);
     refs.push_back({bone, t});
   }
   DropEmptyTracks(&state->clip);
@@ -104,7 +111,14 @@ void SetInterpolation(DocumentState* state, std::span<const KeyRef> keys,
                       animation::Interpolation interpolation) {
   for (const KeyRef& ref : keys) {
     Track* track = FindTrack(&state->clip, ref.bone);
-    if (Key* key = track ? FindKey(track, ref.time) : nullptr) key->interpolation = interpolation;
+    Key* key = track ? FindKey(track, ref.time) : nullptr;
+    if (key == nullptr) continue;
+    if (!track->quaternion) {
+      animation::ConvertInterpolation(track->keys, static_cast<size_t>(key - track->keys.data()),
+                                      interpolation);
+    } else if (interpolation != animation::Interpolation::kBezier) {
+      key->interpolation = interpolation;  // a quaternion key has no angle handles
+    }
   }
 }
 

@@ -20,7 +20,7 @@ struct KeyRef {
 };
 
 // Keys at `time` for each of `bones`, with the values of `pose` (#bones xzx degrees). An
-// existing key at that time is overwritten but keeps its interpolation; a new key gets
+// existing key at that time is overwritten but keeps its interpolation and handles; a new key gets
 // `interpolation`. On a quaternion track (imported) the key holds the rotation R(xzx) as a
 // quaternion and a new key is linear (slerp), so the track stays lossless.
 void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
@@ -36,9 +36,17 @@ void DeleteKeys(DocumentState* state, std::span<const KeyRef> keys);
 std::vector<KeyRef> MoveKeys(DocumentState* state, std::span<const KeyRef> keys, double dt,
                              double snap_fps);
 
-// Sets the interpolation of the segments that start at these keys.
+// Sets the interpolation of the segments that start at these keys, keeping each curve where the
+// target can represent it (animation::ConvertInterpolation). Quaternion tracks take no Bézier.
 void SetInterpolation(DocumentState* state, std::span<const KeyRef> keys,
                       animation::Interpolation interpolation);
+
+// The track of `bone`, or nullptr; the key of `track` at `time` (within kSameKeyTime), or nullptr.
+animation::Track* FindTrack(animation::Clip* clip, int bone);
+animation::Key* FindKey(animation::Track* track, double time);
+// Puts `key` into the track of `bone` (created in bone order when missing) in time order,
+// replacing a key at the same time.
+void PlaceKey(animation::Clip* clip, int bone, const animation::Key& key);
 
 // All keys of the clip, bone by bone in time order.
 std::vector<KeyRef> AllKeys(const animation::Clip& clip);

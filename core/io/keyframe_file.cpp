@@ -15,6 +15,7 @@
 #include "core/base/format_number.h"
 #include "core/io/json_access.h"
 #include "core/io/json_writer.h"
+#include "core/io/key_handles_json.h"
 #include "core/io/keyframe_header.h"
 #include "core/io/read_file_bytes.h"
 #include "core/io/write_file_atomic.h"
@@ -52,7 +53,8 @@ std::string FingerprintBytes(const rig::Bone& bone) {
 }
 
 // {"t": ..., "xzx": [...] (angle tracks) or "q": [x, y, z, w] (quaternion tracks, with "in" and
-// "out" tangents for cubic-spline keys), "interpolation": ...}
+// "out" tangents for cubic-spline keys), "interpolation": ..., and "handles" where an angle key's
+// handles are not the default}
 void WriteKey(const animation::Key& key, bool quaternion, JsonWriter* json) {
   json->BeginObject().Key("t").Number(key.time);
   if (quaternion) {
@@ -63,7 +65,9 @@ void WriteKey(const animation::Key& key, bool quaternion, JsonWriter* json) {
   } else {
     json->Key("xzx").Vec3(key.xzx);
   }
-  json->Key("interpolation").String(animation::InterpolationName(key.interpolation)).EndObject();
+  json->Key("interpolation").String(animation::InterpolationName(key.interpolation));
+  if (!quaternion && HasKeyHandles(key)) WriteKeyHandles(key, json);
+  json->EndObject();
 }
 
 // `track`'s keys in time order (they are already, by the Track invariant).

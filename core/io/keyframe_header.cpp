@@ -40,7 +40,7 @@ Result<int> CheckKeyframeHeader(const JsonValue& root) {
   if (*version < kOldestKeyframeVersion || *version > kKeyframeVersion) {
     return version_value->ErrorAt(
         "version " + std::to_string(*version) + " is not supported (supported: versions " +
-        std::to_string(kOldestKeyframeVersion) + " and " + std::to_string(kKeyframeVersion) + ")");
+        std::to_string(kOldestKeyframeVersion) + " to " + std::to_string(kKeyframeVersion) + ")");
   }
   return *version;
 }

@@ -11,6 +11,7 @@
 #include "core/base/format_number.h"
 #include "core/io/json_access.h"
 #include "core/io/json_writer.h"
+#include "core/io/key_handles_json.h"
 #include "core/io/keyframe_file.h"
 #include "core/io/keyframe_header.h"
 
@@ -146,7 +147,31 @@ Status ReadRotation(const JsonValue& value, animation::Key* key) {
   return Status::Ok();
 }
 
-Result<animation::Key> ReadKey(const JsonValue& value, bool quaternion) {
+// The interpolation names a track's keys may use in a file of `version`.
+std::string ExpectedInterpolations(bool quaternion, int version) {
+  if (quaternion) return " (expected \"catmull-rom\", \"linear\", \"step\" or \"cubic-spline\")";
+  if (version >= 3) return " (expected \"catmull-rom\", \"linear\", \"step\" or \"bezier\")";
+  return " (expected \"catmull-rom\", \"linear\" or \"step\")";
+}
+
+// The key's "interpolation": cubic-spline only on quaternion tracks, bezier only on angle tracks
+// of version 3 files.
+Status ReadInterpolation(const JsonValue& value, bool quaternion, int version,
+                         animation::Key* key) {
+  Result<std::string> name = ReadMember(value, "interpolation", &JsonValue::String);
+  if (!name.ok()) return name.error();
+  const bool known = animation::ParseInterpolation(*name, &key->interpolation);
+  const animation::Interpolation interpolation = key->interpolation;
+  const bool allowed =
+      known && (quaternion || interpolation != animation::Interpolation::kCubicSpline) &&
+      (interpolation != animation::Interpolation::kBezier || (!quaternion && version >= 3));
+  if (allowed) return Status::Ok();
+  return value.Get("interpolation")
+      ->ErrorAt("unknown interpolation " + Quoted(*name) +
+                ExpectedInterpolations(quaternion, version));
+}
+
+Result<animation::Key> ReadKey(const JsonValue& value, bool quaternion, int version) {
   animation::Key key;
   Result<double> t = ReadMember(value, "t", &JsonValue::Number);
   if (!t.ok()) return t.error();
@@ -155,24 +180,23 @@ Result<animation::Key> ReadKey(const JsonValue& value, bool quaternion) {
                                    " (key times are seconds ≥ 0)");
   }
   key.time = *t;
-  Result<std::string> name = ReadMember(value, "interpolation", &JsonValue::String);
-  if (!name.ok()) return name.error();
-  const bool known = animation::ParseInterpolation(*name, &key.interpolation);
-  if (!known || (!quaternion && key.interpolation == animation::Interpolation::kCubicSpline)) {
-    return value.Get("interpolation")
-        ->ErrorAt("unknown interpolation " + Quoted(*name) +
-                  (quaternion
-                       ? " (expected \"catmull-rom\", \"linear\", \"step\" or \"cubic-spline\")"
-                       : " (expected \"catmull-rom\", \"linear\" or \"step\")"));
-  }
+  const Status interpolation = ReadInterpolation(value, quaternion, version, &key);
+  if (!interpolation.ok()) return interpolation.error();
   if (quaternion) {
     const Status rotation = ReadRotation(value, &key);
     if (!rotation.ok()) return rotation.error();
+    if (version >= 3 && value.Find("handles")) {
+      return value.Get("handles")->ErrorAt("a quaternion track's keys have no Bézier handles");
+    }
     return key;
   }
   Result<Vec3> xzx = ReadMember(value, "xzx", &JsonValue::Vector3);
   if (!xzx.ok()) return xzx.error();
   key.xzx = *xzx;
+  if (version >= 3) {
+    const Status handles = ReadKeyHandles(value, &key);
+    if (!handles.ok()) return handles.error();
+  }
   return key;
 }
 
@@ -189,7 +213,7 @@ Status CheckKeyOrder(const JsonValue& value, std::string_view array, size_t k, d
                                  " after " + FormatNumber(previous) + " at " + before + ")");
 }
 
-Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track, bool quaternion) {
+Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track, bool quaternion, int version) {
   Result<JsonValue> keys_value = track.Get("keys");
   if (!keys_value.ok()) return keys_value.error();
   Result<std::vector<JsonValue>> elements = keys_value->Elements();
@@ -197,7 +221,7 @@ Result<std::vector<animation::Key>> ReadKeys(const JsonValue& track, bool quater
   std::vector<animation::Key> keys;
   for (size_t k = 0; k < elements->size(); ++k) {
     const JsonValue& element = (*elements)[k];
-    Result<animation::Key> key = ReadKey(element, quaternion);
+    Result<animation::Key> key = ReadKey(element, quaternion, version);
     if (!key.ok()) return key.error();
     if (k > 0) {
       const Status order = CheckKeyOrder(element, "keys", k, keys.back().time, key->time);
@@ -265,13 +289,13 @@ Result<bool> ReadTrackKind(const JsonValue& track) {
 }
 
 // One element of "tracks": appended to *clip when its bone is in the rig and it has keys.
-Status ReadTrack(const JsonValue& value, BoneMatcher* matcher,
+Status ReadTrack(const JsonValue& value, int version, BoneMatcher* matcher,
                  std::map<std::string, std::string>* seen, animation::Clip* clip) {
   Result<BoneField> field = ReadBoneField(value, matcher, seen);
   if (!field.ok()) return field.error();
   Result<bool> quaternion = ReadTrackKind(value);
   if (!quaternion.ok()) return quaternion.error();
-  Result<std::vector<animation::Key>> keys = ReadKeys(value, *quaternion);
+  Result<std::vector<animation::Key>> keys = ReadKeys(value, *quaternion, version);
   if (!keys.ok()) return keys.error();
   if (field->bone < 0) {
     matcher->Drop(field->value, field->name, KeysLeftOut(keys->size()));
@@ -282,7 +306,7 @@ Status ReadTrack(const JsonValue& value, BoneMatcher* matcher,
 }
 
 // The tracks in skeleton order.
-Result<animation::Clip> ReadTracks(const JsonValue& root, BoneMatcher* matcher) {
+Result<animation::Clip> ReadTracks(const JsonValue& root, int version, BoneMatcher* matcher) {
   Result<JsonValue> tracks = root.Get("tracks");
   if (!tracks.ok()) return tracks.error();
   Result<std::vector<JsonValue>> elements = tracks->Elements();
@@ -290,7 +314,7 @@ Result<animation::Clip> ReadTracks(const JsonValue& root, BoneMatcher* matcher) 
   animation::Clip clip;
   std::map<std::string, std::string> seen;
   for (const JsonValue& element : *elements) {
-    const Status status = ReadTrack(element, matcher, &seen, &clip);
+    const Status status = ReadTrack(element, version, matcher, &seen, &clip);
     if (!status.ok()) return status.error();
   }
   std::stable_sort(
@@ -398,7 +422,7 @@ Status ReadBody(const JsonValue& root, int version, std::string_view file,
     load->warnings.push_back(FingerprintWarning(root, reference->fingerprint, rig_fingerprint));
   }
   BoneMatcher matcher(skeleton, load->fingerprint_matches, &load->warnings);
-  Result<animation::Clip> clip = ReadTracks(root, &matcher);
+  Result<animation::Clip> clip = ReadTracks(root, version, &matcher);
   if (!clip.ok()) return clip.error();
   Result<std::vector<animation::TranslationKey>> translation = ReadRootTranslation(root);
   if (!translation.ok()) return translation.error();

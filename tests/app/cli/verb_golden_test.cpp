@@ -3,9 +3,10 @@
 // writes. Text up to 4 KiB is kept verbatim; a larger or binary stream by its size and FNV-1a
 // hash, so no shared data is copied. PNG images are compared by pixel, since their bytes come from
 // the GL driver. MARIONETTE_UPDATE_GOLDEN=1 rewrites the golden files instead of checking them.
-// The files were made by a build for one instruction set (golden/instruction_set.txt); a build
-// for another one may round the last digit otherwise (FMA, vector width), so there numbers are
-// compared within 1e-9 (relative) and hashed streams by their label only.
+// The files were made by a build for one instruction set and CPU model
+// (golden/instruction_set.txt); a build for another one may round the last digit otherwise (FMA,
+// vector width, tuning), so there numbers are compared within 1e-9 (relative) and hashed streams by
+// their label only.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -128,6 +129,22 @@ std::string InstructionSet() {
 #endif
 #if defined(__aarch64__)
   isa += " aarch64";
+#endif
+  // -march=native also tunes for the CPU model, which changes the code (and so the last digit).
+#if defined(__skylake_avx512__)
+  isa += " skylake-avx512";
+#elif defined(__cascadelake__)
+  isa += " cascadelake";
+#elif defined(__cooperlake__)
+  isa += " cooperlake";
+#elif defined(__icelake_server__)
+  isa += " icelake-server";
+#elif defined(__sapphirerapids__)
+  isa += " sapphirerapids";
+#elif defined(__znver4__)
+  isa += " znver4";
+#elif defined(__znver3__)
+  isa += " znver3";
 #endif
   return isa.empty() ? "baseline\n" : isa.substr(1) + "\n";
 }

@@ -31,7 +31,8 @@ rig::Skeleton MakeLeg() {
   return rig::Skeleton::Create(std::move(bones), "leg").value();
 }
 
-// tracks[0]: thigh, keys at 0, 0.5, 1 s; tracks[1]: shin, keys at 0.25, 2 s;
+// tracks[0]: thigh, keys at 0, 0.5, 1 s; tracks[1]: shin, keys at 0.25 (Bézier, with handles on
+// θ2), 2 s;
 // ik_handles: [shin (pinned), thigh].
 Json BaseFile() {
   KeyframeDocument document;
@@ -41,8 +42,11 @@ Json BaseFile() {
                                  Key{0.5, Vec3(0, 20, 0), Interpolation::kLinear},
                                  Key{1, Vec3(0, 0, 0), Interpolation::kStep}}},
                           Track{2,
-                                {Key{0.25, Vec3(5, 0, 0), Interpolation::kCatmullRom},
+                                {Key{0.25, Vec3(5, 0, 0), Interpolation::kBezier},
                                  Key{2, Vec3(0, 0, -360), Interpolation::kCatmullRom}}}};
+  // shin's first key: θ2's in-side free and out-side aligned.
+  animation::ChannelHandles& handles = document.clip.tracks[1].keys[0].handles[1];
+  handles = {animation::HandleType::kFree, animation::HandleType::kAligned, {-0.1, 2}, {0.5, -10}};
   document.handles = {{2, true}, {1, false}};
   return Json::parse(WriteKeyframeText(document, MakeLeg()));
 }
@@ -91,14 +95,14 @@ std::vector<BadKeys> BadFiles() {
        [](Json& j) { j["format"] = "marionette-eval"; },
        {},
        "format: \"marionette-eval\" is not a keyframe file (expected \"marionette-keys\")"},
-      {"version_3",
-       [](Json& j) { j["version"] = 3; },
+      {"version_4",
+       [](Json& j) { j["version"] = 4; },
        {},
-       "version: version 3 is not supported (supported: versions 1 and 2)"},
+       "version: version 4 is not supported (supported: versions 1 to 3)"},
       {"version_0",
        [](Json& j) { j["version"] = 0; },
        {},
-       "version: version 0 is not supported (supported: versions 1 and 2)"},
+       "version: version 0 is not supported (supported: versions 1 to 3)"},
       {"version_string",
        [](Json& j) { j["version"] = "1"; },
        {},
@@ -203,7 +207,86 @@ std::vector<BadKeys> BadFiles() {
        [](Json& j) { j["tracks"][0]["keys"][1]["interpolation"] = "cubic"; },
        {},
        "tracks[0].keys[1].interpolation: unknown interpolation \"cubic\" (expected "
+       "\"catmull-rom\", \"linear\", \"step\" or \"bezier\")"},
+      {"bezier_before_version_3",
+       [](Json& j) {
+         j["version"] = 2;
+         j["tracks"][1]["keys"][0].erase("handles");
+       },
+       {},
+       "tracks[1].keys[0].interpolation: unknown interpolation \"bezier\" (expected "
        "\"catmull-rom\", \"linear\" or \"step\")"},
+      {"handles_not_array",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"] = 1; },
+       {},
+       "tracks[1].keys[0].handles: not an array (got a number)"},
+      {"handles_of_two",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"].erase(2); },
+       {},
+       "tracks[1].keys[0].handles: expected an array of 3 elements, got 2"},
+      {"handle_channel_not_object",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][2] = "auto"; },
+       {},
+       "tracks[1].keys[0].handles[2]: not an object (got a string)"},
+      {"handle_type_missing",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][0].erase("type"); },
+       {},
+       "tracks[1].keys[0].handles[0].type: missing"},
+      {"handle_type_of_one",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][0]["type"] = {"auto"}; },
+       {},
+       "tracks[1].keys[0].handles[0].type: expected an array of 2 elements, got 1"},
+      {"handle_type_unknown",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][1]["type"][1] = "smooth"; },
+       {},
+       "tracks[1].keys[0].handles[1].type[1]: unknown handle type \"smooth\" (expected "
+       "\"auto-clamped\", \"auto\", \"vector\", \"aligned\" or \"free\")"},
+      {"handle_type_not_string",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][0]["type"][0] = 3; },
+       {},
+       "tracks[1].keys[0].handles[0].type[0]: not a string (got a number)"},
+      {"handle_offset_missing",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][1].erase("in"); },
+       {},
+       "tracks[1].keys[0].handles[1].in: missing"},
+      {"handle_offset_of_three",
+       [](Json& j) {
+         j["tracks"][1]["keys"][0]["handles"][1]["out"] = {0.5, 1, 2};
+       },
+       {},
+       "tracks[1].keys[0].handles[1].out: expected an array of 2 elements, got 3"},
+      {"handle_offset_not_number",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][1]["out"][1] = "up"; },
+       {},
+       "tracks[1].keys[0].handles[1].out[1]: not a number (got a string)"},
+      {"in_handle_forward",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][1]["in"][0] = 0.5; },
+       {},
+       "tracks[1].keys[0].handles[1].in[0]: an in-handle points back in time: dt must be ≤ 0 "
+       "(got 0.5)"},
+      {"out_handle_backward",
+       [](Json& j) { j["tracks"][1]["keys"][0]["handles"][1]["out"][0] = -0.25; },
+       {},
+       "tracks[1].keys[0].handles[1].out[0]: an out-handle points forward in time: dt must be ≥ "
+       "0 (got -0.25)"},
+      {"offset_on_a_computed_side",
+       [](Json& j) {
+         j["tracks"][1]["keys"][0]["handles"][0]["out"] = {0.1, 0};
+       },
+       {},
+       "tracks[1].keys[0].handles[0].out: auto-clamped sides are computed from the keys and "
+       "store no offset"},
+      {"handles_on_a_quaternion_track",
+       [](Json& j) {
+         Json& key = j["tracks"][1]["keys"][0];
+         j["tracks"][1]["rotation"] = "quaternion";
+         j["tracks"][1]["keys"][1] = {{"t", 2}, {"q", {0, 0, 0, 1}}, {"interpolation", "linear"}};
+         key.erase("xzx");
+         key["q"] = {0, 0, 0, 1};
+         key["interpolation"] = "linear";
+       },
+       {},
+       "tracks[1].keys[0].handles: a quaternion track's keys have no Bézier handles"},
       {"interpolation_missing",
        [](Json& j) { j["tracks"][0]["keys"][0].erase("interpolation"); },
        {},

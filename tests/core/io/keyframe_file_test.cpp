@@ -79,7 +79,7 @@ TEST(KeyframeFile, WritesTheDocumentedLayout) {
   document.handles = {{1, true, 4, false}, {0, false, 0, true}};
   EXPECT_EQ(
       WriteKeyframeText(document, chain),
-      "{\"format\": \"marionette-keys\", \"version\": 2,\n"
+      "{\"format\": \"marionette-keys\", \"version\": 3,\n"
       " \"rig\": {\"path\": \"chain.json\", \"fingerprint\": \"f9c2b2482bcaaf0f\"},\n"
       " \"fps\": 24, \"range\": {\"start_frame\": 0, \"end_frame\": 48},\n"
       " \"tracks\": [\n"
@@ -93,7 +93,7 @@ TEST(KeyframeFile, WritesTheDocumentedLayout) {
 }
 
 // Version 1 had no chain lengths and its pins held the tip only: such a file reads as chains up
-// to the root and position-only pins, and saves as version 2 with the same meaning.
+// to the root and position-only pins, and saves as the current version with the same meaning.
 TEST(KeyframeFile, ReadsVersionOneHandlesAsUnlimitedChainsAndPositionPins) {
   const rig::Skeleton chain = testing::MakeChain(2, 1.0);
   const std::string text =
@@ -109,7 +109,7 @@ TEST(KeyframeFile, ReadsVersionOneHandlesAsUnlimitedChainsAndPositionPins) {
   const std::vector<rig::IkHandleSetup> expected = {{1, true, 0, true}, {0, false, 0, true}};
   EXPECT_EQ(load->document.handles, expected);
   const std::string saved = WriteKeyframeText(load->document, chain);
-  EXPECT_NE(saved.find("\"version\": 2"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"version\": 3"), std::string::npos) << saved;
   EXPECT_NE(saved.find("{\"bone\": \"bone_1\", \"pinned\": true, \"chain\": 0, "
                        "\"position_only\": true}"),
             std::string::npos)
@@ -253,7 +253,48 @@ TEST(KeyframeFile, CubicSplineKeysBelongToQuaternionTracks) {
   ASSERT_FALSE(load.ok());
   EXPECT_EQ(load.error().message,
             "walk.keys.json: tracks[1].keys[2].interpolation: unknown interpolation "
-            "\"cubic-spline\" (expected \"catmull-rom\", \"linear\" or \"step\")");
+            "\"cubic-spline\" (expected \"catmull-rom\", \"linear\", \"step\" or \"bezier\")");
+}
+
+// Every handle type, stored offsets included, round trips bit for bit; default handles are not
+// written at all.
+TEST(KeyframeFile, BezierKeysAndHandlesRoundTripExactly) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  Track& track = document.clip.tracks[0];
+  track.keys[0].interpolation = Interpolation::kBezier;
+  track.keys[1].interpolation = Interpolation::kBezier;
+  animation::ChannelHandles& theta1 = track.keys[1].handles[0];
+  theta1 = {
+      animation::HandleType::kAligned, animation::HandleType::kFree, {-0.02, 1.0 / 3.0}, {0.5, -7}};
+  track.keys[1].handles[2].in_type = animation::HandleType::kVector;
+  track.keys[1].handles[2].out_type = animation::HandleType::kAuto;
+  const std::string text = WriteKeyframeText(document, leg);
+  EXPECT_NE(text.find("{\"t\": 0, \"xzx\": [0, 0, 0], \"interpolation\": \"bezier\"},\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"interpolation\": \"bezier\", \"handles\": [{\"type\": [\"aligned\", "
+                      "\"free\"], \"in\": [-0.02, 0.33333333333333331], \"out\": [0.5, -7]}, "
+                      "{\"type\": [\"auto-clamped\", \"auto-clamped\"]}, {\"type\": [\"vector\", "
+                      "\"auto\"]}]},\n"),
+            std::string::npos)
+      << text;
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_EQ(load->document.clip.tracks[1], track);
+  EXPECT_EQ(WriteKeyframeText(load->document, leg), text);
+}
+
+// A version 2 file reads as it always did: members it did not have are ignored.
+TEST(KeyframeFile, VersionTwoIgnoresMembersItDidNotHave) {
+  const rig::Skeleton leg = MakeLeg();
+  std::string text = WriteKeyframeText(MakeLegDocument(), leg);
+  text.replace(text.find("\"version\": 3"), 12, "\"version\": 2");
+  const std::string linear = "\"interpolation\": \"linear\"";
+  text.replace(text.find(linear), linear.size(), linear + ", \"handles\": \"from the future\"");
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  EXPECT_EQ(load->document.clip.tracks[1], MakeLegDocument().clip.tracks[0]);
 }
 
 TEST(KeyframeFile, RootTranslationTimesMustIncrease) {
@@ -363,10 +404,10 @@ TEST(KeyframeFile, RigPathIsResolvedAgainstTheFileFolder) {
             "walk.keys.json: rig.path: rig file \"../rigs/leg.json\" not found (looked for " + dir +
                 "/rigs/leg.json)");
   const Result<std::string> wrong_version = ReadKeyframeRigPath(
-      WriteTestFile(dir, "v3.keys.json", R"({"format": "marionette-keys", "version": 3})"));
+      WriteTestFile(dir, "v4.keys.json", R"({"format": "marionette-keys", "version": 4})"));
   ASSERT_FALSE(wrong_version.ok());
   EXPECT_EQ(wrong_version.error().message,
-            "v3.keys.json: version: version 3 is not supported (supported: versions 1 and 2)");
+            "v4.keys.json: version: version 4 is not supported (supported: versions 1 to 3)");
   EXPECT_FALSE(ReadKeyframeRigPath(dir + "/absent.keys.json").ok());
 }
 
