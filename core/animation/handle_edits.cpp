@@ -119,4 +119,17 @@ void ConvertInterpolation(std::span<Key> keys, size_t k, Interpolation target) {
   key.interpolation = target;
 }
 
+bool HasShapingHandles(Interpolation interpolation) {
+  return interpolation == Interpolation::kBezier || interpolation == Interpolation::kCatmullRom ||
+         interpolation == Interpolation::kLinear;
+}
+
+void MakeSegmentsBezier(std::span<Key> keys) {
+  for (size_t k = 0; k + 1 < keys.size(); ++k) {
+    if (HasShapingHandles(keys[k].interpolation)) {
+      ConvertInterpolation(keys, k, Interpolation::kBezier);
+    }
+  }
+}
+
 }  // namespace marionette::animation

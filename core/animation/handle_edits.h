@@ -31,4 +31,12 @@ void MoveHandle(std::span<Key> keys, size_t k, int channel, HandleSide side, Han
 // Quaternion tracks are not handled here (a Bézier key needs angles).
 void ConvertInterpolation(std::span<Key> keys, size_t k, Interpolation target);
 
+// Whether the segment starting at a key of this interpolation has handles that shape it or can
+// be made to (ConvertInterpolation to Bézier keeps its curve): Bézier, Catmull-Rom and linear.
+bool HasShapingHandles(Interpolation interpolation);
+
+// Every Catmull-Rom and linear segment of `keys` made Bézier with ConvertInterpolation: the same
+// curve, whose handles now show the tangents it has at each key. Step segments stay.
+void MakeSegmentsBezier(std::span<Key> keys);
+
 }  // namespace marionette::animation

@@ -1,6 +1,7 @@
 #include "core/animation/sample_track.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/animation/catmull_rom.h"
 #include "core/animation/key_handles.h"
@@ -9,10 +10,92 @@
 namespace marionette::animation {
 namespace {
 
+// The auto-clamped slope (AutoClampedSlope) of channel c at a key from the slopes of the segments
+// before and after it and the slope through its neighbours, as AutoClampedSlope computes them.
+double ClampedSlope(double before, double after, double through) {
+  if (before * after <= 0) return 0.0;
+  const double limit = 3 * std::min(std::abs(before), std::abs(after));
+  return std::copysign(std::min(std::abs(through), limit), through);
+}
+
+// Segment k's handle offsets when the out-handles of key k and the in-handles of key k + 1 are
+// auto-clamped on all three channels: EffectiveHandle's results, computed for the three channels
+// together so the segment slopes that neighbouring keys share are divided once. The out-handles
+// are (dt, out_dv), the in-handles (−dt, in_dv).
+struct AutoClampedOffsets {
+  double dt;
+  Vec3 out_dv;
+  Vec3 in_dv;
+};
+
+// Not inlined, so that adding the offsets to the keys' values rounds the products dt · slope
+// first, as ChannelSegment does (a fused multiply-add would round once).
+[[gnu::noinline]] AutoClampedOffsets SegmentAutoClampedOffsets(const std::vector<Key>& keys,
+                                                               size_t k) {
+  const size_t n = keys.size();
+  const Key &a = keys[k], &b = keys[k + 1];
+  const double third = (b.time - a.time) / 3;
+  const Vec3 slope = (b.xzx - a.xzx) / (b.time - a.time);  // segment k
+  Vec3 out_slope = Vec3::Zero(), in_slope = Vec3::Zero();  // the end keys' slopes are flat
+  if (k > 0) {
+    const Key& before = keys[k - 1];
+    const Vec3 before_slope = (a.xzx - before.xzx) / (a.time - before.time);
+    const Vec3 through = (b.xzx - before.xzx) / (b.time - before.time);
+    for (int c = 0; c < 3; ++c) out_slope[c] = ClampedSlope(before_slope[c], slope[c], through[c]);
+  }
+  if (k + 2 < n) {
+    const Key& after = keys[k + 2];
+    const Vec3 after_slope = (after.xzx - b.xzx) / (after.time - b.time);
+    const Vec3 through = (after.xzx - a.xzx) / (after.time - a.time);
+    for (int c = 0; c < 3; ++c) in_slope[c] = ClampedSlope(slope[c], after_slope[c], through[c]);
+  }
+  const double in_dt = -1.0 * third;
+  return {third, third * out_slope, in_dt * in_slope};
+}
+
+// True when MonotoneInTime leaves the handle times t0 + out_dt and t1 + in_dt (and so the whole
+// segment) unchanged: ClampHandle's test on both handles and neither pointing backwards.
+bool HandleTimesWithinSpan(double t0, double h0, double h1, double t1) {
+  const double out_dt = h0 - t0, in_dt = h1 - t1;
+  const bool h0_kept = std::abs(out_dt) <= (out_dt > 0 ? t1 - t0 : t0 - t0) || out_dt == 0;
+  const bool h1_kept = std::abs(in_dt) <= (in_dt > 0 ? t1 - t1 : t1 - t0) || in_dt == 0;
+  return h0_kept && h1_kept && !(h0 < t0) && !(h1 > t1);
+}
+
+bool AllAutoClamped(const Key& left, const Key& right) {
+  for (int c = 0; c < 3; ++c) {
+    if (left.handles[c].out_type != HandleType::kAutoClamped ||
+        right.handles[c].in_type != HandleType::kAutoClamped) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // The Bézier segments of the three channels at t: the time cubic is solved once when the
-// channels' handle times agree (always for computed handle types).
+// channels' handle times agree (always for computed handle types). When all of the segment's
+// handle sides are auto-clamped (the default), the handles are computed for the three channels
+// at once (the same values as ChannelSegment's).
 Vec3 BezierValue(const std::vector<Key>& keys, size_t k, double t) {
   Vec3 value;
+  if (AllAutoClamped(keys[k], keys[k + 1])) {
+    const AutoClampedOffsets offsets = SegmentAutoClampedOffsets(keys, k);
+    const Key &a = keys[k], &b = keys[k + 1];
+    const double h0 = a.time + offsets.dt, h1 = b.time + -1.0 * offsets.dt;
+    if (HandleTimesWithinSpan(a.time, h0, h1, b.time)) {
+      const Vec3 v0 = a.xzx + offsets.out_dv, v1 = b.xzx + offsets.in_dv;
+      BezierSegment segment{{a.time, a.xzx[0]}, {h0, v0[0]}, {h1, v1[0]}, {b.time, b.xzx[0]}};
+      const double s = ParameterAtTime(segment, t);
+      for (int c = 0; c < 3; ++c) {
+        segment.p0.value = a.xzx[c];
+        segment.h0.value = v0[c];
+        segment.h1.value = v1[c];
+        segment.p1.value = b.xzx[c];
+        value[c] = BezierValueAt(segment, s);
+      }
+      return value;
+    }
+  }
   double s = 0.0;
   BezierSegment previous{};
   for (int c = 0; c < 3; ++c) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/animation/sample_track.h"
+#include "core/edit/breakdown_pose.h"
 #include "core/frame/evaluate_frame.h"
 #include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
@@ -166,6 +167,16 @@ void Editor::UpdateMoveKeys(double dt, bool snap) {
   std::vector<KeyRef> moved;
   drag_->interaction->Update([&](DocumentState* s) { moved = MoveKeys(s, drag_->keys, dt, fps); });
   selection_.keys = moved;
+}
+
+void Editor::BeginBreakdown() { BeginDrag(DragKind::kBreakdown, -1, "Breakdown"); }
+
+void Editor::UpdateBreakdown(double factor) {
+  assert(breakdown_open());
+  const std::vector<int> bones = SelectedOrAllBones();
+  std::vector<Vec3> pose;
+  BreakdownPose(document_->state().clip, bones, timeline_.playhead(), factor, drag_->pose, &pose);
+  drag_->interaction->Update([&](DocumentState* s) { s->pose_override = pose; });
 }
 
 void Editor::BeginGraphDrag() {

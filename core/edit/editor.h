@@ -104,6 +104,14 @@ class Editor {
   void UpdateGraphDrag(std::span<const animation::CurvePoint> targets, bool snap);
   // The points the open graph drag moves, as they were when it began (empty otherwise).
   const std::vector<animation::GraphPoint>& GraphDragPoints() const;
+  // The breakdown slider (Shift+E): UpdateBreakdown shows the selected bones (all when none)
+  // blended between their keys on either side of the playhead by `factor` (0 = the previous
+  // key's pose, 1 = the next's, clamped to −0.5 … 1.5; breakdown_pose.h), as the unkeyed pose
+  // edit. CommitDrag records it as one step, keyed at the playhead when auto-key is on.
+  void BeginBreakdown();
+  void UpdateBreakdown(double factor);
+  // Whether the open drag is the breakdown slider.
+  bool breakdown_open() const { return dragging() && drag_->kind == DragKind::kBreakdown; }
   // Closes the open drag: Commit records one step (none when nothing changed), Cancel restores.
   bool CommitDrag();
   void CancelDrag();
@@ -146,7 +154,7 @@ class Editor {
   // A copy of the timeline moved by `move`; when its playhead changed, SetPlayhead takes it there
   // (a move that goes nowhere keeps an unkeyed pose edit).
   void MovePlayheadLike(const std::function<void(Timeline*)>& move);
-  enum class DragKind { kRotate, kIk, kMoveKeys, kGraph };
+  enum class DragKind { kRotate, kIk, kMoveKeys, kGraph, kBreakdown };
   struct Drag {
     DragKind kind;
     int bone = -1;

@@ -90,11 +90,22 @@ bool KeyIsMoved(const std::vector<MovedKey>& moved, const GraphPoint& point) {
   });
 }
 
+// Moves a handle; the segment it shapes becomes Bézier first when it is Catmull-Rom or linear
+// (the same curve), so a handle can be dragged on any key as on a Bézier one.
 void MoveHandlePoint(DocumentState* state, const GraphPoint& point, const CurvePoint& target) {
   const std::optional<KeyPlace> place = FindAngleKey(&state->clip, point.bone, point.time);
   if (!place) return;
-  const Key& key = place->track->keys[place->index];
-  animation::MoveHandle(place->track->keys, place->index, point.channel, SideOf(point.part),
+  const std::span<Key> keys = place->track->keys;
+  const size_t k = place->index;
+  const bool in = point.part == GraphPart::kInHandle;
+  if (in ? k == 0 : k + 1 >= keys.size()) return;  // no segment on that side
+  const size_t segment = in ? k - 1 : k;
+  if (keys[segment].interpolation != animation::Interpolation::kBezier) {
+    if (!animation::HasShapingHandles(keys[segment].interpolation)) return;
+    animation::ConvertInterpolation(keys, segment, animation::Interpolation::kBezier);
+  }
+  const Key& key = keys[k];
+  animation::MoveHandle(keys, k, point.channel, SideOf(point.part),
                         {target.time - key.time, target.value - key.xzx[point.channel]});
 }
 
@@ -111,8 +122,10 @@ std::optional<CurvePoint> GraphPointPosition(const animation::Clip& clip, const 
   });
   if (key == track->keys.end()) return std::nullopt;
   if (point.part == GraphPart::kKey) return CurvePoint{key->time, key->xzx[point.channel]};
+  Track bezier = *track;  // handles as the graph editor shows them
+  animation::MakeSegmentsBezier(bezier.keys);
   const animation::HandlePoints handles = animation::KeyHandlePoints(
-      track->keys, static_cast<size_t>(key - track->keys.begin()), point.channel);
+      bezier.keys, static_cast<size_t>(key - track->keys.begin()), point.channel);
   return point.part == GraphPart::kInHandle ? handles.in : handles.out;
 }
 

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <limits>
 
+#include "core/animation/handle_edits.h"
 #include "core/animation/key_handles.h"
 #include "core/animation/sample_track.h"
 
@@ -60,17 +61,20 @@ GraphItem MakeItem(int bone, const Key& key, int channel, GraphPart part, CurveP
   return {{bone, key.time, channel, part}, position, key_position};
 }
 
-// Appends the items of one channel of an angle track: keys, and the handles of Bézier segments.
-void AppendChannelItems(const Track& track, int channel, std::vector<GraphItem>* items) {
+// Appends the items of one channel of an angle track: keys, and the handles of the segments
+// that have shaping handles (Bézier, and Catmull-Rom and linear ones as the Bézier handles that
+// keep their curve: animation::MakeSegmentsBezier), where `bezier` holds those handles.
+void AppendChannelItems(const Track& track, const Track& bezier, int channel,
+                        std::vector<GraphItem>* items) {
   const std::vector<Key>& keys = track.keys;
   for (size_t k = 0; k < keys.size(); ++k) {
     const Key& key = keys[k];
     items->push_back(
         MakeItem(track.bone, key, channel, GraphPart::kKey, {key.time, key.xzx[channel]}));
-    const bool in_shown = k > 0 && keys[k - 1].interpolation == Interpolation::kBezier;
-    const bool out_shown = k + 1 < keys.size() && key.interpolation == Interpolation::kBezier;
+    const bool in_shown = k > 0 && animation::HasShapingHandles(keys[k - 1].interpolation);
+    const bool out_shown = k + 1 < keys.size() && animation::HasShapingHandles(key.interpolation);
     if (!in_shown && !out_shown) continue;
-    const animation::HandlePoints handles = animation::KeyHandlePoints(keys, k, channel);
+    const animation::HandlePoints handles = animation::KeyHandlePoints(bezier.keys, k, channel);
     if (in_shown) {
       items->push_back(MakeItem(track.bone, key, channel, GraphPart::kInHandle, handles.in));
     }
@@ -215,7 +219,9 @@ ChannelNormalisation CurveNormalisation(const Track& track, int channel) {
     }
   } else {
     std::vector<GraphItem> items;
-    AppendChannelItems(track, channel, &items);
+    Track bezier = track;
+    animation::MakeSegmentsBezier(bezier.keys);
+    AppendChannelItems(track, bezier, channel, &items);
     for (const GraphItem& item : items) points.push_back(item.position);
   }
   const Span values = RangeOf(points, &CurvePoint::value);
@@ -248,9 +254,12 @@ std::vector<GraphItem> GraphItems(const animation::Clip& clip, std::span<const i
   for (const int bone : bones) {
     const Track* track = clip.FindTrack(bone);
     if (track == nullptr || track->quaternion) continue;
+    Track bezier = *track;
+    animation::MakeSegmentsBezier(bezier.keys);
     for (int channel = 0; channel < 3; ++channel) {
-      if (channel_visible[static_cast<size_t>(channel)])
-        AppendChannelItems(*track, channel, &items);
+      if (channel_visible[static_cast<size_t>(channel)]) {
+        AppendChannelItems(*track, bezier, channel, &items);
+      }
     }
   }
   return items;

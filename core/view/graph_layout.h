@@ -126,8 +126,10 @@ struct GraphItem {
 // The items of `clip` for each bone of `bones` (in that order) that has an angle track (bones
 // without a track, and quaternion tracks, have none), each channel c (0, 1, 2 = θ1, θ2, θ3)
 // with channel_visible[c], in time order: every key, followed by its in-handle when the
-// previous key's segment is kBezier and its out-handle when its own segment (to a next key) is
-// kBezier (animation::KeyHandlePoints).
+// previous key's segment has shaping handles and its out-handle when its own segment (to a next
+// key) has them (animation::HasShapingHandles: Bézier, Catmull-Rom, linear). The handles are
+// those of the track with its Catmull-Rom and linear segments made Bézier
+// (animation::MakeSegmentsBezier): the tangents the curve has, which a drag then takes over.
 std::vector<GraphItem> GraphItems(const animation::Clip& clip, std::span<const int> bones,
                                   std::array<bool, 3> channel_visible);
 

@@ -292,3 +292,60 @@ TEST(Editor, ChainLengthAndPositionOnlyPinAreOneUndoStepEach) {
 
 }  // namespace
 }  // namespace marionette::edit
+
+namespace marionette::edit {
+namespace {
+
+// Bone 1 keyed (0, 0, 0) at 0 s and (90, 0, 0) at 1 s, the playhead at 0.5 s (frame 12).
+std::unique_ptr<Editor> TwistEditor() {
+  auto editor = std::make_unique<Editor>(ArmDocument());
+  editor->SetPlayhead(0.0);
+  editor->selection().bones = {1};
+  editor->BeginRotate(1);
+  editor->UpdateRotate(Vec3(0, 0, 0));
+  editor->CommitDrag();
+  editor->InsertKeys();
+  editor->SetPlayhead(1.0);
+  editor->BeginRotate(1);
+  editor->UpdateRotate(Vec3(90, 0, 0));
+  editor->CommitDrag();
+  editor->InsertKeys();
+  editor->SetPlayhead(0.5);
+  return editor;
+}
+
+TEST(Editor, TheBreakdownBlendsTheNeighbouringKeysAsOneStep) {
+  std::unique_ptr<Editor> e = TwistEditor();
+  const size_t steps = e->history().Labels().size();
+  e->BeginBreakdown();
+  EXPECT_TRUE(e->breakdown_open());
+  for (const double f : {0.1, 0.9, 1.5, 2.0, 0.25}) e->UpdateBreakdown(f);
+  EXPECT_NEAR(e->CurrentPose()[1][0], 22.5, 1e-9);
+  EXPECT_EQ(e->CurrentPose()[2], Vec3::Zero());  // not selected: unchanged
+  EXPECT_TRUE(e->CommitDrag());
+  EXPECT_EQ(e->history().Labels().size(), steps + 1);
+  EXPECT_EQ(e->history().Labels().back(), "Breakdown");
+  EXPECT_EQ(e->document().state().clip.KeyCount(), 2);  // auto-key off: an unkeyed edit
+  EXPECT_TRUE(e->Undo());
+  EXPECT_NEAR(e->CurrentPose()[1][0], 45, 1e-9);  // the Catmull-Rom curve between the keys
+}
+
+TEST(Editor, TheBreakdownKeysWithAutoKeyAndCancelRestores) {
+  std::unique_ptr<Editor> e = TwistEditor();
+  e->BeginBreakdown();
+  e->UpdateBreakdown(1.5);
+  e->CancelDrag();
+  EXPECT_NEAR(e->CurrentPose()[1][0], 45, 1e-9);
+  e->auto_key = true;
+  e->BeginBreakdown();
+  e->UpdateBreakdown(1.5);  // 50 % overshoot: 135°
+  EXPECT_TRUE(e->CommitDrag());
+  const animation::Track* track = e->document().state().clip.FindTrack(1);
+  ASSERT_NE(track, nullptr);
+  ASSERT_EQ(track->keys.size(), 3u);
+  EXPECT_NEAR(track->keys[1].xzx[0], 135, 1e-9);
+  EXPECT_NEAR(track->keys[1].time, 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace marionette::edit

@@ -80,6 +80,34 @@ TEST(GraphEdits, DraggingAHandleAlignsAndItsKeyFollowsAMove) {
   EXPECT_NEAR(state.clip.tracks[0].keys[1].handles[0].out.dt, 0.2, 1e-15);
 }
 
+// A Catmull-Rom key's handle is its tangent: dragging it makes that segment Bézier (starting
+// from the same curve) and leaves the Catmull-Rom segment on the other side as it was.
+TEST(GraphEdits, DraggingACatmullRomHandleMakesItsSegmentBezier) {
+  DocumentState state = ThreeKeys();
+  for (Key& key : state.clip.tracks[0].keys) key.interpolation = Interpolation::kCatmullRom;
+  const DocumentState before = state;
+  const GraphPoint handle{1, 0.5, 1, GraphPart::kOutHandle};
+  const CurvePoint at = *GraphPointPosition(state.clip, handle);
+  // Key 1 on θ2 (10, 30, 0 at 0, 0.5, 1 s): the Catmull-Rom tangent (0 − 10) / 1 = −10 per s.
+  EXPECT_DOUBLE_EQ(at.time, 0.5 + 0.5 / 3);
+  EXPECT_DOUBLE_EQ(at.value, 30 - 10 * 0.5 / 3);
+  PlaceGraphPoints(&state, {&handle, 1}, {{at}}, 0);  // grabbed, not moved: the same curve
+  const std::vector<Key>& keys = state.clip.tracks[0].keys;
+  EXPECT_EQ(keys[0].interpolation, Interpolation::kCatmullRom);
+  EXPECT_EQ(keys[1].interpolation, Interpolation::kBezier);
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.05 * i;
+    EXPECT_TRUE(animation::SampleTrack(state.clip.tracks[0], t)
+                    .isApprox(animation::SampleTrack(before.clip.tracks[0], t), 1e-12))
+        << t;
+  }
+  PlaceGraphPoints(&state, {&handle, 1}, {{{at.time, at.value + 20}}}, 0);
+  EXPECT_NEAR(animation::SampleTrack(state.clip.tracks[0], 0.25)[1],
+              animation::SampleTrack(before.clip.tracks[0], 0.25)[1], 1e-12);
+  EXPECT_GT(animation::SampleTrack(state.clip.tracks[0], 0.6)[1],
+            animation::SampleTrack(before.clip.tracks[0], 0.6)[1] + 1);
+}
+
 TEST(GraphEdits, HandleTypesOnKeysAndSides) {
   DocumentState state = ThreeKeys();
   const std::vector<GraphPoint> points = {{1, 0, 2, GraphPart::kKey},

@@ -232,24 +232,29 @@ void ExpectItem(const GraphItem& item, GraphPoint ref, CurvePoint position, Curv
   EXPECT_DOUBLE_EQ(item.key_position.value, key.value);
 }
 
-TEST(GraphItems, KeysAndTheHandlesOfBezierSegments) {
+// The linear segment [1, 2] shows the vector handles that keep it straight.
+TEST(GraphItems, KeysAndTheHandlesOfShapedSegments) {
   const Clip clip = MakeClip();
   const std::vector<int> bones = {2, 0, 5, 1};  // 0: quaternion, 5: no track
   const std::vector<GraphItem> items = GraphItems(clip, bones, {true, false, true});
-  ASSERT_EQ(items.size(), 12u);
+  ASSERT_EQ(items.size(), 16u);
   const GraphPart key = GraphPart::kKey, in = GraphPart::kInHandle, out = GraphPart::kOutHandle;
   ExpectItem(items[0], {2, 0.0, 0, key}, {0, 0}, {0, 0});
   ExpectItem(items[1], {2, 0.0, 0, out}, {0.25, -5}, {0, 0});
   ExpectItem(items[2], {2, 1.0, 0, key}, {1, 10}, {1, 10});
-  ExpectItem(items[3], {2, 1.0, 0, in}, {0.75, 15}, {1, 10});  // no out: [1, 2] is linear
-  ExpectItem(items[4], {2, 2.0, 0, key}, {2, 0}, {2, 0});      // no out: no next key
-  ExpectItem(items[5], {2, 0.0, 2, key}, {0, -10}, {0, -10});
-  ExpectItem(items[6], {2, 0.0, 2, out}, {1.0 / 3, -10}, {0, -10});
-  ExpectItem(items[7], {2, 1.0, 2, key}, {1, -10}, {1, -10});
-  ExpectItem(items[8], {2, 1.0, 2, in}, {2.0 / 3, -10}, {1, -10});
-  ExpectItem(items[9], {2, 2.0, 2, key}, {2, -10}, {2, -10});
-  ExpectItem(items[10], {1, 0.5, 0, key}, {0.5, 1}, {0.5, 1});  // a lone key has no handles
-  ExpectItem(items[11], {1, 0.5, 2, key}, {0.5, 3}, {0.5, 3});
+  ExpectItem(items[3], {2, 1.0, 0, in}, {0.75, 15}, {1, 10});
+  ExpectItem(items[4], {2, 1.0, 0, out}, {4.0 / 3, 10 - 10.0 / 3}, {1, 10});  // a third to key 2
+  ExpectItem(items[5], {2, 2.0, 0, key}, {2, 0}, {2, 0});
+  ExpectItem(items[6], {2, 2.0, 0, in}, {5.0 / 3, 10.0 / 3}, {2, 0});  // no out: no next key
+  ExpectItem(items[7], {2, 0.0, 2, key}, {0, -10}, {0, -10});
+  ExpectItem(items[8], {2, 0.0, 2, out}, {1.0 / 3, -10}, {0, -10});
+  ExpectItem(items[9], {2, 1.0, 2, key}, {1, -10}, {1, -10});
+  ExpectItem(items[10], {2, 1.0, 2, in}, {2.0 / 3, -10}, {1, -10});
+  ExpectItem(items[11], {2, 1.0, 2, out}, {4.0 / 3, -10}, {1, -10});
+  ExpectItem(items[12], {2, 2.0, 2, key}, {2, -10}, {2, -10});
+  ExpectItem(items[13], {2, 2.0, 2, in}, {5.0 / 3, -10}, {2, -10});
+  ExpectItem(items[14], {1, 0.5, 0, key}, {0.5, 1}, {0.5, 1});  // a lone key has no handles
+  ExpectItem(items[15], {1, 0.5, 2, key}, {0.5, 3}, {0.5, 3});
 
   EXPECT_TRUE(GraphItems(clip, bones, {false, false, false}).empty());
   EXPECT_EQ(GraphItems(clip, std::vector<int>{1}, {false, true, false}).size(), 1u);
@@ -294,15 +299,15 @@ TEST(ItemNormalisations, OnePerItemFromItsCurve) {
   std::vector<GraphItem> items = GraphItems(clip, std::vector<int>{2, 1}, {true, false, true});
   items.push_back({{7, 0.0, 0, GraphPart::kKey}, {0, 4}, {0, 4}});  // bone 7 has no track
   const std::vector<ChannelNormalisation> n = ItemNormalisations(clip, items);
-  ASSERT_EQ(n.size(), 13u);
-  for (int i = 0; i < 5; ++i) {
+  ASSERT_EQ(n.size(), 17u);
+  for (int i = 0; i < 7; ++i) {
     EXPECT_DOUBLE_EQ(n[i].offset, 5.0) << i;
     EXPECT_DOUBLE_EQ(n[i].scale, 0.1) << i;
   }
-  for (int i = 5; i < 10; ++i) EXPECT_EQ(n[i], (ChannelNormalisation{-10.0, 1.0})) << i;
-  EXPECT_EQ(n[10], (ChannelNormalisation{1.0, 1.0}));
-  EXPECT_EQ(n[11], (ChannelNormalisation{3.0, 1.0}));
-  EXPECT_EQ(n[12], ChannelNormalisation{});
+  for (int i = 7; i < 14; ++i) EXPECT_EQ(n[i], (ChannelNormalisation{-10.0, 1.0})) << i;
+  EXPECT_EQ(n[14], (ChannelNormalisation{1.0, 1.0}));
+  EXPECT_EQ(n[15], (ChannelNormalisation{3.0, 1.0}));
+  EXPECT_EQ(n[16], ChannelNormalisation{});
 
   const std::vector<CurvePoint> shown = ShownPositions(items, n);
   EXPECT_DOUBLE_EQ(shown[1].value, -1.0);  // the out-handle at −5
