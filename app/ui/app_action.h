@@ -24,6 +24,7 @@ enum class Action {
   kToggleIkPin,
   kSelectParent,
   kSelectChild,
+  kBreakdown,
   // Timeline
   kPlayPause,
   kNextFrame,
@@ -38,7 +39,8 @@ enum class Action {
   kToggleHeatMap,
   kToggleOnionSkin,
   kToggleMotionTrail,
-  kToggleSkinning,  // LBS <-> DQS
+  kToggleSkinning,     // LBS <-> DQS
+  kToggleGraphEditor,  // the timeline: dope sheet <-> graph editor
   kShowShortcuts,
 };
 

@@ -1,5 +1,6 @@
 #include "app/ui/app_report.h"
 
+#include "app/ui/graph_editor_widget.h"
 #include "app/ui/timeline_panel.h"
 #include "core/io/json_writer.h"
 
@@ -50,6 +51,38 @@ void WriteOnScreenMembers(EditorApp& app, io::JsonWriter* json) {
   json->EndArray();
 }
 
+const char* PartName(animation::GraphPart part) {
+  switch (part) {
+    case animation::GraphPart::kKey:
+      return "key";
+    case animation::GraphPart::kInHandle:
+      return "in";
+    case animation::GraphPart::kOutHandle:
+      return "out";
+  }
+  return "key";
+}
+
+// "timeline", "steps", "breakdown" and, in the graph editor, "graph": where its points are.
+void WriteTimelineMembers(EditorApp& app, io::JsonWriter* json) {
+  const edit::Editor& editor = app.editor();
+  const rig::Skeleton& skeleton = editor.document().rig().skeleton;
+  json->Key("timeline").String(app.view().graph_editor ? "graph" : "dope-sheet");
+  json->Key("steps").Int(static_cast<int64_t>(editor.history().Labels().size()));
+  json->Key("breakdown").BeginObject().Key("active").Bool(app.breakdown().active());
+  json->Key("factor").Number(app.breakdown().factor()).EndObject();
+  if (!app.view().graph_editor) return;
+  json->Key("graph").BeginArray();
+  for (const GraphPointOnScreen& p : LastGraphOnScreen()) {
+    json->BeginObject().Key("bone").String(skeleton.bone(p.point.bone).name);
+    json->Key("t").Number(p.point.time).Key("channel").Int(p.point.channel);
+    json->Key("part").String(PartName(p.point.part));
+    WritePixel(p.x, p.y, json);
+    json->Key("selected").Bool(p.selected).EndObject();
+  }
+  json->EndArray();
+}
+
 // The members from "file" to "rotate" into the open object of *json.
 void WriteMembers(EditorApp& app, io::JsonWriter* json) {
   const edit::Editor& editor = app.editor();
@@ -68,6 +101,7 @@ void WriteMembers(EditorApp& app, io::JsonWriter* json) {
   const int active = editor.selection().active_bone();
   json->Key("active_bone").String(active < 0 ? "" : document.rig().skeleton.bone(active).name);
   WriteRotateMembers(app, json);
+  WriteTimelineMembers(app, json);
 }
 
 }  // namespace

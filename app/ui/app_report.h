@@ -23,7 +23,11 @@ namespace marionette::app {
 // "rings": [{"axis": "X", "x": px, "y": px, "radius": px, "grabbable": bool}, ...] (the active
 // bone's rotation rings about the joint when shown: a point of each to grab, and their radius),
 // "rotate": {"active": bool, "modal": bool (R key; else a ring drag), "axis": "local X",
-// "degrees": d, "at_limit": bool, "hint": "..."} (rotate_tool.h)}
+// "degrees": d, "at_limit": bool, "hint": "..."} (rotate_tool.h),
+// "timeline": "dope-sheet" | "graph", "steps": undo steps recorded,
+// "breakdown": {"active": bool, "factor": f} (breakdown_tool.h),
+// "graph" (in the graph editor only): [{"bone": "...", "t": seconds, "channel": 0..2,
+// "part": "key" | "in" | "out", "x": px, "y": px, "selected": bool}, ...]}
 // — x, y in window pixels from the top-left corner. Written by io::JsonWriter, on one line.
 std::string ReportJson(long frame, EditorApp& app);
 

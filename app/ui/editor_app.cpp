@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "app/ui/graph_editor_widget.h"
 #include "app/ui/key_queue.h"
 #include "app/ui/menu_bar.h"
 #include "app/ui/outliner_panel.h"
@@ -27,6 +28,7 @@ constexpr float kPropertiesWidth = 290;  // window pixels
 constexpr float kStatusHeight = 24;      // window pixels
 constexpr float kTimelineShare = 0.26F;  // of the window height, within the bounds below
 constexpr float kTimelineMin = 150, kTimelineMax = 320;
+constexpr float kGraphShare = 0.4F, kGraphMax = 460;  // the graph editor needs room for values
 
 struct Layout {
   float top = 0, width = 0, height = 0;  // below the menu bar; the window's size
@@ -34,13 +36,15 @@ struct Layout {
   float middle_height() const { return height - top - timeline_height - kStatusHeight; }
 };
 
-Layout ComputeLayout() {
+Layout ComputeLayout(bool graph_editor) {
   const ImGuiIO& io = ImGui::GetIO();
   Layout layout;
   layout.top = ImGui::GetFrameHeight();
   layout.width = io.DisplaySize.x;
   layout.height = io.DisplaySize.y;
-  layout.timeline_height = std::clamp(kTimelineShare * layout.height, kTimelineMin, kTimelineMax);
+  layout.timeline_height =
+      graph_editor ? std::clamp(kGraphShare * layout.height, kTimelineMin, kGraphMax)
+                   : std::clamp(kTimelineShare * layout.height, kTimelineMin, kTimelineMax);
   return layout;
 }
 
@@ -76,8 +80,13 @@ bool EditorApp::Frame(double elapsed_seconds) {
   // Every key pressed since the last frame, even one pressed and released in between. While the
   // viewport's rotate runs, the keys are its own (axis letters, typed degrees, Enter, Esc).
   const std::vector<KeyPress> presses = TakeKeyPresses();
-  if (OpenModal().empty() && !ImGui::GetIO().WantTextInput && !viewport_->TakesKeyboard()) {
-    for (const KeyPress& press : presses) Dispatch(ShortcutFor(press));
+  if (OpenModal().empty() && !ImGui::GetIO().WantTextInput && !viewport_->TakesKeyboard() &&
+      !breakdown_.active()) {
+    for (const KeyPress& press : presses) {
+      // Home over the graph editor frames its curves (graph_editor_widget.h), not the viewport.
+      if (press.key == GLFW_KEY_HOME && GraphEditorHovered()) continue;
+      Dispatch(ShortcutFor(press));
+    }
   }
   const MenuChoice menu = DrawMenuBar(editor_.get(), &view_, recent_);
   show_about_ |= menu.show_about;
@@ -103,19 +112,26 @@ bool EditorApp::Frame(double elapsed_seconds) {
 }
 
 void EditorApp::DrawPanels() {
-  const Layout layout = ComputeLayout();
+  const Layout layout = ComputeLayout(view_.graph_editor);
   const float middle = layout.middle_height();
   DrawOutlinerPanel(*editor_, ImVec2(0, layout.top), ImVec2(kOutlinerWidth, middle));
   DrawPropertiesPanel(*editor_, ImVec2(layout.width - kPropertiesWidth, layout.top),
                       ImVec2(kPropertiesWidth, middle));
   DrawTimelinePanel(*editor_, ImVec2(0, layout.top + middle),
-                    ImVec2(layout.width, layout.timeline_height));
+                    ImVec2(layout.width, layout.timeline_height), &view_.graph_editor);
   DrawStatusBar(*editor_, *viewport_, smoothed_frame_ms_, layout.height - kStatusHeight,
                 layout.width, kStatusHeight);
-  if (OpenModal().empty()) {
+  RunBreakdown();
+  if (OpenModal().empty() && !breakdown_.active()) {
     viewport_->HandleInput(*editor_, kOutlinerWidth, layout.top,
                            layout.width - kOutlinerWidth - kPropertiesWidth, middle);
   }
+}
+
+void EditorApp::RunBreakdown() {
+  if (!breakdown_.active()) return;
+  breakdown_.Frame(*editor_);
+  if (breakdown_.active()) ImGui::SetTooltip("%s", breakdown_.Hint().c_str());
 }
 
 void EditorApp::Dispatch(Action action, const std::string& path) {
@@ -184,6 +200,9 @@ void EditorApp::DispatchEdit(Action action) {
     case Action::kSelectChild:
       if (const int child = FirstChildOfSelection(e); child >= 0) e.selection().bones = {child};
       break;
+    case Action::kBreakdown:
+      breakdown_.Start(e, ImGui::GetIO().MousePos);
+      break;
     default:
       break;
   }
@@ -242,6 +261,9 @@ void EditorApp::DispatchView(Action action) {
       break;
     case Action::kShowShortcuts:
       show_shortcuts_ = true;
+      break;
+    case Action::kToggleGraphEditor:
+      view_.graph_editor = !view_.graph_editor;
       break;
     default:
       break;

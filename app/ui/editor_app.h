@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "app/tools/breakdown_tool.h"
 #include "app/ui/app_action.h"
 #include "app/ui/file_browser.h"
 #include "app/ui/file_flow.h"
@@ -36,6 +37,8 @@ class EditorApp : private FileFlowHost {
   Viewport& viewport() { return *viewport_; }
   // The modal open now ("unsaved-changes", "error", "file-browser"), or "".
   std::string OpenModal() const;
+  const ViewOptions& view() const { return view_; }
+  const BreakdownTool& breakdown() const { return breakdown_; }
 
  private:
   EditorApp() : flow_(this) {}
@@ -51,6 +54,7 @@ class EditorApp : private FileFlowHost {
   void DrawMessageModal();
   void DrawShortcutsWindow();
   void DrawAboutWindow();
+  void RunBreakdown();
 
   // FileFlowHost: what the file flow does to the document and the window.
   bool Dirty() const override { return editor_->dirty(); }
@@ -68,6 +72,7 @@ class EditorApp : private FileFlowHost {
   FileBrowser browser_;
   RecentFiles recent_;
   FileFlow flow_;
+  BreakdownTool breakdown_;
   bool unsaved_open_ = false;  // the prompt's popup is up
   bool show_shortcuts_ = false, show_about_ = false;
   bool quit_ = false;

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <string>
+
 namespace marionette::app {
 namespace {
 
@@ -49,6 +51,51 @@ void EditMenu(edit::Editor* editor, MenuChoice* choice) {
   ImGui::EndMenu();
 }
 
+void InterpolationItems(edit::Editor* editor, bool enabled) {
+  if (!ImGui::BeginMenu("Interpolation", enabled)) return;
+  using animation::Interpolation;
+  if (ImGui::MenuItem("Catmull-Rom")) editor->SetKeyInterpolation(Interpolation::kCatmullRom);
+  if (ImGui::MenuItem("Bézier")) editor->SetKeyInterpolation(Interpolation::kBezier);
+  if (ImGui::MenuItem("Linear")) editor->SetKeyInterpolation(Interpolation::kLinear);
+  if (ImGui::MenuItem("Step")) editor->SetKeyInterpolation(Interpolation::kStep);
+  ImGui::EndMenu();
+}
+
+void EaseItems(edit::Editor* editor, bool enabled) {
+  if (!ImGui::BeginMenu("Ease", enabled)) return;
+  if (ImGui::MenuItem("Ease In")) editor->ApplyEase(edit::EasePreset::kEaseIn);
+  if (ImGui::MenuItem("Ease Out")) editor->ApplyEase(edit::EasePreset::kEaseOut);
+  if (ImGui::MenuItem("Ease In-Out")) editor->ApplyEase(edit::EasePreset::kEaseInOut);
+  if (ImGui::MenuItem("Linear")) editor->ApplyEase(edit::EasePreset::kLinear);
+  ImGui::EndMenu();
+}
+
+void HandleTypeItems(edit::Editor* editor) {
+  if (!ImGui::BeginMenu("Handle Type", !editor->selection().graph.empty())) return;
+  for (const animation::HandleType type :
+       {animation::HandleType::kAutoClamped, animation::HandleType::kAuto,
+        animation::HandleType::kVector, animation::HandleType::kAligned,
+        animation::HandleType::kFree}) {
+    const std::string name(animation::HandleTypeName(type));
+    if (ImGui::MenuItem(name.c_str(), "V")) editor->SetGraphHandleType(type);
+  }
+  ImGui::EndMenu();
+}
+
+// The selected keys' interpolation, ease and handles (the dope sheet's or the graph editor's
+// selection), the breakdown and the graph editor.
+void KeyMenu(edit::Editor* editor, ViewOptions* view, MenuChoice* choice) {
+  if (!ImGui::BeginMenu("Key")) return;
+  const bool keys = !editor->SelectedKeys().empty();
+  InterpolationItems(editor, keys);
+  EaseItems(editor, keys);
+  HandleTypeItems(editor);
+  ImGui::Separator();
+  Item("Breakdown", "Shift+E", Action::kBreakdown, choice);
+  ImGui::MenuItem("Graph Editor", "Ctrl+Tab", &view->graph_editor);
+  ImGui::EndMenu();
+}
+
 void SkinningMenu(edit::Editor* editor) {
   if (!ImGui::BeginMenu("Skinning")) return;
   using skinning::SkinningMethod;
@@ -84,6 +131,7 @@ MenuChoice DrawMenuBar(edit::Editor* editor, ViewOptions* view, const RecentFile
   if (!ImGui::BeginMainMenuBar()) return choice;
   FileMenu(recent, &choice);
   EditMenu(editor, &choice);
+  KeyMenu(editor, view, &choice);
   ViewMenu(editor, view, &choice);
   if (ImGui::BeginMenu("Help")) {
     Item("Shortcuts", "F1", Action::kShowShortcuts, &choice);

@@ -9,7 +9,7 @@
 namespace marionette::app {
 namespace {
 
-constexpr std::array<Shortcut, 35> kShortcuts = {{
+constexpr std::array<Shortcut, 43> kShortcuts = {{
     {"I", "insert keys for the selected bones (all without a selection)", Action::kInsertKey},
     {"Alt+I", "delete the keys at the current frame", Action::kDeleteKey},
     {"Space", "play / pause", Action::kPlayPause},
@@ -35,6 +35,10 @@ constexpr std::array<Shortcut, 35> kShortcuts = {{
     {"Alt+O", "onion skin on / off", Action::kToggleOnionSkin},
     {"Alt+T", "motion trail on / off", Action::kToggleMotionTrail},
     {"Alt+K", "skinning: linear blend (LBS) / dual quaternion (DQS)", Action::kToggleSkinning},
+    {"Ctrl+Tab", "timeline: dope sheet / graph editor", Action::kToggleGraphEditor},
+    {"Shift+E",
+     "breakdown: blend the selected bones between the keys either side (mouse left / right)",
+     Action::kBreakdown},
     {"F1", "this list", Action::kShowShortcuts},
     {"Left click", "select a bone (Shift: add or remove)", Action::kNone},
     {"R", "rotate the active bone about the view axis, following the mouse", Action::kNone},
@@ -48,9 +52,17 @@ constexpr std::array<Shortcut, 35> kShortcuts = {{
     {"Middle drag / Alt+left drag", "orbit (Shift: pan)", Action::kNone},
     {"Wheel", "zoom", Action::kNone},
     {"Esc / right click", "cancel the drag or the rotate", Action::kNone},
+    {"G / S (graph editor)",
+     "move / scale the selected keys and handles with the mouse (Alt: no snapping to frames)",
+     Action::kNone},
+    {"V (graph editor)", "handle type of the selected keys and handles", Action::kNone},
+    {"T (graph editor)", "interpolation or ease preset of the selected keys", Action::kNone},
+    {"A / Alt+A (graph editor)", "select every key and handle / none", Action::kNone},
+    {"Home (graph editor)", "frame every curve", Action::kNone},
+    {"Wheel (graph editor)", "zoom the values (Ctrl+wheel: time)", Action::kNone},
 }};
 
-constexpr std::array<KeyBinding, 32> kBindings = {{
+constexpr std::array<KeyBinding, 34> kBindings = {{
     {GLFW_KEY_I, false, false, false, Action::kInsertKey},
     {GLFW_KEY_I, false, false, true, Action::kDeleteKey},
     {GLFW_KEY_SPACE, false, false, false, Action::kPlayPause},
@@ -83,6 +95,8 @@ constexpr std::array<KeyBinding, 32> kBindings = {{
     {GLFW_KEY_K, false, false, true, Action::kToggleSkinning},
     {GLFW_KEY_F1, false, false, false, Action::kShowShortcuts},
     {GLFW_KEY_HOME, false, false, false, Action::kFrameSelection},
+    {GLFW_KEY_TAB, true, false, false, Action::kToggleGraphEditor},
+    {GLFW_KEY_E, false, true, false, Action::kBreakdown},
 }};
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app/ui/dope_sheet_widget.h"
+#include "app/ui/graph_editor_widget.h"
 #include "app/ui/key_queue.h"
 #include "app/ui/panel_window.h"
 #include "app/ui/timeline_ruler.h"
@@ -21,6 +22,7 @@ constexpr float kRowHeight = 20.0F;
 constexpr float kKeyRadius = 5.0F;
 constexpr float kMinNameWidth = 90.0F;
 constexpr float kMaxNameWidth = 220.0F;
+constexpr float kGraphNameWidth = 150.0F;  // room for the channel check boxes
 constexpr float kNamePadding = 16.0F;
 constexpr float kPanPerWheelStep = 40.0F;
 constexpr float kZoomPerWheelStep = 1.25F;  // factor
@@ -113,7 +115,8 @@ bool MouseOver(const ImVec2& min, const ImVec2& max) {
 }
 
 // Wheel: rows; Ctrl+wheel: zoom around the mouse; Shift+wheel or a horizontal wheel: pan.
-void HandleWheel(const TimelineAreas& areas, view::TimelineLayout* layout, TimelineView* view) {
+void HandleWheel(const TimelineAreas& areas, view::TimelineLayout* layout, TimelineView* view,
+                 bool graph_editor) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!MouseOver(ImVec2(areas.sheet_min.x, areas.ruler_min.y), areas.sheet_max)) return;
   if (io.MouseWheel != 0 && io.KeyCtrl) {
@@ -121,7 +124,7 @@ void HandleWheel(const TimelineAreas& areas, view::TimelineLayout* layout, Timel
     layout->ZoomAround(x, std::pow(kZoomPerWheelStep, io.MouseWheel));
   } else if (io.MouseWheel != 0 && io.KeyShift) {
     layout->Pan(-io.MouseWheel * kPanPerWheelStep);
-  } else if (io.MouseWheel != 0) {
+  } else if (io.MouseWheel != 0 && !graph_editor) {  // the graph editor zooms its values
     view->first_row -= static_cast<int>(std::round(io.MouseWheel * kRowsPerWheelStep));
   }
   if (io.MouseWheelH != 0) layout->Pan(-io.MouseWheelH * kPanPerWheelStep);
@@ -153,12 +156,28 @@ RulerOnScreen& LastRuler() {
   return ruler;
 }
 
-void DrawTimelineContents(edit::Editor& editor) {
+// The "Dope Sheet" / "Graph" tabs in the names column's corner by the ruler.
+void DrawModeTabs(const TimelineAreas& areas, bool* graph_editor) {
+  ImGui::SetCursorScreenPos(ImVec2(areas.sheet_min.x + 2, areas.ruler_min.y + 1));
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4, 1));
+  for (const bool graph : {false, true}) {
+    if (graph) ImGui::SameLine(0, 2);
+    const bool active = *graph_editor == graph;
+    if (active)
+      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::SmallButton(graph ? "Graph" : "Dope Sheet")) *graph_editor = graph;
+    if (active) ImGui::PopStyleColor();
+  }
+  ImGui::PopStyleVar();
+}
+
+void DrawTimelineContents(edit::Editor& editor, bool* graph_editor) {
   DrawTimelineTransport(editor);
-  const TimelineAreas areas = LayOutAreas(NameColumnWidth(editor));
+  const TimelineAreas areas =
+      LayOutAreas(std::max(NameColumnWidth(editor), *graph_editor ? kGraphNameWidth : 0.0F));
   TimelineView view = LoadView();
   view::TimelineLayout layout = MakeLayout(editor, &view, areas);
-  HandleWheel(areas, &layout, &view);
+  HandleWheel(areas, &layout, &view, *graph_editor);
   const int rows = 1 + static_cast<int>(editor.document().state().clip.tracks.size());
   view.first_row = ClampFirstRow(view.first_row, rows, areas);
   layout.SetRows(areas.sheet_min.y, kRowHeight, view.first_row);
@@ -168,7 +187,19 @@ void DrawTimelineContents(edit::Editor& editor) {
   LastRuler() = {0.5 * (areas.ruler_min.y + areas.ruler_max.y), layout.FrameToX(0),
                  layout.pixels_per_frame()};
   DrawTimelineRuler(editor, layout, areas.ruler_min, areas.ruler_max);
-  DrawDopeSheet(editor, layout, areas.sheet_min, areas.sheet_max);
+  if (*graph_editor) {
+    const GraphEditorRequest request =
+        DrawGraphEditor(editor, layout, areas.sheet_min, areas.sheet_max);
+    if (request.frame_time) {
+      const double fps = editor.document().state().range.fps;
+      layout.Fit(request.start_seconds * fps, request.end_seconds * fps, kFitMarginFrames);
+      RememberLayout(layout, &view);
+      StoreView(view);
+    }
+  } else {
+    DrawDopeSheet(editor, layout, areas.sheet_min, areas.sheet_max);
+  }
+  DrawModeTabs(areas, graph_editor);
   DrawPlayhead(editor, layout, areas.ruler_min.y, areas.ruler_max.y, areas.sheet_max.y);
   HandleDeleteKeys(editor);
 }
@@ -177,10 +208,11 @@ void DrawTimelineContents(edit::Editor& editor) {
 
 RulerOnScreen LastRulerOnScreen() { return LastRuler(); }
 
-void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size) {
+void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size,
+                       bool* graph_editor) {
   constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
                                       ImGuiWindowFlags_NoScrollWithMouse;
-  if (BeginPanelWindow("Timeline", pos, size, kFlags)) DrawTimelineContents(editor);
+  if (BeginPanelWindow("Timeline", pos, size, kFlags)) DrawTimelineContents(editor, graph_editor);
   ImGui::End();
 }
 

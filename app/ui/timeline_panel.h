@@ -18,7 +18,13 @@ namespace marionette::app {
 // Ctrl, Alt or Super, and no text field active) deletes the selected keys. During a key drag, Esc
 // or a right click cancels it. The zoom, pan and row scroll are view state kept in the window's
 // ImGui storage; the view fits the playback range on first use and whenever the range changes.
-void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size);
+//
+// *graph_editor picks what fills the panel below the ruler: the dope sheet (false) or the graph
+// editor (true, graph_editor_widget.h); the "Dope Sheet" and "Graph" tabs at the top left switch
+// it, as Ctrl+Tab does (the application's shortcut). The graph editor's Home also fits the time
+// to its keys.
+void DrawTimelinePanel(edit::Editor& editor, const ImVec2& pos, const ImVec2& size,
+                       bool* graph_editor);
 
 // Where the last DrawTimelinePanel drew the ruler (window pixels), for tests that scrub with real
 // input: frame f is at x = frame0_x + f · pixels_per_frame, at height y.

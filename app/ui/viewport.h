@@ -38,6 +38,7 @@ struct ViewOptions {
   bool motion_trail = true;  // the active bone's tip over the range
   bool bones = true;
   bool grid = true;
+  bool graph_editor = false;  // the timeline shows the graph editor instead of the dope sheet
 };
 
 // Where an IK handle is drawn, for tests that drive the window with real input.

@@ -13,9 +13,10 @@ namespace {
 // The auto-clamped slope (AutoClampedSlope) of channel c at a key from the slopes of the segments
 // before and after it and the slope through its neighbours, as AutoClampedSlope computes them.
 double ClampedSlope(double before, double after, double through) {
-  if (before * after <= 0) return 0.0;
   const double limit = 3 * std::min(std::abs(before), std::abs(after));
-  return std::copysign(std::min(std::abs(through), limit), through);
+  const double signed_limit = through < 0 ? -limit : limit;
+  const double clamped = limit < std::abs(through) ? signed_limit : through;
+  return before * after <= 0 ? 0.0 : clamped;
 }
 
 // Segment k's handle offsets when the out-handles of key k and the in-handles of key k + 1 are
@@ -84,16 +85,13 @@ Vec3 BezierValue(const std::vector<Key>& keys, size_t k, double t) {
     const double h0 = a.time + offsets.dt, h1 = b.time + -1.0 * offsets.dt;
     if (HandleTimesWithinSpan(a.time, h0, h1, b.time)) {
       const Vec3 v0 = a.xzx + offsets.out_dv, v1 = b.xzx + offsets.in_dv;
-      BezierSegment segment{{a.time, a.xzx[0]}, {h0, v0[0]}, {h1, v1[0]}, {b.time, b.xzx[0]}};
+      const BezierSegment segment{{a.time, 0}, {h0, 0}, {h1, 0}, {b.time, 0}};
       const double s = ParameterAtTime(segment, t);
-      for (int c = 0; c < 3; ++c) {
-        segment.p0.value = a.xzx[c];
-        segment.h0.value = v0[c];
-        segment.h1.value = v1[c];
-        segment.p1.value = b.xzx[c];
-        value[c] = BezierValueAt(segment, s);
-      }
-      return value;
+      const Vec3 &x0 = a.xzx, &x3 = b.xzx;
+      const Vec3 ca = x3 - 3 * v1 + 3 * v0 - x0;
+      const Vec3 cb = 3 * v1 - 6 * v0 + 3 * x0;
+      const Vec3 cc = 3 * v0 - 3 * x0;
+      return ((ca * s + cb) * s + cc) * s + x0;
     }
   }
   double s = 0.0;

@@ -296,9 +296,12 @@ bool Editor::InsertKeys(bool all) {
 }
 
 bool Editor::DeleteSelectedKeys() {
-  const std::vector<KeyRef> keys = selection_.keys;
+  const std::vector<KeyRef> keys = SelectedKeys();
   const bool changed = Apply("Delete keys", [&](DocumentState* s) { DeleteKeys(s, keys); });
-  if (changed) selection_.keys.clear();
+  if (changed) {
+    selection_.keys.clear();
+    selection_.graph.clear();
+  }
   return changed;
 }
 

@@ -121,6 +121,7 @@ class Editor {
   // for every bone the unkeyed pose edit changed (an IK drag moves a whole chain while only the
   // dragged bone is selected: its key holds the whole pose the user sees).
   bool InsertKeys(bool all = false);
+  // Deletes SelectedKeys (the dope sheet's and the graph editor's).
   bool DeleteSelectedKeys();
   // The keys within half a frame of the playhead on the selected bones (all bones when none is
   // selected); selected keys elsewhere stay selected.

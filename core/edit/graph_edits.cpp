@@ -90,8 +90,18 @@ bool KeyIsMoved(const std::vector<MovedKey>& moved, const GraphPoint& point) {
   });
 }
 
-// Moves a handle; the segment it shapes becomes Bézier first when it is Catmull-Rom or linear
-// (the same curve), so a handle can be dragged on any key as on a Bézier one.
+// The segment starting at `segment` made Bézier (the same curve) when it is Catmull-Rom or
+// linear; false when it has no handles to shape (step).
+bool MakeBezier(std::span<Key> keys, size_t segment) {
+  if (keys[segment].interpolation == animation::Interpolation::kBezier) return true;
+  if (!animation::HasShapingHandles(keys[segment].interpolation)) return false;
+  animation::ConvertInterpolation(keys, segment, animation::Interpolation::kBezier);
+  return true;
+}
+
+// Moves a handle. The segments on both sides of its key become Bézier first when they are
+// Catmull-Rom or linear (the same curves), so a handle can be dragged on any key as on a Bézier
+// one, and the key's other side turns with it (auto handles become aligned).
 void MoveHandlePoint(DocumentState* state, const GraphPoint& point, const CurvePoint& target) {
   const std::optional<KeyPlace> place = FindAngleKey(&state->clip, point.bone, point.time);
   if (!place) return;
@@ -99,11 +109,9 @@ void MoveHandlePoint(DocumentState* state, const GraphPoint& point, const CurveP
   const size_t k = place->index;
   const bool in = point.part == GraphPart::kInHandle;
   if (in ? k == 0 : k + 1 >= keys.size()) return;  // no segment on that side
-  const size_t segment = in ? k - 1 : k;
-  if (keys[segment].interpolation != animation::Interpolation::kBezier) {
-    if (!animation::HasShapingHandles(keys[segment].interpolation)) return;
-    animation::ConvertInterpolation(keys, segment, animation::Interpolation::kBezier);
-  }
+  if (!MakeBezier(keys, in ? k - 1 : k)) return;
+  const bool has_other = in ? k + 1 < keys.size() : k > 0;
+  if (has_other) MakeBezier(keys, in ? k : k - 1);
   const Key& key = keys[k];
   animation::MoveHandle(keys, k, point.channel, SideOf(point.part),
                         {target.time - key.time, target.value - key.xzx[point.channel]});

@@ -80,8 +80,8 @@ TEST(GraphEdits, DraggingAHandleAlignsAndItsKeyFollowsAMove) {
   EXPECT_NEAR(state.clip.tracks[0].keys[1].handles[0].out.dt, 0.2, 1e-15);
 }
 
-// A Catmull-Rom key's handle is its tangent: dragging it makes that segment Bézier (starting
-// from the same curve) and leaves the Catmull-Rom segment on the other side as it was.
+// A Catmull-Rom key's handle is its tangent: dragging it makes the segments on both sides
+// Bézier, starting from the same curve, and the other side turns with it.
 TEST(GraphEdits, DraggingACatmullRomHandleMakesItsSegmentBezier) {
   DocumentState state = ThreeKeys();
   for (Key& key : state.clip.tracks[0].keys) key.interpolation = Interpolation::kCatmullRom;
@@ -93,7 +93,7 @@ TEST(GraphEdits, DraggingACatmullRomHandleMakesItsSegmentBezier) {
   EXPECT_DOUBLE_EQ(at.value, 30 - 10 * 0.5 / 3);
   PlaceGraphPoints(&state, {&handle, 1}, {{at}}, 0);  // grabbed, not moved: the same curve
   const std::vector<Key>& keys = state.clip.tracks[0].keys;
-  EXPECT_EQ(keys[0].interpolation, Interpolation::kCatmullRom);
+  EXPECT_EQ(keys[0].interpolation, Interpolation::kBezier);
   EXPECT_EQ(keys[1].interpolation, Interpolation::kBezier);
   for (int i = 0; i <= 20; ++i) {
     const double t = 0.05 * i;
@@ -102,10 +102,15 @@ TEST(GraphEdits, DraggingACatmullRomHandleMakesItsSegmentBezier) {
         << t;
   }
   PlaceGraphPoints(&state, {&handle, 1}, {{{at.time, at.value + 20}}}, 0);
-  EXPECT_NEAR(animation::SampleTrack(state.clip.tracks[0], 0.25)[1],
-              animation::SampleTrack(before.clip.tracks[0], 0.25)[1], 1e-12);
   EXPECT_GT(animation::SampleTrack(state.clip.tracks[0], 0.6)[1],
             animation::SampleTrack(before.clip.tracks[0], 0.6)[1] + 1);
+  EXPECT_LT(animation::SampleTrack(state.clip.tracks[0], 0.4)[1],  // the in-side dips
+            animation::SampleTrack(before.clip.tracks[0], 0.4)[1] - 1);
+  const animation::HandleOffset in_side =
+      animation::EffectiveHandle(state.clip.tracks[0].keys, 1, 1, animation::HandleSide::kIn);
+  const animation::HandleOffset out_side =
+      animation::EffectiveHandle(state.clip.tracks[0].keys, 1, 1, animation::HandleSide::kOut);
+  EXPECT_NEAR(in_side.dt * out_side.dv - in_side.dv * out_side.dt, 0, 1e-9);  // collinear
 }
 
 TEST(GraphEdits, HandleTypesOnKeysAndSides) {
