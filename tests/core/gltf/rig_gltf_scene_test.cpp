@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "core/animation/handle_edits.h"
 #include "core/animation/sample_track.h"
 #include "core/character/default_character.h"
 #include "core/gltf/gltf_evaluation.h"
@@ -123,6 +124,28 @@ TEST(RigGltfScene, TheRobotArmsClipComesBackAtEveryFrame) {
   ASSERT_TRUE(arm.ok()) << arm.error().message;
   ASSERT_FALSE(arm->clip.tracks.empty());
   const Reimport r = ExportAndCompare(arm->rig, arm->clip, {24.0, 0, 144}, "arm.glb");
+  EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);
+  EXPECT_LE(r.worst_vertex, 1e-4 * r.diagonal);
+}
+
+// Export bakes Bézier keys like the others: the arm's clip made Bézier, every key's out-handle
+// on θ1 dragged to a free, flat handle (an ease), still comes back at every frame.
+TEST(RigGltfScene, BezierKeysAreBakedLikeTheOthers) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  Result<io::RigFile> arm = io::ReadSeedRig(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  ASSERT_TRUE(arm.ok()) << arm.error().message;
+  animation::Clip clip = arm->clip;
+  for (animation::Track& track : clip.tracks) {
+    for (size_t k = 0; k < track.keys.size(); ++k) {
+      animation::ConvertInterpolation(track.keys, k, animation::Interpolation::kBezier);
+      animation::ChannelHandles& handles = track.keys[k].handles[0];
+      handles.out_type = animation::HandleType::kFree;
+      handles.out = {0.4, 0.0};
+    }
+  }
+  ASSERT_NE(animation::SampleTrack(clip.tracks[0], 0.3),
+            animation::SampleTrack(arm->clip.tracks[0], 0.3));
+  const Reimport r = ExportAndCompare(arm->rig, clip, {24.0, 0, 144}, "arm-bezier.glb");
   EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);
   EXPECT_LE(r.worst_vertex, 1e-4 * r.diagonal);
 }
