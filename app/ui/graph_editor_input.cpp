@@ -234,7 +234,7 @@ void StartMode(edit::Editor& editor, GraphViewState* state, const GraphScene& sc
 // Home: every shown point (keys and handles) in view, in value and time.
 GraphEditorRequest FrameAll(GraphViewState* state, const GraphScene& scene,
                             view::GraphLayout* layout, const ImVec2& min, const ImVec2& max) {
-  const std::vector<CurvePoint> shown = view::ShownPositions(scene.items, scene.normalisations);
+  const std::vector<CurvePoint> shown = scene.Extent();
   if (shown.empty()) return {};
   const view::GraphLayout framed =
       view::GraphLayout::FramedOn(shown, {ToPoint(min), ToPoint(max)}, kFrameMarginPx);
@@ -345,8 +345,13 @@ view::GraphLayout GraphViewState::Layout(const view::TimelineLayout& timeline,
   for (const view::GraphItem& item : scene.items) {
     if (bones.empty() || bones.back() != item.ref.bone) bones.push_back(item.ref.bone);
   }
+  for (const GraphCurve& curve : scene.curves) {
+    if (std::find(bones.begin(), bones.end(), curve.track->bone) == bones.end()) {
+      bones.push_back(curve.track->bone);
+    }
+  }
   const bool refit = bones != framed_bones || normalise != framed_normalised;
-  const std::vector<CurvePoint> shown = view::ShownPositions(scene.items, scene.normalisations);
+  const std::vector<CurvePoint> shown = scene.Extent();
   if (refit && !shown.empty()) {
     const view::GraphLayout framed =
         view::GraphLayout::FramedOn(shown, {ToPoint(min), ToPoint(max)}, kFrameMarginPx);
@@ -359,6 +364,28 @@ view::GraphLayout GraphViewState::Layout(const view::TimelineLayout& timeline,
   return view::GraphLayout(min.x, min.y, max.x - min.x, max.y - min.y, timeline.XToTime(min.x),
                            timeline.XToTime(max.x), v_min, v_max);
 }
+
+std::vector<CurvePoint> GraphScene::Extent() const {
+  std::vector<CurvePoint> points = view::ShownPositions(items, normalisations);
+  points.insert(points.end(), extra_extent.begin(), extra_extent.end());
+  return points;
+}
+
+namespace {
+
+// A read-only curve's values at 64 times over its keys, for framing (shown space).
+void AddCurveExtent(const GraphCurve& curve, std::vector<CurvePoint>* points) {
+  constexpr int kSamples = 64;
+  const std::vector<animation::Key>& keys = curve.track->keys;
+  const double t0 = keys.front().time, t1 = keys.back().time;
+  const view::GraphLayout unit(0, 0, kSamples, 1, t0, t0 < t1 ? t1 : t0 + 1, 0, 1);
+  for (const view::ScreenPoint& p :
+       view::CurvePolyline(*curve.track, curve.channel, unit, curve.normalisation)) {
+    points->push_back({unit.XToTime(p.x), unit.YToValue(p.y)});
+  }
+}
+
+}  // namespace
 
 GraphViewState& TheGraphViewState() {
   static GraphViewState state;
@@ -379,6 +406,7 @@ GraphScene BuildGraphScene(const edit::Editor& editor, const animation::Clip& cl
       const view::ChannelNormalisation normalisation =
           state.normalise ? view::CurveNormalisation(*track, c) : view::ChannelNormalisation{};
       scene.curves.push_back({track, c, normalisation, track->quaternion});
+      if (track->quaternion) AddCurveExtent(scene.curves.back(), &scene.extra_extent);
     }
     if (track->quaternion) {
       scene.notes.push_back(skeleton.bone(bone).name +

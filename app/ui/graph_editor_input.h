@@ -30,6 +30,10 @@ struct GraphScene {
   std::vector<view::ChannelNormalisation> normalisations;  // one per item, or none
   std::vector<GraphCurve> curves;
   std::vector<std::string> notes;  // why a curve is read-only
+  // What framing fits besides the items: read-only curves sampled at 64 times, shown space.
+  std::vector<animation::CurvePoint> extra_extent;
+  // The items' shown positions and extra_extent: what Home and the first view fit.
+  std::vector<animation::CurvePoint> Extent() const;
 };
 
 enum class GraphGesture {

@@ -9,6 +9,7 @@
 #include "core/animation/handle_edits.h"
 #include "core/animation/key_handles.h"
 #include "core/animation/sample_track.h"
+#include "core/kinematics/rotation_to_euler_angles.h"
 
 namespace marionette::view {
 namespace {
@@ -324,13 +325,22 @@ std::vector<ScreenPoint> CurvePolyline(const Track& track, int channel, const Gr
     points.push_back(layout.ToScreen({t, normalisation.Normalise(value)}));
   };
   size_t hint = 0, next_key = 0;
+  // A quaternion track's angles each nearest the previous sample's, so the curve does not jump
+  // by 360° (or to the other twist-bend-twist solution) where the principal angles would.
+  Vec3 previous = Vec3::Zero();
+  const auto value = [&](double t) {
+    if (!track.quaternion) return animation::SampleTrack(track, t, &hint)[channel];
+    previous = kinematics::RotationToEulerAngles(
+        animation::SampleTrackRotation(track, t).toRotationMatrix(), previous);
+    return previous[channel];
+  };
   for (const double t : PolylineTimes(track, layout)) {
     while (next_key < keys.size() && keys[next_key].time < t) ++next_key;
     const bool after_step = next_key > 0 && next_key < keys.size() && keys[next_key].time == t &&
                             keys[next_key - 1].interpolation == Interpolation::kStep;
     // A step segment holds its left key's value up to the next key.
-    if (after_step) append(t, animation::SampleTrack(track, keys[next_key - 1].time)[channel]);
-    append(t, animation::SampleTrack(track, t, &hint)[channel]);
+    if (after_step) append(t, value(keys[next_key - 1].time));
+    append(t, value(t));
   }
   return points;
 }

@@ -160,7 +160,8 @@ std::vector<int> ItemsInRect(std::span<const GraphItem> items, const GraphLayout
                              std::span<const ChannelNormalisation> normalisations, ScreenRect rect);
 
 // The screen polyline of `track`'s channel (0, 1, 2) across the layout's time span: samples
-// (animation::SampleTrack, so quaternion tracks too, as angles) about every 2 pixels from the
+// (animation::SampleTrack; a quaternion track's angles each taken nearest the previous sample's,
+// so its curves stay continuous) about every 2 pixels from the
 // left edge to the right edge, plus each key within the span at its exact time; a key after a
 // step segment adds the step's value first at its time, so the jump is vertical. Outside the
 // keys the line is flat (sampling clamps). Values shown through `normalisation`; x never

@@ -452,5 +452,24 @@ TEST(CurvePolyline, AQuaternionTrackAsAngles) {
   }
 }
 
+// Twist about x from 170° to 190° the short way: the principal angles would jump from 180 to
+// −180 halfway; the curve stays continuous instead.
+TEST(CurvePolyline, AQuaternionTrackStaysContinuousAcross180) {
+  Track track;
+  track.quaternion = true;
+  track.keys = {MakeKey(0, Vec3::Zero(), Interpolation::kLinear),
+                MakeKey(1, Vec3::Zero(), Interpolation::kLinear)};
+  const double a = 170 * std::numbers::pi / 360, b = 190 * std::numbers::pi / 360;
+  track.keys[0].rotation = Vec4(std::sin(a), 0, 0, std::cos(a));
+  track.keys[1].rotation = Vec4(std::sin(b), 0, 0, std::cos(b));
+  const GraphLayout layout(0, 0, 100, 100, 0, 1, 160, 200);  // 0.4 degrees per pixel
+  const std::vector<ScreenPoint> line = CurvePolyline(track, 0, layout);
+  ASSERT_GT(line.size(), 10u);
+  for (size_t i = 1; i < line.size(); ++i) {
+    EXPECT_LT(std::abs(line[i].y - line[i - 1].y), 5.0) << i;  // 2 px of time: 0.4° of twist
+  }
+  EXPECT_NEAR(layout.YToValue(line.back().y), 190, 1e-6);
+}
+
 }  // namespace
 }  // namespace marionette::view
