@@ -1,6 +1,8 @@
-// Catmull-Rom sampling throughput (DESIGN §2): a clip of 64 bones × 30 keys at non-uniform times,
-// one thread. Forward playback (t advancing by 1/60 s, the hinted SampleTrack, all 64 bones per
-// frame) and random seek (scrubbing: an independent random t per sample). docs/PERFORMANCE.md.
+// Keyframe sampling throughput (DESIGN §2): a clip of 64 bones × 30 keys at non-uniform times,
+// one thread, sampled as Catmull-Rom, as Bézier with the default auto-clamped handles and as
+// Bézier with free handles of random time extents. Forward playback (t advancing by 1/60 s, the
+// hinted SampleTrack, all 64 bones per frame) and random seek (scrubbing: an independent random t
+// per sample). docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "core/animation/catmull_rom.h"
+#include "core/animation/key_handles.h"
 #include "core/animation/sample_track.h"
 #include "core/animation/track.h"
 #include "core/base/math_types.h"
@@ -21,12 +24,26 @@ constexpr double kDuration = 6.0;  // seconds; every track's keys span [0, kDura
 constexpr double kFrame = 1.0 / 60.0;
 constexpr int kSeekSamples = 1 << 16;
 
+// How the clip's segments are interpolated. The key times and angles are the same for all three.
+enum class Curve {
+  kCatmullRom,
+  kBezierAutoClamped,  // kBezier keys with the default handles (auto-clamped on every side)
+  kBezierFree,         // kBezier keys with free handles of random offsets on every side
+};
+
 // Per track: key intervals uniform in [0.5, 1.5] (relative), scaled so the keys span
-// [0, kDuration]; angles uniform in [-180, 180) degrees; Catmull-Rom everywhere.
-animation::Clip MakeClip() {
+// [0, kDuration]; angles uniform in [-180, 180) degrees. Free handles (from their own generator,
+// so the keys do not change): per key and channel, the in-handle's dt uniform in [-span/2, 0]
+// and the out-handle's in [0, span/2], span being the segment on that side (an end key's missing
+// side takes the other side's), and dv uniform in [-60, 60] degrees; the channels' handle times
+// differ, so every channel solves its own time cubic.
+animation::Clip MakeClip(Curve curve) {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<double> interval(0.5, 1.5);
   std::uniform_real_distribution<double> degrees(-180.0, 180.0);
+  std::mt19937 handle_rng(4321);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> handle_degrees(-60.0, 60.0);
   animation::Clip clip;
   for (int b = 0; b < kBones; ++b) {
     animation::Track track;
@@ -37,22 +54,47 @@ animation::Clip MakeClip() {
       animation::Key key;
       key.time = times[k] * (kDuration / times[kKeys - 1]);
       key.xzx = Vec3(degrees(rng), degrees(rng), degrees(rng));
+      if (curve != Curve::kCatmullRom) key.interpolation = animation::Interpolation::kBezier;
       track.keys.push_back(key);
     }
     track.keys.back().time = kDuration;
+    if (curve == Curve::kBezierFree) {
+      const std::vector<animation::Key>& keys = track.keys;
+      for (size_t k = 0; k < keys.size(); ++k) {
+        const double before = k > 0 ? keys[k].time - keys[k - 1].time : keys[1].time - keys[0].time;
+        const double after =
+            k + 1 < keys.size() ? keys[k + 1].time - keys[k].time : keys[k].time - keys[k - 1].time;
+        for (animation::ChannelHandles& handles : track.keys[k].handles) {
+          handles.in_type = animation::HandleType::kFree;
+          handles.out_type = animation::HandleType::kFree;
+          handles.in = {-unit(handle_rng) * before / 2, handle_degrees(handle_rng)};
+          handles.out = {unit(handle_rng) * after / 2, handle_degrees(handle_rng)};
+        }
+      }
+    }
     clip.tracks.push_back(track);
   }
   return clip;
 }
 
-const animation::Clip& Clip() {
-  static const animation::Clip kClip = MakeClip();
-  return kClip;
+const animation::Clip& Clip(Curve curve) {
+  static const animation::Clip kCatmullRom = MakeClip(Curve::kCatmullRom);
+  static const animation::Clip kBezierAutoClamped = MakeClip(Curve::kBezierAutoClamped);
+  static const animation::Clip kBezierFree = MakeClip(Curve::kBezierFree);
+  switch (curve) {
+    case Curve::kCatmullRom:
+      return kCatmullRom;
+    case Curve::kBezierAutoClamped:
+      return kBezierAutoClamped;
+    case Curve::kBezierFree:
+      break;
+  }
+  return kBezierFree;
 }
 
 // Playback: one iteration plays the clip once, frame by frame, each track with its own hint.
-void BM_SamplePlayback(benchmark::State& state) {
-  const animation::Clip& clip = Clip();
+void BM_SamplePlayback(benchmark::State& state, Curve curve) {
+  const animation::Clip& clip = Clip(curve);
   const int frames = static_cast<int>(kDuration / kFrame) + 1;
   double difference = 0.0;  // hinted against plain sampling over one playback
   std::vector<size_t> check_hints(kBones, 0);
@@ -82,19 +124,26 @@ void BM_SamplePlayback(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * frames * kBones);
 }
 
-// Reference for a Catmull-Rom track at t inside its keys: the segment by std::upper_bound, then
-// CatmullRomSegment.
+// Reference for a track at t inside its keys: the segment by std::upper_bound, then
+// CatmullRomSegment, or for a Bézier segment each channel's ChannelSegment through SampleBezier.
 Vec3 ReferenceSample(const animation::Track& track, double t) {
   const auto after =
       std::upper_bound(track.keys.begin(), track.keys.end(), t,
                        [](double time, const animation::Key& key) { return time < key.time; });
   const size_t k = static_cast<size_t>(after - track.keys.begin()) - 1;
-  return animation::CatmullRomSegment(track.keys, k, t);
+  if (track.keys[k].interpolation != animation::Interpolation::kBezier) {
+    return animation::CatmullRomSegment(track.keys, k, t);
+  }
+  Vec3 value;
+  for (int c = 0; c < 3; ++c) {
+    value[c] = animation::SampleBezier(animation::ChannelSegment(track.keys, k, c), t);
+  }
+  return value;
 }
 
 // Scrubbing: every sample has its own random time in [0, kDuration] and no hint.
-void BM_SampleRandomSeek(benchmark::State& state) {
-  const animation::Clip& clip = Clip();
+void BM_SampleRandomSeek(benchmark::State& state, Curve curve) {
+  const animation::Clip& clip = Clip(curve);
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> time(0.0, kDuration);
   std::vector<double> times(kSeekSamples);
@@ -120,8 +169,12 @@ void BM_SampleRandomSeek(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kSeekSamples);
 }
 
-BENCHMARK(BM_SamplePlayback);
-BENCHMARK(BM_SampleRandomSeek);
+BENCHMARK_CAPTURE(BM_SamplePlayback, catmull_rom, Curve::kCatmullRom);
+BENCHMARK_CAPTURE(BM_SamplePlayback, bezier_auto_clamped, Curve::kBezierAutoClamped);
+BENCHMARK_CAPTURE(BM_SamplePlayback, bezier_free, Curve::kBezierFree);
+BENCHMARK_CAPTURE(BM_SampleRandomSeek, catmull_rom, Curve::kCatmullRom);
+BENCHMARK_CAPTURE(BM_SampleRandomSeek, bezier_auto_clamped, Curve::kBezierAutoClamped);
+BENCHMARK_CAPTURE(BM_SampleRandomSeek, bezier_free, Curve::kBezierFree);
 
 }  // namespace
 }  // namespace marionette

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/animation/catmull_rom.h"
 #include "core/animation/key_handles.h"
@@ -10,52 +11,39 @@
 namespace marionette::animation {
 namespace {
 
-// The auto-clamped slope (AutoClampedSlope) of channel c at a key from the slopes of the segments
-// before and after it and the slope through its neighbours, as AutoClampedSlope computes them.
-double ClampedSlope(double before, double after, double through) {
-  const double limit = 3 * std::min(std::abs(before), std::abs(after));
-  const double signed_limit = through < 0 ? -limit : limit;
-  const double clamped = limit < std::abs(through) ? signed_limit : through;
-  return before * after <= 0 ? 0.0 : clamped;
-}
-
-// Segment k's handle offsets when the out-handles of key k and the in-handles of key k + 1 are
-// auto-clamped on all three channels: EffectiveHandle's results, computed for the three channels
-// together so the segment slopes that neighbouring keys share are divided once. The out-handles
-// are (dt, out_dv), the in-handles (−dt, in_dv).
-struct AutoClampedOffsets {
-  double dt;
-  Vec3 out_dv;
-  Vec3 in_dv;
+// A key's time and its three values, θ1, θ2, θ3, in four lanes: the slopes of the three channels
+// between two keys are then one vector division (the first lane, time over time, is not used).
+struct Lanes {
+  double lane[4];
 };
 
-// Not inlined, so that adding the offsets to the keys' values rounds the products dt · slope
-// first, as ChannelSegment does (a fused multiply-add would round once).
-[[gnu::noinline]] AutoClampedOffsets SegmentAutoClampedOffsets(const std::vector<Key>& keys,
-                                                               size_t k) {
-  const size_t n = keys.size();
-  const Key &a = keys[k], &b = keys[k + 1];
-  const double third = (b.time - a.time) / 3;
-  const Vec3 slope = (b.xzx - a.xzx) / (b.time - a.time);  // segment k
-  Vec3 out_slope = Vec3::Zero(), in_slope = Vec3::Zero();  // the end keys' slopes are flat
-  if (k > 0) {
-    const Key& before = keys[k - 1];
-    const Vec3 before_slope = (a.xzx - before.xzx) / (a.time - before.time);
-    const Vec3 through = (b.xzx - before.xzx) / (b.time - before.time);
-    for (int c = 0; c < 3; ++c) out_slope[c] = ClampedSlope(before_slope[c], slope[c], through[c]);
-  }
-  if (k + 2 < n) {
-    const Key& after = keys[k + 2];
-    const Vec3 after_slope = (after.xzx - b.xzx) / (after.time - b.time);
-    const Vec3 through = (after.xzx - a.xzx) / (after.time - a.time);
-    for (int c = 0; c < 3; ++c) in_slope[c] = ClampedSlope(slope[c], after_slope[c], through[c]);
-  }
-  const double in_dt = -1.0 * third;
-  return {third, third * out_slope, in_dt * in_slope};
+Lanes TimeAndValues(const Key& key) { return {{key.time, key.xzx[0], key.xzx[1], key.xzx[2]}}; }
+
+// (a − b) / (a − b)[0], lane by lane: the slopes of the channels from key b to key a.
+Lanes Slopes(const Lanes& a, const Lanes& b) {
+  const double dt = a.lane[0] - b.lane[0];
+  Lanes out;
+  for (int i = 0; i < 4; ++i) out.lane[i] = (a.lane[i] - b.lane[i]) / dt;
+  return out;
 }
 
-// True when MonotoneInTime leaves the handle times t0 + out_dt and t1 + in_dt (and so the whole
-// segment) unchanged: ClampHandle's test on both handles and neither pointing backwards.
+// The auto-clamped slopes (AutoClampedSlope) at a key from the slopes of the segments before and
+// after it and the slope through its neighbours, lane by lane, with the same operations:
+// copysign(min(|through|, limit), through) is `through` itself or ±limit, and the branches are
+// selects because extrema come at random.
+Lanes ClampedSlopes(const Lanes& before, const Lanes& after, const Lanes& through) {
+  Lanes out;
+  for (int i = 0; i < 4; ++i) {
+    const double limit = 3 * std::min(std::abs(before.lane[i]), std::abs(after.lane[i]));
+    const double signed_limit = through.lane[i] < 0 ? -limit : limit;
+    const double clamped = limit < std::abs(through.lane[i]) ? signed_limit : through.lane[i];
+    out.lane[i] = before.lane[i] * after.lane[i] <= 0 ? 0.0 : clamped;
+  }
+  return out;
+}
+
+// True when MonotoneInTime leaves the handle times h0 (of key t0's out-handle) and h1 (of key
+// t1's in-handle) unchanged: ClampHandle's test on both handles, and neither points backwards.
 bool HandleTimesWithinSpan(double t0, double h0, double h1, double t1) {
   const double out_dt = h0 - t0, in_dt = h1 - t1;
   const bool h0_kept = std::abs(out_dt) <= (out_dt > 0 ? t1 - t0 : t0 - t0) || out_dt == 0;
@@ -63,37 +51,64 @@ bool HandleTimesWithinSpan(double t0, double h0, double h1, double t1) {
   return h0_kept && h1_kept && !(h0 < t0) && !(h1 > t1);
 }
 
+// True when the out-handles of `left` and the in-handles of `right` are auto-clamped on all three
+// channels (one branch for the six tests).
 bool AllAutoClamped(const Key& left, const Key& right) {
+  bool all = true;
   for (int c = 0; c < 3; ++c) {
-    if (left.handles[c].out_type != HandleType::kAutoClamped ||
-        right.handles[c].in_type != HandleType::kAutoClamped) {
-      return false;
-    }
+    all &= left.handles[c].out_type == HandleType::kAutoClamped;
+    all &= right.handles[c].in_type == HandleType::kAutoClamped;
   }
-  return true;
+  return all;
 }
 
-// The Bézier segments of the three channels at t: the time cubic is solved once when the
-// channels' handle times agree (always for computed handle types). When all of the segment's
-// handle sides are auto-clamped (the default), the handles are computed for the three channels
-// at once (the same values as ChannelSegment's).
-Vec3 BezierValue(const std::vector<Key>& keys, size_t k, double t) {
-  Vec3 value;
-  if (AllAutoClamped(keys[k], keys[k + 1])) {
-    const AutoClampedOffsets offsets = SegmentAutoClampedOffsets(keys, k);
-    const Key &a = keys[k], &b = keys[k + 1];
-    const double h0 = a.time + offsets.dt, h1 = b.time + -1.0 * offsets.dt;
-    if (HandleTimesWithinSpan(a.time, h0, h1, b.time)) {
-      const Vec3 v0 = a.xzx + offsets.out_dv, v1 = b.xzx + offsets.in_dv;
-      const BezierSegment segment{{a.time, 0}, {h0, 0}, {h1, 0}, {b.time, 0}};
-      const double s = ParameterAtTime(segment, t);
-      const Vec3 &x0 = a.xzx, &x3 = b.xzx;
-      const Vec3 ca = x3 - 3 * v1 + 3 * v0 - x0;
-      const Vec3 cb = 3 * v1 - 6 * v0 + 3 * x0;
-      const Vec3 cc = 3 * v0 - 3 * x0;
-      return ((ca * s + cb) * s + cc) * s + x0;
-    }
+// f · x lane by lane.
+Lanes Scaled(double f, const Lanes& x) {
+  Lanes out;
+  for (int i = 0; i < 4; ++i) out.lane[i] = f * x.lane[i];
+  return out;
+}
+
+// BezierValueAt at parameter s on the three channels of the segment from key a to key b whose
+// handles are the keys' values plus the offsets d0 (out of a) and d1 (into b), lane by lane (the
+// first lane is not used). Not inlined, so that the offsets, products dt · slope, are rounded
+// before they are added rather than fused into multiply-adds, as in ChannelSegment.
+[[gnu::noinline]] Vec3 CubicValue(const Key& a, const Lanes& d0, const Key& b, const Lanes& d1,
+                                  double s) {
+  const Lanes p0 = TimeAndValues(a), p1 = TimeAndValues(b);
+  Lanes value;
+  for (int i = 0; i < 4; ++i) {
+    const double x0 = p0.lane[i], x1 = x0 + d0.lane[i], x3 = p1.lane[i], x2 = x3 + d1.lane[i];
+    const double ca = x3 - 3 * x2 + 3 * x1 - x0, cb = 3 * x2 - 6 * x1 + 3 * x0,
+                 cc = 3 * x1 - 3 * x0;
+    value.lane[i] = ((ca * s + cb) * s + cc) * s + x0;
   }
+  return Vec3(value.lane[1], value.lane[2], value.lane[3]);
+}
+
+// ParameterAtTime(segment, t) for a segment with key times t0 < t1 and handle times h0, h1 that
+// MonotoneInTime leaves unchanged, so that h0 − t0 and h1 − t0 lie within [0, t1 − t0] up to
+// rounding. It takes ParameterAtTime's linear path, (t − t0) / (t1 − t0), when the time cubic's
+// s³ and s² coefficients are within ParameterAtTime's tolerance less 1e-14 / 2 · (t1 − t0)
+// (22 ε (t1 − t0)): computed in another order they differ from ParameterAtTime's by at most
+// 11 ε (t1 − t0), so ParameterAtTime takes its linear path too. Otherwise it calls ParameterAtTime.
+double LinearParameterAtTime(double t0, double h0, double h1, double t1, double t) {
+  if (t <= t0) return 0;
+  if (t >= t1) return 1;
+  const double span = t1 - t0, x1 = h0 - t0, x2 = h1 - t0;
+  const double a = span - 3 * x2 + 3 * x1, b = 3 * x2 - 6 * x1;
+  const double tolerance =
+      8 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::abs(t1)) + 0.5e-14 * span;
+  if (std::abs(a) <= tolerance && std::abs(b) <= tolerance) {
+    return std::clamp((t - t0) / span, 0.0, 1.0);
+  }
+  return ParameterAtTime({{t0, 0}, {h0, 0}, {h1, 0}, {t1, 0}}, t);
+}
+
+// The Bézier segments of the three channels at t, each from ChannelSegment: the time cubic is
+// solved once when the channels' handle times agree (always for computed handle types).
+[[gnu::noinline]] Vec3 ChannelSegmentsValue(const std::vector<Key>& keys, size_t k, double t) {
+  Vec3 value;
   double s = 0.0;
   BezierSegment previous{};
   for (int c = 0; c < 3; ++c) {
@@ -105,6 +120,34 @@ Vec3 BezierValue(const std::vector<Key>& keys, size_t k, double t) {
     previous = segment;
   }
   return value;
+}
+
+// Segment k's value at t by its Bézier segments, as ChannelSegmentsValue. When the out-handles of
+// key k and the in-handles of key k + 1 are auto-clamped on all three channels (the default), the
+// three channels are computed together, with the operations of ChannelSegment, ParameterAtTime
+// and BezierValueAt, so the same result: the segment slopes that neighbouring keys share are
+// divided once, and each division is one vector operation for the three channels. Neither
+// function is inlined into SampleTrack, whose other interpolations need none of their registers.
+[[gnu::noinline]] Vec3 BezierValue(const std::vector<Key>& keys, size_t k, double t) {
+  const Key &a = keys[k], &b = keys[k + 1];
+  if (!AllAutoClamped(a, b)) return ChannelSegmentsValue(keys, k, t);
+  const Lanes p0 = TimeAndValues(a), p1 = TimeAndValues(b);
+  const Lanes segment = Slopes(p1, p0);
+  const double third = (b.time - a.time) / 3;  // both handles' time extent
+  Lanes out_slope{}, in_slope{};               // flat at the end keys
+  if (k > 0) {
+    const Lanes before = TimeAndValues(keys[k - 1]);
+    out_slope = ClampedSlopes(Slopes(p0, before), segment, Slopes(p1, before));
+  }
+  if (k + 2 < keys.size()) {
+    const Lanes after = TimeAndValues(keys[k + 2]);
+    in_slope = ClampedSlopes(segment, Slopes(after, p1), Slopes(after, p0));
+  }
+  const double in_dt = -1.0 * third;
+  const double h0 = a.time + third, h1 = b.time + in_dt;
+  if (!HandleTimesWithinSpan(a.time, h0, h1, b.time)) return ChannelSegmentsValue(keys, k, t);
+  const double s = LinearParameterAtTime(a.time, h0, h1, b.time, t);
+  return CubicValue(a, Scaled(third, out_slope), b, Scaled(in_dt, in_slope), s);
 }
 
 // Value inside segment k (t_k ≤ t ≤ t_{k+1}) by the left key's interpolation.
