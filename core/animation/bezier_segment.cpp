@@ -4,7 +4,6 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace marionette::animation {
 namespace {
@@ -20,49 +19,24 @@ Cubic PowerForm(double x0, double x1, double x2, double x3) {
   return {x3 - 3 * x2 + 3 * x1 - x0, 3 * x2 - 6 * x1 + 3 * x0, 3 * x1 - 3 * x0, x0};
 }
 
-// Up to three roots of a cubic in [0, 1], without allocating.
-struct Roots {
-  double s[3] = {0, 0, 0};
-  int count = 0;
-  void Add(double root) {
-    if (root >= -1e-9 && root <= 1 + 1e-9) s[count++] = std::clamp(root, 0.0, 1.0);
+// The s in [0, 1] where the increasing cubic `time` (time since t0 as a function of s) equals
+// `target`: Newton's method from `guess`, kept inside a bracket that every step narrows, with a
+// bisection whenever a Newton step would leave it (a flat spot, or a step too long). It stops
+// when the residual is within the rounding of evaluating the cubic, or the bracket can narrow no
+// further, so the root is found to rounding, whatever the handles.
+double SolveIncreasing(const Cubic& time, double target, double guess, double tolerance) {
+  double lo = 0.0, hi = 1.0, s = guess;
+  for (int i = 0; i < 100; ++i) {
+    const double f = time.At(s) - target;
+    if (std::abs(f) <= tolerance) return s;
+    (f > 0 ? hi : lo) = s;
+    const double slope = time.Slope(s);
+    double next = slope > 0 ? s - f / slope : lo - 1;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next == s || hi - lo <= std::numeric_limits<double>::epsilon()) return s;
+    s = next;
   }
-};
-
-// The roots of a s³ + b s² + c s + d in [0, 1] (with a little slack), closed form.
-Roots RootsInUnit(const Cubic& q) {
-  constexpr double kTiny = 1e-14;
-  Roots roots;
-  const double scale = std::max({std::abs(q.a), std::abs(q.b), std::abs(q.c), 1e-300});
-  if (std::abs(q.a) <= kTiny * scale) {  // quadratic or linear
-    if (std::abs(q.b) <= kTiny * scale) {
-      if (q.c != 0) roots.Add(-q.d / q.c);
-    } else {
-      const double disc = q.c * q.c - 4 * q.b * q.d;
-      if (disc >= 0) {
-        const double r = std::sqrt(disc);
-        roots.Add((-q.c + r) / (2 * q.b));
-        roots.Add((-q.c - r) / (2 * q.b));
-      }
-    }
-    return roots;
-  }
-  // The depressed cubic s = y − b/3a: y³ + p y + r = 0.
-  const double b = q.b / q.a, c = q.c / q.a, d = q.d / q.a;
-  const double p = c - b * b / 3, r = 2 * b * b * b / 27 - b * c / 3 + d;
-  const double disc = r * r / 4 + p * p * p / 27;
-  if (disc > 0) {
-    const double u = std::cbrt(-r / 2 + std::sqrt(disc)), v = std::cbrt(-r / 2 - std::sqrt(disc));
-    roots.Add(u + v - b / 3);
-  } else if (p == 0) {
-    roots.Add(-b / 3);
-  } else {  // three real roots
-    const double m = 2 * std::sqrt(-p / 3);
-    const double theta = std::acos(std::clamp(3 * r / (p * m), -1.0, 1.0)) / 3;
-    for (int k = 0; k < 3; ++k)
-      roots.Add(m * std::cos(theta - 2 * std::numbers::pi * k / 3) - b / 3);
-  }
-  return roots;
+  return s;
 }
 
 // `handle` moved toward `key` along their line until its time is within [lo, hi].
@@ -101,15 +75,9 @@ double ParameterAtTime(const BezierSegment& segment, double t) {
   if (std::abs(time.a) <= rounding + 1e-14 * span && std::abs(time.b) <= rounding + 1e-14 * span) {
     return std::clamp((t - t0) / span, 0.0, 1.0);
   }
-  const Cubic shifted{time.a, time.b, time.c, time.d - (t - t0)};
-  const Roots roots = RootsInUnit(shifted);
-  double s = roots.count == 0 ? (t - t0) / span : roots.s[0];
-  for (int i = 1; i < roots.count; ++i) {
-    if (std::abs(shifted.At(roots.s[i])) < std::abs(shifted.At(s))) s = roots.s[i];
-  }
-  const double slope = time.Slope(s);
-  if (slope > 0) s = std::clamp(s - shifted.At(s) / slope, 0.0, 1.0);  // rounding only
-  return s;
+  // The residual's rounding: a few units in the last place of the largest term.
+  const double tolerance = 4 * std::numeric_limits<double>::epsilon() * span;
+  return SolveIncreasing(time, t - t0, std::clamp((t - t0) / span, 0.0, 1.0), tolerance);
 }
 
 double SampleBezier(const BezierSegment& segment, double t) {

@@ -24,9 +24,11 @@ struct BezierSegment {
 // for time to rise with s (the derivative's Bernstein coefficients a, b, c have b ≥ −√(ac)).
 BezierSegment MonotoneInTime(const BezierSegment& segment);
 
-// The s in [0, 1] where the segment's time is t (t clamped to [t0, t1]), from the closed-form
-// roots of the time cubic (then one Newton step against rounding); the segment must be
-// MonotoneInTime and p0.time < p1.time.
+// The s in [0, 1] where the segment's time is t (t clamped to [t0, t1]): the root of the time
+// cubic, to rounding (no fixed steps): directly when the handles sit at the thirds of the span
+// (time linear in s), else by Newton's method safeguarded with bisection on the increasing cubic
+// (a bracket that every step narrows), from the linear guess. The segment must be MonotoneInTime
+// and p0.time < p1.time.
 double ParameterAtTime(const BezierSegment& segment, double t);
 
 // The value at time t: the segment at ParameterAtTime(t); p0's value before t0, p1's after t1.
