@@ -131,6 +131,16 @@ void DrawPoints(const GraphScene& scene, const view::GraphLayout& layout,
   }
 }
 
+// While a box is dragged, what it would select: the points inside (added to the selection with
+// Shift, instead of it without).
+void ShowBoxSelection(const GraphScene& scene, const view::GraphLayout& layout,
+                      const view::ScreenRect& box, std::vector<bool>* selected) {
+  if (!ImGui::GetIO().KeyShift) selected->assign(selected->size(), false);
+  for (const int i : view::ItemsInRect(scene.items, layout, scene.normalisations, box)) {
+    (*selected)[static_cast<size_t>(i)] = true;
+  }
+}
+
 void DrawBox(const view::ScreenRect& box) {
   const ImVec2 a(static_cast<float>(std::min(box.a.x, box.b.x)),
                  static_cast<float>(std::min(box.a.y, box.b.y)));
@@ -203,7 +213,8 @@ GraphEditorRequest DrawGraphEditor(edit::Editor& editor, const view::TimelineLay
   // Drawn as the clip is after this frame's edits.
   const animation::Clip after = DisplayClip(editor.document().state().clip);
   scene = BuildGraphScene(editor, after, state);
-  const std::vector<bool> selected = SelectedItems(editor, scene);
+  std::vector<bool> selected = SelectedItems(editor, scene);
+  if (state.Boxing()) ShowBoxSelection(scene, graph, state.Box(max), &selected);
   DrawBackground(editor, graph, curves_min, max);
   ImGui::GetWindowDrawList()->PushClipRect(curves_min, max, true);
   DrawCurves(scene, graph);
