@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/base/printable_text.h"
 #include "core/base/result.h"
 #include "core/io/write_file_atomic.h"
 
@@ -22,7 +23,7 @@ std::string ExitCodesText() {
 }
 
 int ReportError(const std::string& verb, const std::string& message, int exit_code) {
-  std::cerr << Prefix(verb) << message << "\n";
+  std::cerr << Prefix(verb) << PrintableText(message) << "\n";
   return exit_code;
 }
 
@@ -31,7 +32,9 @@ int UsageError(const std::string& verb, const std::string& message) {
   return ReportError(verb, message + " (see " + command + " --help)");
 }
 
-void Warn(const std::string& message) { std::cerr << "warning: " << message << "\n"; }
+void Warn(const std::string& message) {
+  std::cerr << "warning: " << PrintableText(message) << "\n";
+}
 
 int WriteOutput(const std::string& verb, const std::string& output, const std::string& text) {
   if (output == "-") {

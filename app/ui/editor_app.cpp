@@ -17,6 +17,7 @@
 #include "app/ui/status_bar.h"
 #include "app/ui/timeline_panel.h"
 #include "core/base/error_location.h"
+#include "core/base/printable_text.h"
 #include "core/edit/open_document.h"
 #include "core/io/keyframe_file.h"
 
@@ -357,7 +358,7 @@ void EditorApp::DrawMessageModal() {
   if (!flow_.message().empty() && !ImGui::IsPopupOpen(kPopup)) ImGui::OpenPopup(kPopup);
   if (!ImGui::BeginPopupModal(kPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 45);
-  ImGui::TextUnformatted(flow_.message().c_str());
+  ImGui::TextUnformatted(PrintableText(flow_.message()).c_str());
   ImGui::PopTextWrapPos();
   if (ImGui::Button("OK") || PressedThisFrame(GLFW_KEY_ENTER) ||
       PressedThisFrame(GLFW_KEY_ESCAPE)) {

@@ -19,6 +19,7 @@
 #include "app/ui/default_character_path.h"
 #include "app/ui/editor_app.h"
 #include "app/ui/key_queue.h"
+#include "core/base/printable_text.h"
 #include "core/edit/open_document.h"
 #include "core/io/write_file_atomic.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -191,11 +192,11 @@ int RunEditorWindow(const std::string& file_or_empty, const WindowOptions& optio
   const std::string file = file_or_empty.empty() ? DefaultCharacterPath() : file_or_empty;
   Result<edit::OpenedDocument> opened = edit::OpenDocument(file);
   if (!opened.ok()) {
-    std::fprintf(stderr, "marionette: %s\n", opened.error().message.c_str());
+    std::fprintf(stderr, "marionette: %s\n", PrintableText(opened.error().message).c_str());
     return 2;
   }
   for (const std::string& warning : opened->warnings) {
-    std::fprintf(stderr, "marionette: warning: %s\n", warning.c_str());
+    std::fprintf(stderr, "marionette: warning: %s\n", PrintableText(warning).c_str());
   }
   if (glfwInit() == GLFW_FALSE) {
     std::fprintf(stderr, "%s\n", kNoWindowMessage);
@@ -212,7 +213,7 @@ int RunEditorWindow(const std::string& file_or_empty, const WindowOptions& optio
   {
     Result<std::unique_ptr<EditorApp>> app = EditorApp::Create(window, std::move(opened->document));
     if (!app.ok()) {
-      std::fprintf(stderr, "marionette: %s\n", app.error().message.c_str());
+      std::fprintf(stderr, "marionette: %s\n", PrintableText(app.error().message).c_str());
       code = 1;
     } else if (options.benchmark_frames > 0) {
       RunBenchmark(window, **app, options.benchmark_frames);
