@@ -10,6 +10,7 @@
 #include "app/tools/item_drag.h"
 #include "app/ui/key_diamond.h"
 #include "app/ui/key_queue.h"
+#include "app/ui/selection_box.h"
 #include "core/view/dope_sheet.h"
 
 namespace marionette::app {
@@ -24,8 +25,6 @@ constexpr ImU32 kSelectedRowColor = IM_COL32(255, 170, 40, 28);
 constexpr ImU32 kNameColor = IM_COL32(200, 200, 205, 255);
 constexpr ImU32 kSelectedNameColor = IM_COL32(255, 190, 90, 255);
 constexpr ImU32 kHintColor = IM_COL32(140, 140, 150, 255);
-constexpr ImU32 kBoxFillColor = IM_COL32(90, 150, 255, 40);
-constexpr ImU32 kBoxEdgeColor = IM_COL32(90, 150, 255, 200);
 constexpr float kNameInset = 6.0F;  // screen pixels from the sheet's left edge
 
 // What the left mouse button is doing in the time area, kept in the window's ImGui storage.
@@ -256,15 +255,6 @@ void DrawDiamonds(const view::TimelineLayout& layout, const view::DopeSheet& she
   draw_list->PopClipRect();
 }
 
-void DrawBox(const view::ScreenRect& box) {
-  const ImVec2 a(static_cast<float>(std::min(box.a.x, box.b.x)),
-                 static_cast<float>(std::min(box.a.y, box.b.y)));
-  const ImVec2 b(static_cast<float>(std::max(box.a.x, box.b.x)),
-                 static_cast<float>(std::max(box.a.y, box.b.y)));
-  ImGui::GetWindowDrawList()->AddRectFilled(a, b, kBoxFillColor);
-  ImGui::GetWindowDrawList()->AddRect(a, b, kBoxEdgeColor);
-}
-
 }  // namespace
 
 void DrawDopeSheet(edit::Editor& editor, const view::TimelineLayout& layout, const ImVec2& min,
@@ -283,7 +273,7 @@ void DrawDopeSheet(edit::Editor& editor, const view::TimelineLayout& layout, con
   const std::vector<KeyRef> shown =
       boxing ? BoxSelection(editor, layout, sheet, box) : editor.selection().keys;
   DrawDiamonds(layout, sheet, view::SelectedDiamonds(sheet, shown), time_min, max);
-  if (boxing) DrawBox(box);
+  if (boxing) DrawSelectionBox(box);
   if (sheet.keys.empty()) {
     ImGui::GetWindowDrawList()->AddText(
         ImVec2(time_min.x + kNameInset, static_cast<float>(layout.RowTop(0)) + 2.0F), kHintColor,

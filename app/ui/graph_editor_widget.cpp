@@ -13,6 +13,7 @@
 
 #include "app/ui/graph_editor_input.h"
 #include "app/ui/key_diamond.h"
+#include "app/ui/selection_box.h"
 #include "core/animation/lossless_angle_track.h"
 
 namespace marionette::app {
@@ -31,8 +32,6 @@ constexpr ImU32 kNameColor = IM_COL32(200, 200, 205, 255);
 constexpr ImU32 kHintColor = IM_COL32(140, 140, 150, 255);
 constexpr ImU32 kNoteColor = IM_COL32(230, 190, 110, 255);
 constexpr ImU32 kHandleLineColor = IM_COL32(200, 200, 200, 110);
-constexpr ImU32 kBoxFillColor = IM_COL32(90, 150, 255, 40);
-constexpr ImU32 kBoxEdgeColor = IM_COL32(90, 150, 255, 200);
 // θ1, θ2, θ3 as Blender colours X, Y, Z.
 constexpr std::array<ImU32, 3> kChannelColors = {
     IM_COL32(235, 90, 90, 255), IM_COL32(120, 210, 90, 255), IM_COL32(90, 150, 255, 255)};
@@ -48,10 +47,13 @@ std::vector<GraphPointOnScreen>& LastPoints() {
   return points;
 }
 
-// The clip as the graph editor shows it: quaternion tracks that angle keys represent exactly
-// replaced by those angle tracks (graph_edits.h edits them the same way).
-animation::Clip DisplayClip(const animation::Clip& clip) {
-  animation::Clip shown = clip;
+// The tracks the graph editor shows (the selected bones'), with quaternion tracks that angle keys
+// represent exactly replaced by those angle tracks (graph_edits.h edits them the same way).
+animation::Clip DisplayClip(const animation::Clip& clip, const std::vector<int>& bones) {
+  animation::Clip shown;
+  for (const int bone : bones) {
+    if (const animation::Track* track = clip.FindTrack(bone)) shown.tracks.push_back(*track);
+  }
   for (animation::Track& track : shown.tracks) {
     if (!track.quaternion) continue;
     if (std::optional<animation::Track> angles = animation::LosslessAngleTrack(track)) {
@@ -141,15 +143,6 @@ void ShowBoxSelection(const GraphScene& scene, const view::GraphLayout& layout,
   }
 }
 
-void DrawBox(const view::ScreenRect& box) {
-  const ImVec2 a(static_cast<float>(std::min(box.a.x, box.b.x)),
-                 static_cast<float>(std::min(box.a.y, box.b.y)));
-  const ImVec2 b(static_cast<float>(std::max(box.a.x, box.b.x)),
-                 static_cast<float>(std::max(box.a.y, box.b.y)));
-  ImGui::GetWindowDrawList()->AddRectFilled(a, b, kBoxFillColor);
-  ImGui::GetWindowDrawList()->AddRect(a, b, kBoxEdgeColor);
-}
-
 // The names column: Normalise, then each shown bone with a check box per channel.
 void DrawChannelList(const edit::Editor& editor, GraphViewState* state, const ImVec2& min,
                      float width) {
@@ -206,12 +199,14 @@ GraphEditorRequest DrawGraphEditor(edit::Editor& editor, const view::TimelineLay
   const ImVec2 curves_min(static_cast<float>(layout.x0()), min.y);
   GraphViewState& state = TheGraphViewState();
   if (max.x <= curves_min.x + 1 || max.y <= min.y + 1) return {};
-  const animation::Clip shown_clip = DisplayClip(editor.document().state().clip);
+  const animation::Clip shown_clip =
+      DisplayClip(editor.document().state().clip, editor.selection().bones);
   GraphScene scene = BuildGraphScene(editor, shown_clip, state);
   view::GraphLayout graph = state.Layout(layout, scene, curves_min, max);
   GraphEditorRequest request = HandleGraphInput(editor, &state, scene, &graph, curves_min, max);
   // Drawn as the clip is after this frame's edits.
-  const animation::Clip after = DisplayClip(editor.document().state().clip);
+  const animation::Clip after =
+      DisplayClip(editor.document().state().clip, editor.selection().bones);
   scene = BuildGraphScene(editor, after, state);
   std::vector<bool> selected = SelectedItems(editor, scene);
   if (state.Boxing()) ShowBoxSelection(scene, graph, state.Box(max), &selected);
@@ -219,7 +214,7 @@ GraphEditorRequest DrawGraphEditor(edit::Editor& editor, const view::TimelineLay
   ImGui::GetWindowDrawList()->PushClipRect(curves_min, max, true);
   DrawCurves(scene, graph);
   DrawPoints(scene, graph, selected);
-  if (state.Boxing()) DrawBox(state.Box(max));
+  if (state.Boxing()) DrawSelectionBox(state.Box(max));
   DrawNotes(scene, curves_min);
   ImGui::GetWindowDrawList()->PopClipRect();
   DrawChannelList(editor, &state, min, curves_min.x - min.x);

@@ -18,10 +18,6 @@ HandleSide Twin(HandleSide side) {
   return side == HandleSide::kIn ? HandleSide::kOut : HandleSide::kIn;
 }
 
-bool IsComputed(HandleType type) {
-  return type != HandleType::kAligned && type != HandleType::kFree;
-}
-
 // The side's dt on its own side of the key: ≤ 0 in, ≥ 0 out.
 HandleOffset OnItsSide(HandleOffset offset, HandleSide side) {
   if (side == HandleSide::kIn ? offset.dt > 0 : offset.dt < 0) offset.dt = 0;
@@ -74,7 +70,7 @@ void SetSides(std::span<Key> keys, size_t k, HandleSide side, HandleType type) {
 void SetHandleType(std::span<Key> keys, size_t k, int channel, HandleSide side, HandleType type) {
   assert(k < keys.size() && channel >= 0 && channel < 3);
   ChannelHandles* handles = &keys[k].handles[channel];
-  if (IsComputed(type)) {
+  if (IsComputedHandle(type)) {
     TypeOf(handles, side) = type;
     OffsetOf(handles, side) = {};
     return;

@@ -7,11 +7,6 @@
 namespace marionette::animation {
 namespace {
 
-bool IsComputed(HandleType type) {
-  return type == HandleType::kAutoClamped || type == HandleType::kAuto ||
-         type == HandleType::kVector;
-}
-
 double Value(std::span<const Key> keys, size_t k, int channel) { return keys[k].xzx[channel]; }
 
 // A third of the segment on `side` of key k (seconds, > 0), the other side's for an end key, 0
@@ -69,11 +64,16 @@ HandleOffset AlignedOffset(std::span<const Key> keys, size_t k, HandleSide side,
 HandleOffset OwnOffset(std::span<const Key> keys, size_t k, int channel, HandleSide side) {
   const ChannelHandles& handles = keys[k].handles[channel];
   const HandleType type = side == HandleSide::kIn ? handles.in_type : handles.out_type;
-  if (IsComputed(type)) return ComputedOffset(keys, k, channel, side, type);
+  if (IsComputedHandle(type)) return ComputedOffset(keys, k, channel, side, type);
   return side == HandleSide::kIn ? handles.in : handles.out;
 }
 
 }  // namespace
+
+bool IsComputedHandle(HandleType type) {
+  return type == HandleType::kAutoClamped || type == HandleType::kAuto ||
+         type == HandleType::kVector;
+}
 
 HandleOffset EffectiveHandle(std::span<const Key> keys, size_t k, int channel, HandleSide side) {
   assert(k < keys.size() && channel >= 0 && channel < 3);

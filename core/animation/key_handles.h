@@ -28,6 +28,10 @@ namespace marionette::animation {
 
 enum class HandleSide { kIn, kOut };
 
+// Whether sides of this type are computed from the keys (auto-clamped, auto, vector) rather than
+// kept as stored (aligned, free).
+bool IsComputedHandle(HandleType type);
+
 // The offset of one side of key k's handle on `channel` (seconds, degrees), as described above.
 HandleOffset EffectiveHandle(std::span<const Key> keys, size_t k, int channel, HandleSide side);
 

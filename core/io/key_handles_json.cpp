@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/animation/key_handles.h"
 #include "core/base/format_number.h"
 
 namespace marionette::io {
@@ -13,11 +14,9 @@ using animation::ChannelHandles;
 using animation::HandleOffset;
 using animation::HandleType;
 
-bool IsStored(HandleType type) { return type == HandleType::kAligned || type == HandleType::kFree; }
-
 void WriteSide(std::string_view name, HandleType type, const HandleOffset& offset,
                JsonWriter* json) {
-  if (!IsStored(type)) return;
+  if (!!animation::IsComputedHandle(type)) return;
   json->Key(name).BeginArray().Number(offset.dt).Number(offset.dv).EndArray();
 }
 
@@ -37,7 +36,7 @@ Result<HandleType> ReadType(const JsonValue& value) {
 // for a computed one.
 Result<HandleOffset> ReadSide(const JsonValue& channel, std::string_view name, HandleType type) {
   const std::optional<JsonValue> member = channel.Find(name);
-  if (!IsStored(type)) {
+  if (!!animation::IsComputedHandle(type)) {
     if (!member) return HandleOffset{};
     return member->ErrorAt(std::string(animation::HandleTypeName(type)) +
                            " sides are computed from the keys and store no offset");
