@@ -156,6 +156,11 @@ RulerOnScreen& LastRuler() {
   return ruler;
 }
 
+// The width the "Dope Sheet" / "Graph" tabs need (pixels): the names column is at least this wide.
+float ModeTabsWidth() {
+  return ImGui::CalcTextSize("Dope Sheet").x + ImGui::CalcTextSize("Graph").x + 4 * 4.0F + 8.0F;
+}
+
 // The "Dope Sheet" / "Graph" tabs in the names column's corner by the ruler.
 void DrawModeTabs(const TimelineAreas& areas, bool* graph_editor) {
   ImGui::SetCursorScreenPos(ImVec2(areas.sheet_min.x + 2, areas.ruler_min.y + 1));
@@ -173,8 +178,8 @@ void DrawModeTabs(const TimelineAreas& areas, bool* graph_editor) {
 
 void DrawTimelineContents(edit::Editor& editor, bool* graph_editor) {
   DrawTimelineTransport(editor);
-  const TimelineAreas areas =
-      LayOutAreas(std::max(NameColumnWidth(editor), *graph_editor ? kGraphNameWidth : 0.0F));
+  const TimelineAreas areas = LayOutAreas(
+      std::max({NameColumnWidth(editor), ModeTabsWidth(), *graph_editor ? kGraphNameWidth : 0.0F}));
   TimelineView view = LoadView();
   view::TimelineLayout layout = MakeLayout(editor, &view, areas);
   HandleWheel(areas, &layout, &view, *graph_editor);
