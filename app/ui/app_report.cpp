@@ -83,6 +83,24 @@ void WriteTimelineMembers(EditorApp& app, io::JsonWriter* json) {
   json->EndArray();
 }
 
+// "autosave" and, while the start's recovery modal is open, "recovery".
+void WriteRecoveryMembers(EditorApp& app, io::JsonWriter* json) {
+  const edit::AutosaveStats stats = app.autosave().stats();
+  json->Key("autosave").BeginObject().Key("writes").Int(stats.writes);
+  json->Key("last_stall_ms").Number(stats.last_stall_ms);
+  json->Key("max_stall_ms").Number(stats.max_stall_ms).Key("path").String(stats.last_path);
+  json->Key("error").String(stats.last_error).EndObject();
+  if (!app.pending_recovery()) return;
+  json->Key("recovery").BeginObject().Key("file").String(app.pending_recovery()->path);
+  json->Key("document").String(app.pending_recovery()->document).Key("buttons").BeginObject();
+  for (const auto& [label, centre] : app.recovery_buttons()) {
+    json->Key(label).BeginObject();
+    WritePixel(centre.x, centre.y, json);
+    json->EndObject();
+  }
+  json->EndObject().EndObject();
+}
+
 // The members from "file" to "rotate" into the open object of *json.
 void WriteMembers(EditorApp& app, io::JsonWriter* json) {
   const edit::Editor& editor = app.editor();
@@ -102,6 +120,7 @@ void WriteMembers(EditorApp& app, io::JsonWriter* json) {
   json->Key("active_bone").String(active < 0 ? "" : document.rig().skeleton.bone(active).name);
   WriteRotateMembers(app, json);
   WriteTimelineMembers(app, json);
+  WriteRecoveryMembers(app, json);
 }
 
 }  // namespace

@@ -27,7 +27,10 @@ namespace marionette::app {
 // "timeline": "dope-sheet" | "graph", "steps": undo steps recorded,
 // "breakdown": {"active": bool, "factor": f} (breakdown_tool.h),
 // "graph" (in the graph editor only): [{"bone": "...", "t": seconds, "channel": 0..2,
-// "part": "key" | "in" | "out", "x": px, "y": px, "selected": bool}, ...]}
+// "part": "key" | "in" | "out", "x": px, "y": px, "selected": bool}, ...],
+// "autosave": {"writes": n, "last_stall_ms": ms, "max_stall_ms": ms, "path": "...", "error": ""}
+// (autosave.h), and while the recovery modal is open "recovery": {"file": "...", "document":
+// "...", "buttons": {"Recover": {"x": px, "y": px}, "Open Saved File": ..., "Discard": ...}}}
 // — x, y in window pixels from the top-left corner. Written by io::JsonWriter, on one line.
 std::string ReportJson(long frame, EditorApp& app);
 

@@ -4,7 +4,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 #include "app/ui/graph_editor_widget.h"
@@ -19,7 +22,11 @@
 #include "core/base/error_location.h"
 #include "core/base/printable_text.h"
 #include "core/edit/open_document.h"
+#include "core/edit/open_recovery.h"
 #include "core/io/keyframe_file.h"
+#include "core/io/settings_file.h"
+#include "core/io/state_folder.h"
+#include "core/io/write_file_atomic.h"
 
 namespace marionette::app {
 namespace {
@@ -60,10 +67,55 @@ Result<std::unique_ptr<EditorApp>> EditorApp::Create(GLFWwindow* window,
   app->viewport_ = std::move(viewport).value();
   app->editor_ = std::make_unique<edit::Editor>(std::move(document));
   app->recent_ = RecentFiles::Load();
+  io::RemoveStaleTemporaries(app->editor_->document().path());  // a save killed midway
+  app->StartAutosave();
   return app;
 }
 
+void EditorApp::StartAutosave() {
+  const std::string state = io::StateFolder();
+  io::Settings settings;
+  if (!state.empty()) {
+    const Result<io::Settings> read = io::ReadSettings(state + "/settings.json");
+    if (read.ok()) {
+      settings = *read;
+    } else {
+      std::fprintf(stderr, "marionette: warning: %s (using the defaults)\n",
+                   PrintableText(read.error().message).c_str());
+    }
+  }
+  autosave_ = std::make_unique<edit::Autosave>(edit::RecoveryFolder(state),
+                                               settings.autosave_interval_seconds);
+  pending_recovery_ = edit::PendingRecovery(autosave_->folder(), editor_->document().path());
+  ListRecoveries();
+}
+
+void EditorApp::ListRecoveries() {
+  listed_writes_ = autosave_->stats().writes;
+  recoveries_ = autosave_->folder().empty() ? std::vector<edit::RecoveryEntry>()
+                                            : edit::ListRecoveries(autosave_->folder());
+}
+
+void EditorApp::RunAutosave() {
+  if (quit_) return;
+  autosave_->Tick(*editor_, glfwGetTime());
+  if (autosave_->stats().writes != listed_writes_) ListRecoveries();
+}
+
+AutosaveNote EditorApp::AutosaveStatus() const {
+  const edit::AutosaveStats stats = autosave_->stats();
+  if (!stats.last_error.empty()) return {"Autosave failed: " + stats.last_error, true};
+  if (stats.writes == 0 || !editor_->dirty()) return {};
+  const std::time_t t = std::chrono::system_clock::to_time_t(stats.last_written);
+  std::tm local{};
+  localtime_r(&t, &local);
+  char text[32];
+  std::strftime(text, sizeof(text), "autosaved %H:%M:%S", &local);
+  return {text, false};
+}
+
 std::string EditorApp::OpenModal() const {
+  if (pending_recovery_) return "recovery";
   if (unsaved_open_) return "unsaved-changes";
   if (!flow_.message().empty()) return "error";
   if (browser_.is_open()) return "file-browser";
@@ -89,7 +141,7 @@ bool EditorApp::Frame(double elapsed_seconds) {
       Dispatch(ShortcutFor(press));
     }
   }
-  const MenuChoice menu = DrawMenuBar(editor_.get(), &view_, recent_);
+  const MenuChoice menu = DrawMenuBar(editor_.get(), &view_, recent_, recoveries_);
   show_about_ |= menu.show_about;
   Dispatch(menu.action, menu.path);
   DrawPanels();
@@ -102,6 +154,7 @@ bool EditorApp::Frame(double elapsed_seconds) {
   }
   viewport_->Render(*editor_, view_, framebuffer.scale, framebuffer.height);
   PresentPlatformFrame(window_);
+  RunAutosave();
   SetWindowTitle(
       window_,
       "Marionette - " + BaseName(editor_->document().path()) + (editor_->dirty() ? " *" : ""),
@@ -120,9 +173,11 @@ void EditorApp::DrawPanels() {
                       ImVec2(kPropertiesWidth, middle));
   DrawTimelinePanel(*editor_, ImVec2(0, layout.top + middle),
                     ImVec2(layout.width, layout.timeline_height), &view_.graph_editor);
-  DrawStatusBar(*editor_, *viewport_, smoothed_frame_ms_, layout.height - kStatusHeight,
-                layout.width, kStatusHeight);
+  DrawStatusBar(*editor_, *viewport_, smoothed_frame_ms_, AutosaveStatus(),
+                layout.height - kStatusHeight, layout.width, kStatusHeight);
   RunBreakdown();
+  viewport_->Place(kOutlinerWidth, layout.top, layout.width - kOutlinerWidth - kPropertiesWidth,
+                   middle);
   if (OpenModal().empty() && !breakdown_.active()) {
     viewport_->HandleInput(*editor_, kOutlinerWidth, layout.top,
                            layout.width - kOutlinerWidth - kPropertiesWidth, middle);
@@ -272,26 +327,67 @@ void EditorApp::DispatchView(Action action) {
 }
 
 FileOutcome EditorApp::Open(const std::string& path) {
+  // A recovery file (File ▸ Recover Last Session) opens as the document it keeps.
+  if (!autosave_->folder().empty() &&
+      std::filesystem::path(path).parent_path() == autosave_->folder()) {
+    return Recover(path);
+  }
+  const std::string previous = editor_->document().path();
   Result<edit::OpenedDocument> opened = edit::OpenDocument(path);
   if (!opened.ok()) return {false, opened.error().message};  // the open document stays
-  Result<std::unique_ptr<Viewport>> viewport = Viewport::Create(opened->document->rig());
+  FileOutcome outcome = Replace(std::move(opened).value(), previous);
+  if (outcome.ok) recent_.Add(path);
+  return outcome;
+}
+
+FileOutcome EditorApp::Recover(const std::string& recovery_path) {
+  const std::string previous = editor_->document().path();
+  Result<edit::RecoveredDocument> recovered = edit::OpenRecovery(recovery_path);
+  if (!recovered.ok()) return {false, recovered.error().message};  // the open document stays
+  FileOutcome outcome = Replace(std::move(recovered->opened), previous);
+  if (outcome.ok) editor_->MarkRecovered(recovered->playhead);
+  return outcome;
+}
+
+FileOutcome EditorApp::Replace(edit::OpenedDocument opened, const std::string& previous_path) {
+  Result<std::unique_ptr<Viewport>> viewport = Viewport::Create(opened.document->rig());
   if (!viewport.ok()) return {false, viewport.error().message};
+  // The document being closed was saved or deliberately discarded (the unsaved-changes prompt):
+  // its recovery file goes, unless the new document is the same file (recovering it).
+  if (opened.document->path() != previous_path) autosave_->Forget(previous_path);
   viewport_ = std::move(viewport).value();
-  editor_ = std::make_unique<edit::Editor>(std::move(opened->document));
+  editor_ = std::make_unique<edit::Editor>(std::move(opened.document));
   frame_on_first_draw_ = true;
-  recent_.Add(path);
-  if (opened->warnings.empty()) return {};
+  io::RemoveStaleTemporaries(editor_->document().path());  // a save killed midway
+  ListRecoveries();
+  if (opened.warnings.empty()) return {};
   std::string text;
-  for (const std::string& w : opened->warnings) text += w + "\n";
+  for (const std::string& w : opened.warnings) text += w + "\n";
   return {true, "Opened with warnings:\n" + text};
 }
 
 FileOutcome EditorApp::SaveTo(const std::string& path) {
+  const std::string previous = editor_->document().path();
   const Status saved = edit::SaveDocument(editor_->document(), path);
   if (!saved.ok()) return {false, saved.error().message};
   editor_->MarkSaved(path);
   recent_.Add(path);
+  autosave_->Forget(previous);  // a clean save: no recovery file
+  autosave_->Forget(path);
+  ListRecoveries();
   return {};
+}
+
+void EditorApp::Quit() {
+  // Quitting with unsaved changes means "Don't Save" was chosen: nothing to recover. A clean
+  // quit removes what this run autosaved, and leaves a recovery file that was neither recovered
+  // nor discarded at start.
+  if (editor_->dirty()) {
+    autosave_->Forget(editor_->document().path());
+  } else {
+    autosave_->ForgetWritten();
+  }
+  quit_ = true;
 }
 
 FileOutcome EditorApp::ExportTo(const std::string& path) {
@@ -306,6 +402,7 @@ void EditorApp::ChoosePath(PathPurpose purpose, const std::string& folder,
 }
 
 void EditorApp::DrawModals() {
+  DrawRecoveryModal();
   DrawFileBrowser();
   DrawUnsavedChangesModal();
   DrawMessageModal();
@@ -318,6 +415,24 @@ void EditorApp::DrawFileBrowser() {
     flow_.PathChosen(*chosen);
   } else if (flow_.choosing() && !browser_.is_open()) {
     flow_.PathCancelled();
+  }
+}
+
+void EditorApp::DrawRecoveryModal() {
+  if (!pending_recovery_) return;
+  const std::optional<RecoveryAnswer> answer =
+      DrawRecoveryPrompt(*pending_recovery_, &recovery_buttons_);
+  if (!answer) return;
+  const edit::RecoveryEntry entry = *pending_recovery_;
+  pending_recovery_.reset();
+  recovery_buttons_.clear();
+  if (*answer == RecoveryAnswer::kRecover) {
+    const FileOutcome recovered = Recover(entry.path);
+    if (!recovered.message.empty()) flow_.ShowMessage(recovered.message);
+  } else if (*answer == RecoveryAnswer::kDiscard) {
+    std::error_code error;
+    std::filesystem::remove(entry.path, error);
+    ListRecoveries();
   }
 }
 

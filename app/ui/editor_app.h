@@ -7,17 +7,24 @@
 
 #include <GLFW/glfw3.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/tools/breakdown_tool.h"
 #include "app/ui/app_action.h"
 #include "app/ui/file_browser.h"
 #include "app/ui/file_flow.h"
 #include "app/ui/recent_files.h"
+#include "app/ui/recovery_prompt.h"
+#include "app/ui/status_bar.h"
 #include "app/ui/viewport.h"
+#include "core/edit/autosave.h"
 #include "core/edit/editor.h"
+#include "core/edit/open_document.h"
+#include "core/edit/recovery_store.h"
 
 namespace marionette::app {
 
@@ -35,8 +42,12 @@ class EditorApp : private FileFlowHost {
   const edit::Editor& editor() const { return *editor_; }
   edit::Editor& editor() { return *editor_; }
   Viewport& viewport() { return *viewport_; }
-  // The modal open now ("unsaved-changes", "error", "file-browser"), or "".
+  // The modal open now ("recovery", "unsaved-changes", "error", "file-browser"), or "".
   std::string OpenModal() const;
+  const edit::Autosave& autosave() const { return *autosave_; }
+  // While the recovery modal is open: the recovery file it offers and its buttons' centres.
+  const std::optional<edit::RecoveryEntry>& pending_recovery() const { return pending_recovery_; }
+  const std::map<std::string, ImVec2>& recovery_buttons() const { return recovery_buttons_; }
   const ViewOptions& view() const { return view_; }
   const BreakdownTool& breakdown() const { return breakdown_; }
 
@@ -51,6 +62,16 @@ class EditorApp : private FileFlowHost {
   void DrawModals();
   void DrawFileBrowser();
   void DrawUnsavedChangesModal();
+  void DrawRecoveryModal();
+  // Autosave's state folder and settings (settings.json; problems go to standard error), and the
+  // recovery offered at start.
+  void StartAutosave();
+  void RunAutosave();
+  void ListRecoveries();
+  AutosaveNote AutosaveStatus() const;
+  // Replaces the document and its viewport.
+  FileOutcome Replace(edit::OpenedDocument opened, const std::string& previous_path);
+  FileOutcome Recover(const std::string& recovery_path);
   void DrawMessageModal();
   void DrawShortcutsWindow();
   void DrawAboutWindow();
@@ -63,7 +84,7 @@ class EditorApp : private FileFlowHost {
   FileOutcome SaveTo(const std::string& path) override;
   FileOutcome ExportTo(const std::string& path) override;
   void ChoosePath(PathPurpose purpose, const std::string& folder, const std::string& name) override;
-  void Quit() override { quit_ = true; }
+  void Quit() override;
 
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<edit::Editor> editor_;
@@ -73,7 +94,12 @@ class EditorApp : private FileFlowHost {
   RecentFiles recent_;
   FileFlow flow_;
   BreakdownTool breakdown_;
-  bool unsaved_open_ = false;  // the prompt's popup is up
+  std::unique_ptr<edit::Autosave> autosave_;
+  std::optional<edit::RecoveryEntry> pending_recovery_;  // the start's recovery modal, while open
+  std::map<std::string, ImVec2> recovery_buttons_;
+  std::vector<edit::RecoveryEntry> recoveries_;  // File ▸ Recover Last Session
+  int listed_writes_ = -1;                       // autosave's writes when recoveries_ was listed
+  bool unsaved_open_ = false;                    // the prompt's popup is up
   bool show_shortcuts_ = false, show_about_ = false;
   bool quit_ = false;
   bool frame_on_first_draw_ = true;

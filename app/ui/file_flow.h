@@ -55,6 +55,8 @@ class FileFlow {
   void PathChosen(const std::string& path);
   void PathCancelled();
   void DismissMessage() { message_.clear(); }
+  // A message from elsewhere (a settings file that could not be read, a recovery that failed).
+  void ShowMessage(const std::string& message) { message_ = message; }
 
   // What the shell shows.
   bool asking_unsaved() const { return asking_; }

@@ -2,12 +2,47 @@
 
 #include <imgui.h>
 
+#include <chrono>
+#include <ctime>
+#include <filesystem>
 #include <string>
+
+#include "core/base/printable_text.h"
 
 namespace marionette::app {
 namespace {
 
-void FileMenu(const RecentFiles& recent, MenuChoice* choice) {
+// "wave.keys.json  17:42:10  /home/ann/walk/": a recovery file's document, when it was written
+// (local time, with the date when not today) and the document's folder.
+std::string RecoveryLabel(const edit::RecoveryEntry& entry) {
+  const std::time_t written = std::chrono::system_clock::to_time_t(entry.written);
+  const std::time_t now = std::time(nullptr);
+  std::tm when{}, today{};
+  localtime_r(&written, &when);
+  localtime_r(&now, &today);
+  const bool same_day = when.tm_year == today.tm_year && when.tm_yday == today.tm_yday;
+  char time[32];
+  std::strftime(time, sizeof(time), same_day ? "%H:%M:%S" : "%Y-%m-%d %H:%M", &when);
+  const std::filesystem::path document(entry.document);
+  return document.filename().string() + "  " + time + "  " + document.parent_path().string() + "/";
+}
+
+void RecoverMenu(const std::vector<edit::RecoveryEntry>& recoveries, MenuChoice* choice) {
+  if (!ImGui::BeginMenu("Recover Last Session", !recoveries.empty())) return;
+  for (const edit::RecoveryEntry& entry : recoveries) {
+    const std::string label = PrintableText(RecoveryLabel(entry));
+    if (ImGui::MenuItem(label.c_str())) *choice = {Action::kOpen, entry.path};
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%s", entry.newer_than_document
+                                  ? "Unsaved changes, newer than the saved file"
+                                  : "Older than the saved file");
+    }
+  }
+  ImGui::EndMenu();
+}
+
+void FileMenu(const RecentFiles& recent, const std::vector<edit::RecoveryEntry>& recoveries,
+              MenuChoice* choice) {
   if (!ImGui::BeginMenu("File")) return;
   if (ImGui::MenuItem("Open...", "Ctrl+O")) choice->action = Action::kOpen;
   if (ImGui::BeginMenu("Open Recent", !recent.files().empty())) {
@@ -16,6 +51,7 @@ void FileMenu(const RecentFiles& recent, MenuChoice* choice) {
     }
     ImGui::EndMenu();
   }
+  RecoverMenu(recoveries, choice);
   if (ImGui::MenuItem("Save", "Ctrl+S")) choice->action = Action::kSave;
   if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) choice->action = Action::kSaveAs;
   ImGui::Separator();
@@ -126,10 +162,11 @@ void ViewMenu(edit::Editor* editor, ViewOptions* view, MenuChoice* choice) {
 
 }  // namespace
 
-MenuChoice DrawMenuBar(edit::Editor* editor, ViewOptions* view, const RecentFiles& recent) {
+MenuChoice DrawMenuBar(edit::Editor* editor, ViewOptions* view, const RecentFiles& recent,
+                       const std::vector<edit::RecoveryEntry>& recoveries) {
   MenuChoice choice;
   if (!ImGui::BeginMainMenuBar()) return choice;
-  FileMenu(recent, &choice);
+  FileMenu(recent, recoveries, &choice);
   EditMenu(editor, &choice);
   KeyMenu(editor, view, &choice);
   ViewMenu(editor, view, &choice);

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/ui/app_action.h"
 #include "app/ui/recent_files.h"
 #include "app/ui/viewport.h"
 #include "core/edit/editor.h"
+#include "core/edit/recovery_store.h"
 
 namespace marionette::app {
 
@@ -19,6 +21,9 @@ struct MenuChoice {
 };
 
 // Draws the menu bar for this frame; returns what was chosen.
-MenuChoice DrawMenuBar(edit::Editor* editor, ViewOptions* view, const RecentFiles& recent);
+// File ▸ Recover Last Session lists `recoveries` (recovery_store.h); picking one is kOpen with the
+// recovery file's path.
+MenuChoice DrawMenuBar(edit::Editor* editor, ViewOptions* view, const RecentFiles& recent,
+                       const std::vector<edit::RecoveryEntry>& recoveries);
 
 }  // namespace marionette::app

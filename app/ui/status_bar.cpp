@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/base/error_location.h"
+#include "core/base/printable_text.h"
 
 namespace marionette::app {
 namespace {
@@ -39,8 +40,8 @@ void DrawSkinning(const edit::Editor& editor, const Viewport& viewport) {
 
 }  // namespace
 
-void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double frame_ms, float y,
-                   float width, float height) {
+void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double frame_ms,
+                   const AutosaveNote& autosave, float y, float width, float height) {
   ImGui::SetNextWindowPos(ImVec2(0, y));
   ImGui::SetNextWindowSize(ImVec2(width, height));
   constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
@@ -58,6 +59,14 @@ void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double 
   if (editor.dirty()) {
     ImGui::SameLine();
     ImGui::TextColored(kWarning, "* unsaved changes");
+  }
+  if (!autosave.text.empty()) {
+    ImGui::SameLine(0, 24);
+    if (autosave.failed) {
+      ImGui::TextColored(kWarning, "%s", PrintableText(autosave.text).c_str());
+    } else {
+      ImGui::TextDisabled("%s", autosave.text.c_str());
+    }
   }
   ImGui::End();
   ImGui::PopStyleVar();

@@ -1,14 +1,23 @@
 // The status bar along the window's bottom: frame time, the last IK solve, the skinning (with
-// DQS's warning when bones scale or shear), the file and whether it has unsaved changes.
+// DQS's warning when bones scale or shear), the file, whether it has unsaved changes, and the last
+// autosave.
 #pragma once
+
+#include <string>
 
 #include "app/ui/viewport.h"
 #include "core/edit/editor.h"
 
 namespace marionette::app {
 
+// What autosave last did, for the status bar: "autosaved 17:42:10", or a failure to warn of.
+struct AutosaveNote {
+  std::string text;  // "" = nothing to show
+  bool failed = false;
+};
+
 // Draws it at window pixels (0, y), `width` by `height`; `frame_ms` is the smoothed frame time.
-void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double frame_ms, float y,
-                   float width, float height);
+void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double frame_ms,
+                   const AutosaveNote& autosave, float y, float width, float height);
 
 }  // namespace marionette::app

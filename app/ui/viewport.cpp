@@ -44,12 +44,16 @@ Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
   return viewport;
 }
 
-void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width,
-                           double height) {
+void Viewport::Place(double pos_x, double pos_y, double width, double height) {
   x_ = pos_x;
   y_ = pos_y;
   width_ = std::max(width, 1.0);
   height_ = std::max(height, 1.0);
+}
+
+void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width,
+                           double height) {
+  Place(pos_x, pos_y, width, height);
   const ImGuiIO& io = ImGui::GetIO();
   const double mx = io.MousePos.x - x_, my = io.MousePos.y - y_;
   const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;

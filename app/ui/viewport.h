@@ -55,6 +55,8 @@ class Viewport {
   // Reads the mouse over the area (window pixels: top-left `pos`, `size`) and runs the tools.
   // Call every frame between ImGui::NewFrame and ImGui::Render.
   void HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width, double height);
+  // Where the viewport is (window pixels), every frame, even while a modal takes the input.
+  void Place(double pos_x, double pos_y, double width, double height);
   // Draws the scene into the area of the default framebuffer; `framebuffer_scale` is framebuffer
   // pixels per window pixel.
   void Render(const edit::Editor& editor, const ViewOptions& options, double framebuffer_scale,

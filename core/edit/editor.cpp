@@ -390,4 +390,9 @@ void Editor::MarkSaved(const std::string& path) {
   history_.MarkSaved();
 }
 
+void Editor::MarkRecovered(double playhead) {
+  timeline_.SetPlayhead(playhead, document_->state().range);
+  history_.MarkUnsaved();
+}
+
 }  // namespace marionette::edit

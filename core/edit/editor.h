@@ -149,6 +149,9 @@ class Editor {
 
   // After a successful save to `path`: the document's file and the clean state.
   void MarkSaved(const std::string& path);
+  // After opening a recovery file (open_recovery.h): the playhead where it was autosaved, and
+  // unsaved changes until the next save. The unkeyed pose edit it held stays shown.
+  void MarkRecovered(double playhead);
   bool dirty() const { return history_.IsDirty(); }
 
  private:

@@ -10,8 +10,9 @@
 
 namespace marionette::edit {
 
-std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file) {
+std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file, std::vector<Vec3> pose_override) {
   DocumentState state;
+  state.pose_override = std::move(pose_override);
   state.clip = std::move(file.clip);
   const double end = state.clip.EndTime();
   state.range.fps = 24.0;

@@ -18,8 +18,10 @@ struct OpenedDocument {
 
 // A document for an opened file: its clip, its IK handles, and its own range (BVH, keyframe
 // files) or else 24 fps from frame 0 to the last key (rounded up; 48 frames without keys). A
-// keyframe file's document keeps the path of the rig it names.
-std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file);
+// keyframe file's document keeps the path of the rig it names. `pose_override` is its unkeyed pose
+// edit (#bones xzx degrees, or empty: the clip's pose).
+std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file,
+                                              std::vector<Vec3> pose_override = {});
 
 // Opens `path` as OpenRigFile does (any kind; automatic weights for a mesh without any) and makes
 // its document. Errors name the file and the place. Nothing else is touched: a failed open leaves

@@ -36,6 +36,9 @@ class UndoStack {
   // The dirty flag: the document differs from the last save unless the stack stands where it
   // stood at MarkSaved().
   void MarkSaved() { saved_ = position_; }
+  // Dirty until the next MarkSaved, wherever the stack goes (a recovered document's state was
+  // never saved).
+  void MarkUnsaved() { saved_ = static_cast<size_t>(-1); }
   bool IsDirty() const { return position_ != saved_; }
   size_t ByteSize() const { return bytes_; }
 

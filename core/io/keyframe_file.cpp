@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/base/error_location.h"
+#include "core/base/fnv1a.h"
 #include "core/base/format_number.h"
 #include "core/io/json_access.h"
 #include "core/io/json_writer.h"
@@ -24,17 +25,6 @@ namespace marionette::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-// 64-bit FNV-1a (Fowler, Noll, Vo): offset basis and prime.
-constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ull;
-constexpr uint64_t kFnvPrime = 0x100000001b3ull;
-
-void HashBytes(std::string_view bytes, uint64_t* hash) {
-  for (const char c : bytes) {
-    *hash ^= static_cast<unsigned char>(c);
-    *hash *= kFnvPrime;
-  }
-}
 
 // The bytes one bone contributes to the fingerprint (see the header), '\0' separated.
 std::string FingerprintBytes(const rig::Bone& bone) {
@@ -160,8 +150,8 @@ void WriteHeader(const KeyframeDocument& document, const rig::Skeleton& skeleton
 }  // namespace
 
 std::string SkeletonFingerprint(const rig::Skeleton& skeleton) {
-  uint64_t hash = kFnvOffset;
-  for (const rig::Bone& bone : skeleton.bones()) HashBytes(FingerprintBytes(bone), &hash);
+  uint64_t hash = kFnv1aOffset;
+  for (const rig::Bone& bone : skeleton.bones()) hash = Fnv1a(FingerprintBytes(bone), hash);
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
   return hex;
@@ -174,6 +164,7 @@ std::string WriteKeyframeText(const KeyframeDocument& document, const rig::Skele
   WriteTracks(document, skeleton, &json);
   WriteRootTranslation(document.clip, &json);
   WriteHandles(document, skeleton, &json);
+  if (document.recovery) WriteKeyframeRecovery(*document.recovery, &json);
   json.EndObject();
   return json.Finish();
 }

@@ -2,6 +2,7 @@
 // name, and the IK handle set-up. See docs/KEYFRAME_FILE.md.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/animation/track.h"
 #include "core/base/result.h"
 #include "core/io/json_access.h"
+#include "core/io/keyframe_recovery.h"
 #include "core/rig/ik_handle_setup.h"
 #include "core/rig/skeleton.h"
 
@@ -21,6 +23,9 @@ struct KeyframeDocument {
   animation::TimeRange range;
   animation::Clip clip;  // tracks by skeleton index, keys in seconds and degrees
   std::vector<rig::IkHandleSetup> handles;
+  // Recovery files only (written last; keyframe_recovery.h): the document the file keeps. Reading
+  // a keyframe file leaves it empty.
+  std::optional<KeyframeRecovery> recovery;
 };
 
 // A stable fingerprint of a skeleton: 16 lowercase hex digits of a 64-bit FNV-1a hash over, per

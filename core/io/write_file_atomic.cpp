@@ -1,6 +1,7 @@
 #include "core/io/write_file_atomic.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -54,11 +55,44 @@ bool WriteAll(int fd, std::string_view contents) {
   return ::fsync(fd) == 0;
 }
 
+// ".<name>.tmp-": how the temporary files of `path` begin.
+std::string TemporaryPrefix(const std::string& path) { return "." + BaseName(path) + ".tmp-"; }
+
+// The process id in a temporary file name's rest ("<pid>-XXXXXX"), or -1.
+long TemporaryOwner(std::string_view rest) {
+  const size_t dash = rest.find('-');
+  if (dash == 0 || dash == std::string_view::npos || dash > 10) return -1;
+  long pid = 0;
+  for (const char c : rest.substr(0, dash)) {
+    if (c < '0' || c > '9') return -1;
+    pid = 10 * pid + (c - '0');
+  }
+  return pid;
+}
+
+bool ProcessRunning(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
+
 }  // namespace
 
+int RemoveStaleTemporaries(const std::string& path) {
+  const std::string prefix = TemporaryPrefix(path);
+  int removed = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(Folder(path), error)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const long owner = TemporaryOwner(std::string_view(name).substr(prefix.size()));
+    if (owner <= 0 || ProcessRunning(owner)) continue;
+    std::error_code ignored;
+    if (std::filesystem::remove(entry.path(), ignored)) ++removed;
+  }
+  return removed;
+}
+
 Status WriteFileAtomic(const std::string& path, std::string_view contents) {
+  RemoveStaleTemporaries(path);
   const std::string folder = Folder(path);
-  std::string temp = folder + "/." + BaseName(path) + ".tmp-XXXXXX";
+  std::string temp = folder + "/" + TemporaryPrefix(path) + std::to_string(::getpid()) + "-XXXXXX";
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) {
     return MakeError(BaseName(path), "",

@@ -71,15 +71,27 @@ class EditorEndToEnd : public ::testing::Test {
     }
     keys_ = dir_ + "/wave.keys.json";
     report_ = dir_ + "/report.json";
+    BeforeStart();
+    ASSERT_NO_FATAL_FAILURE(Start());
+    ASSERT_TRUE(WaitFor([](const json& r) { return r["handles"].size() == 4; }));
+  }
+
+  // What a test prepares before the editor first starts (its state folder's settings).
+  virtual void BeforeStart() {}
+
+  // Starts the editor on the copy and waits for its window, moved to (0, 0) and focused.
+  void Start() {
+    fs::remove(report_);
     pid_ = fork();
     if (pid_ == 0) {
       setenv("MARIONETTE_REPORT_FILE", report_.c_str(), 1);
       setenv("XDG_CONFIG_HOME", dir_.c_str(), 1);  // recent files stay in the test folder
-      std::freopen((dir_ + "/app.log").c_str(), "w", stderr);
+      setenv("XDG_STATE_HOME", (dir_ + "/state").c_str(), 1);  // and so do recovery files
+      std::freopen((dir_ + "/app.log").c_str(), "a", stderr);
       execl(MARIONETTE_EXECUTABLE, MARIONETTE_EXECUTABLE, keys_.c_str(), nullptr);
       _exit(127);
     }
-    ASSERT_TRUE(WaitFor([](const json& r) { return r["handles"].size() == 4; }));
+    ASSERT_TRUE(WaitFor([](const json& r) { return r.contains("modal"); }));
     window_ = Output("xdotool search --sync --onlyvisible --name '^Marionette' | head -1");
     while (!window_.empty() && window_.back() == '\n') window_.pop_back();
     ASSERT_FALSE(window_.empty());
@@ -88,11 +100,16 @@ class EditorEndToEnd : public ::testing::Test {
     Sleep(300);
   }
 
+  // SIGKILL: the editor gets no chance to clean up, as in a crash or a power cut.
+  void Kill() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
   void TearDown() override {
-    if (pid_ > 0 && Running()) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
+    if (pid_ > 0 && Running()) Kill();
   }
 
   bool Running() { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -73,6 +74,29 @@ TEST(WriteFileAtomic, FailureMidwayKeepsTheOldFileAndLeavesNoTemporary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1);
+}
+
+TEST(WriteFileAtomic, TemporariesOfKilledWritersAreRemovedAndLiveOnesKept) {
+  const std::string dir = testing::MakeTempDir("atomic");
+  const std::string path = dir + "/out.json";
+  const pid_t child = fork();  // a process id that has gone once the child is reaped
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  waitpid(child, nullptr, 0);
+  const std::string stale = dir + "/.out.json.tmp-" + std::to_string(child) + "-a1b2c3";
+  const std::string live = dir + "/.out.json.tmp-" + std::to_string(getpid()) + "-d4e5f6";
+  const std::string other = dir + "/.other.json.tmp-" + std::to_string(child) + "-g7h8i9";
+  const std::string odd = dir + "/.out.json.tmp-XYZ";
+  for (const std::string& file : {stale, live, other, odd}) std::ofstream(file) << "partial";
+  EXPECT_EQ(RemoveStaleTemporaries(path), 1);
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(live));   // a write may be in progress
+  EXPECT_TRUE(std::filesystem::exists(other));  // another file's
+  EXPECT_TRUE(std::filesystem::exists(odd));    // not one of ours
+  std::ofstream(stale) << "partial";
+  ASSERT_TRUE(WriteFileAtomic(path, "new").ok());  // a write cleans up first
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_EQ(Slurp(path), "new");
 }
 
 }  // namespace
