@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds into ./build (or $BUILD_DIR) and runs every test with ctest.
-# Arguments go to ctest (e.g. -R GlContext). With no DISPLAY set, the GL and end-to-end tests run
+# Installs what is missing, builds into ./build (or $BUILD_DIR) and runs every test with ctest:
+# the end-to-end tests one at a time, the others on every core. Arguments go to ctest instead
+# (e.g. -R GlContext). With no DISPLAY set, the GL and end-to-end tests run
 # on a private Xvfb server started here and stopped on exit.
 set -euo pipefail
 
@@ -48,4 +49,11 @@ bash "$root/scripts/setup.sh"
 bash "$root/scripts/build.sh"
 if [[ -z "${DISPLAY:-}" ]]; then start_xvfb; fi
 cd "$BUILD_DIR"
-ctest --output-on-failure "$@"
+if (($# > 0)); then
+  ctest --output-on-failure "$@"
+else
+  # The end-to-end tests drive the one X display with real input, so they run one at a time;
+  # everything else runs on every core.
+  ctest --output-on-failure -E EndToEnd -j"$(nproc)"
+  ctest --output-on-failure -R EndToEnd
+fi

@@ -281,15 +281,19 @@ Eigen::VectorXd Clamped(const Context& c, const Eigen::VectorXd& theta) {
   return theta.cwiseMax(c.channels.lower).cwiseMin(c.channels.upper);
 }
 
-// One damped step from *s, retrying with more damping; false when no step decreases E.
+// One damped step from *s (straight joints' twists re-split first), retrying with more damping;
+// false when no step decreases E, with *s unchanged: a re-split is the same rotation only to
+// rounding (and to |θ2| ≤ kSingularBendDegrees), so it must not keep the energy of *s.
 // *stationary: the decrease was negligible. *blocked: some channel is held at a limit.
 bool TryStep(const Context& c, double* lambda2, State* s, bool* stationary, bool* blocked) {
-  ResplitStraightJoints(c.skeleton, c.setup, c.channels, s->tips, s->transforms, &s->theta);
-  const Linearised l = Linearise(c, *s);
+  State split = *s;
+  ResplitStraightJoints(c.skeleton, c.setup, c.channels, s->tips, s->transforms, &split.theta);
+  const Linearised l = Linearise(c, split);
   *blocked = l.blocked;
   for (int retry = 0; retry < kMaxRetries && !l.movable.empty(); ++retry) {
-    const Steps steps = StepsAt(c, l, *s, *lambda2, false);
-    State next = Evaluate(c, Clamped(c, s->theta + Capped(steps.task, c.options.max_step_degrees)));
+    const Steps steps = StepsAt(c, l, split, *lambda2, false);
+    State next =
+        Evaluate(c, Clamped(c, split.theta + Capped(steps.task, c.options.max_step_degrees)));
     if (next.energy < s->energy) {  // false for NaN too
       *stationary = s->energy - next.energy <= kStationary * s->energy;
       *s = std::move(next);
@@ -441,6 +445,17 @@ std::optional<Descent> TowardReachingPose(const Context& c, const IkProblem& pro
   return d;
 }
 
+// A solve that ends short of the targets returns the start when it found nothing lower: the
+// folds of FoldedStart may raise E, and the descent from them is monotone only from there.
+Descent NoWorseThanStart(const Context& c, const Eigen::VectorXd& start, Descent best) {
+  if (best.reason == StopReason::kConverged) return best;
+  State at_start = Evaluate(c, start);
+  if (best.state.energy <= at_start.energy) return best;  // false for NaN too
+  best.state = std::move(at_start);
+  if (WorstDistance(c, best.state) <= c.tolerance) best.reason = StopReason::kConverged;
+  return best;
+}
+
 }  // namespace
 
 IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
@@ -472,8 +487,9 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
   const Context context{skeleton, setup, objective, all, options, budget, tolerance, size};
   if (options.max_change_degrees > 0 && options.reach_search_restarts > 0 &&
       best.reason != StopReason::kConverged && !budget.Exceeded()) {
+    // Kept even where it raises E: the slide leaves a basin that cannot reach.
     std::optional<Descent> toward = TowardReachingPose(context, problem, start_theta, &iterations);
-    if (toward) best = std::move(*toward);
+    if (toward) return ResultOf(context, *toward, iterations);
   }
   for (int k = 0; k < options.max_restarts && !budget.Exceeded() &&
                   (best.reason == StopReason::kStalled || best.reason == StopReason::kLimit);
@@ -484,7 +500,7 @@ IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
     iterations += again.iterations;
     if (again.state.energy < best.state.energy) best = std::move(again);
   }
-  return ResultOf(context, best, iterations);
+  return ResultOf(context, NoWorseThanStart(context, start_theta, std::move(best)), iterations);
 }
 
 }  // namespace marionette::ik

@@ -60,7 +60,9 @@ struct FastSolverOptions {
 
 // Solves from `start` (#bones xzx degrees, the warm start). `iterations` in the result counts
 // every iteration of every restart. The problem must pass ValidateIkProblem. The result's angles
-// are always within the limits (and within max_change_degrees of `start`) and finite.
+// are always within the limits (and within max_change_degrees of `start`) and finite, and its
+// energy is E at them. A result short of the targets has no higher E than `start`, except a
+// capped drag's slide toward a pose that reaches (reach_search_restarts).
 IkResult SolveFast(const rig::Skeleton& skeleton, const IkProblem& problem,
                    const std::vector<Vec3>& start, const FastSolverOptions& options = {});
 

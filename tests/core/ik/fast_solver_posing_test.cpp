@@ -226,7 +226,9 @@ TEST(FastSolverPosing, ADragNeverJumpsWhileTheTargetMovesALittle) {
   FastSolverOptions drag;
   drag.max_restarts = 0;
   drag.max_change_degrees = kDragChangeDegrees;
-  drag.max_microseconds = 2000;
+  // No wall-time budget (the editor gives 2 ms): on a loaded machine a budget would cut solves
+  // short at random, and what is checked here is the cap, frame by frame.
+  drag.max_microseconds = 0;
   std::vector<Vec3> pose = h.rest;
   Vec3 target = Tips(h.skeleton, h.rest)[static_cast<size_t>(h.Bone("hand.L"))];
   double largest = 0;
