@@ -6,3 +6,13 @@ target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_core PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 target_compile_options(marionette_core PRIVATE ${MARIONETTE_WARNINGS})
+if(MARIONETTE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MARIONETTE_FUZZ=ON needs clang (libFuzzer): configure with CC=clang "
+                        "CXX=clang++ (the compiler is ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  # Coverage instrumentation for the harnesses of tests/fuzz (linked with -fsanitize=fuzzer). Every
+  # other program linking the core (its tests) gets the coverage callbacks from the link option.
+  target_compile_options(marionette_core PRIVATE -fsanitize=fuzzer-no-link)
+  target_link_options(marionette_core INTERFACE -fsanitize=fuzzer-no-link)
+endif()

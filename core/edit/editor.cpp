@@ -94,7 +94,8 @@ bool Editor::Apply(const std::string& label, const std::function<void(DocumentSt
 
 void Editor::BeginDrag(DragKind kind, int bone, const std::string& label) {
   assert(!dragging() && "one drag at a time");
-  drag_.emplace();
+  // Not emplace(): clang with libstdc++ rejects it for a nested struct with member initialisers.
+  drag_ = Drag{};
   drag_->kind = kind;
   drag_->bone = bone;
   drag_->pose = CurrentPose();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <vector>
 
 #include "core/base/angles.h"
 #include "core/base/error_location.h"
@@ -12,6 +13,10 @@
 
 namespace marionette::io {
 namespace {
+
+// Joints nested deeper than this are refused: real skeletons have a few dozen levels, and the
+// parser recurses once per level.
+constexpr int kMaxJointDepth = 256;
 
 bool ParseChannel(std::string_view name, BvhChannel* channel) {
   static constexpr std::pair<std::string_view, BvhChannel> kNames[] = {
@@ -46,7 +51,7 @@ class BvhParser {
       if (word != "ROOT") {
         return Fail(line_, "expected ROOT or MOTION (got \"" + std::string(word) + "\")");
       }
-      if (Status s = ParseJoint(-1); !s.ok()) return s.error();
+      if (Status s = ParseJoint(-1, 1); !s.ok()) return s.error();
     }
     if (bvh_.joints.empty()) return Fail(line_, "the hierarchy has no joints");
     if (Status s = ParseMotion(); !s.ok()) return s.error();
@@ -114,11 +119,15 @@ class BvhParser {
     return Expect("}");
   }
 
-  // After ROOT or JOINT: name { OFFSET ... CHANNELS ... children }.
-  Status ParseJoint(int parent) {
+  // After ROOT or JOINT: name { OFFSET ... CHANNELS ... children }; `depth` is 1 for a root.
+  Status ParseJoint(int parent, int depth) {
     std::string_view name;
     if (!Take(&name)) return Fail(line_, "unexpected end of the file: expected a joint name");
     const int name_line = line_;
+    if (depth > kMaxJointDepth) {
+      return Fail(name_line, "joint \"" + std::string(name) + "\" is nested more than " +
+                                 std::to_string(kMaxJointDepth) + " joints deep");
+    }
     if (!names_.insert(std::string(name)).second) {
       return Fail(name_line, "a second joint named \"" + std::string(name) + "\"");
     }
@@ -134,10 +143,10 @@ class BvhParser {
     bvh_.channel_count += static_cast<int>(joint.channels.size());
     const int index = static_cast<int>(bvh_.joints.size());
     bvh_.joints.push_back(std::move(joint));
-    return ParseChildren(index);
+    return ParseChildren(index, depth);
   }
 
-  Status ParseChildren(int joint) {
+  Status ParseChildren(int joint, int depth) {
     while (true) {
       std::string_view word;
       if (!Take(&word)) {
@@ -145,7 +154,7 @@ class BvhParser {
                                bvh_.joints[static_cast<size_t>(joint)].name + "\"");
       }
       if (word == "}") return Status::Ok();
-      Status s = word == "JOINT" ? ParseJoint(joint)
+      Status s = word == "JOINT" ? ParseJoint(joint, depth + 1)
                  : word == "End" ? ParseEndSite(joint)
                                  : Status(Fail(line_, "expected JOINT, End Site or } (got \"" +
                                                           std::string(word) + "\")"));
@@ -167,37 +176,41 @@ class BvhParser {
     if (!Take(&token) || !ParseNumber(token, &bvh_.frame_time) || bvh_.frame_time <= 0) {
       return Fail(line_, "Frame Time: needs a number of seconds > 0");
     }
-    bvh_.frames.resize(frames, bvh_.channel_count);
+    // Values are collected as they are read, not allocated from "Frames:", which may be huge.
+    std::vector<double> values;
     for (int f = 0; f < frames; ++f) {
-      if (Status s = ParseFrame(f); !s.ok()) return s;
+      if (Status s = ParseFrame(f, frames, &values); !s.ok()) return s;
     }
     if (tokens_.Next(&token, &line_)) {
       return Fail(line_, "more frames than \"Frames: " + std::to_string(frames) + "\" says");
     }
+    bvh_.frames =
+        Eigen::Map<const decltype(bvh_.frames)>(values.data(), frames, bvh_.channel_count);
     return Status::Ok();
   }
 
-  Status ParseFrame(int f) {
+  // Appends frame `f` of `frames` (channel_count values) to *values.
+  Status ParseFrame(int f, int frames, std::vector<double>* values) {
     const int line = tokens_.PeekLine();
     std::string_view first;
     if (!Take(&first)) {
       return Fail(line_, "the file ends after " + std::to_string(f) + " of " +
-                             std::to_string(bvh_.frames.rows()) + " frames");
+                             std::to_string(frames) + " frames");
     }
-    std::vector<std::string_view> values = {first};
-    for (std::string_view v : tokens_.RestOfLine()) values.push_back(v);
+    std::vector<std::string_view> tokens = {first};
+    for (std::string_view v : tokens_.RestOfLine()) tokens.push_back(v);
     const std::string where = "frame " + std::to_string(f);
-    if (static_cast<int>(values.size()) != bvh_.channel_count) {
-      return Fail(line, where + " has " + std::to_string(values.size()) + " values, expected " +
+    if (static_cast<int>(tokens.size()) != bvh_.channel_count) {
+      return Fail(line, where + " has " + std::to_string(tokens.size()) + " values, expected " +
                             std::to_string(bvh_.channel_count) + " (one per channel)");
     }
     for (int c = 0; c < bvh_.channel_count; ++c) {
       double value = 0;
-      if (!ParseNumber(values[static_cast<size_t>(c)], &value)) {
+      if (!ParseNumber(tokens[static_cast<size_t>(c)], &value)) {
         return Fail(line, where + ", value " + std::to_string(c) + ": not a finite number (\"" +
-                              std::string(values[static_cast<size_t>(c)]) + "\")");
+                              std::string(tokens[static_cast<size_t>(c)]) + "\")");
       }
-      bvh_.frames(f, c) = value;
+      values->push_back(value);
     }
     return Status::Ok();
   }

@@ -37,7 +37,7 @@ struct BvhFile {
 // line 40: frame 3 has 62 values, expected 63"): unknown keywords and channels, a CHANNELS
 // count that differs from the names listed, duplicate joint names, a frame with the wrong number
 // of values, a value that is not a finite number, fewer or more frames than "Frames:" says, a
-// frame time ≤ 0, and the end of the file inside the hierarchy.
+// frame time ≤ 0, the end of the file inside the hierarchy, and joints nested more than 256 deep.
 Result<BvhFile> ParseBvh(std::string_view text, std::string_view file);
 
 // Reads and parses the BVH file at `path` (errors name its base name).

@@ -25,11 +25,19 @@ std::vector<Vec3> RestPositions(const BvhFile& bvh) {
   return positions;
 }
 
-// Where joint j's bone ends: its first child joint, else its End Site, else the joint itself.
-Vec3 BoneTip(const BvhFile& bvh, const std::vector<Vec3>& rest, int j) {
-  for (size_t c = 0; c < bvh.joints.size(); ++c) {
-    if (bvh.joints[c].parent == j) return rest[c];
+// Every joint's first child joint in file order (#joints, -1 for none), found in one pass.
+std::vector<int> FirstChildren(const BvhFile& bvh) {
+  std::vector<int> first(bvh.joints.size(), -1);
+  for (size_t c = bvh.joints.size(); c-- > 0;) {  // backwards, so that the first child wins
+    const int parent = bvh.joints[c].parent;
+    if (parent >= 0) first[static_cast<size_t>(parent)] = static_cast<int>(c);
   }
+  return first;
+}
+
+// Where joint j's bone ends: its first child joint, else its End Site, else the joint itself.
+Vec3 BoneTip(const BvhFile& bvh, const std::vector<Vec3>& rest, int first_child, int j) {
+  if (first_child >= 0) return rest[static_cast<size_t>(first_child)];
   const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
   return rest[static_cast<size_t>(j)] + joint.end_site.value_or(Vec3::Zero());
 }
@@ -43,9 +51,9 @@ Vec3 BendAxis(const Vec3& direction) {
   return best;
 }
 
-rig::Bone JointBone(const BvhFile& bvh, const std::vector<Vec3>& rest, int j) {
+rig::Bone JointBone(const BvhFile& bvh, const std::vector<Vec3>& rest, int first_child, int j) {
   const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
-  const Vec3 tail = rest[static_cast<size_t>(j)], tip = BoneTip(bvh, rest, j);
+  const Vec3 tail = rest[static_cast<size_t>(j)], tip = BoneTip(bvh, rest, first_child, j);
   rig::Bone bone;
   if ((tip - tail).norm() > 0) {
     bone = rig::MakeBone(joint.name, joint.parent, tail, tip, BendAxis((tip - tail).normalized()));
@@ -117,9 +125,10 @@ void AddMotion(const BvhFile& bvh, std::string_view file, RigFile* out) {
 
 Result<RigFile> BvhRig(const BvhFile& bvh, std::string_view file) {
   const std::vector<Vec3> rest = RestPositions(bvh);
+  const std::vector<int> first_children = FirstChildren(bvh);
   std::vector<rig::Bone> bones;
   for (int j = 0; j < static_cast<int>(bvh.joints.size()); ++j) {
-    bones.push_back(JointBone(bvh, rest, j));
+    bones.push_back(JointBone(bvh, rest, first_children[static_cast<size_t>(j)], j));
   }
   Result<rig::Skeleton> skeleton = rig::Skeleton::Create(std::move(bones), file);
   if (!skeleton.ok()) return skeleton.error();

@@ -32,7 +32,8 @@ Result<Eigen::Index> ParseHeader(LineTokens* tokens, std::string_view file, int6
     return MakeError(file, "line 1", "binary DMAT is not supported (header '0 0')");
   }
   constexpr int64_t kMaxValues = int64_t{1} << 40;
-  if (*cols > kMaxValues || *rows > kMaxValues || *cols * *rows > kMaxValues) {
+  // cols * rows > kMaxValues, tested without computing a product that could overflow.
+  if (*cols > kMaxValues || *rows > kMaxValues || (*rows > 0 && *cols > kMaxValues / *rows)) {
     return MakeError(file, "line 1", "dimensions too large");
   }
   return static_cast<Eigen::Index>(*cols * *rows);
@@ -75,15 +76,18 @@ Result<std::vector<double>> ReadValues(LineTokens* tokens, std::string_view file
 }  // namespace
 
 Result<Eigen::MatrixXd> ReadDmat(const std::string& path) {
-  const std::string file = BaseName(path);
   const Result<std::string> text = ReadFileBytes(path);
   if (!text.ok()) return text.error();
-  LineTokens tokens(*text);
+  return ParseDmat(*text, BaseName(path));
+}
+
+Result<Eigen::MatrixXd> ParseDmat(std::string_view text, std::string_view file) {
+  LineTokens tokens(text);
   int64_t cols = 0, rows = 0;
   const Result<Eigen::Index> count = ParseHeader(&tokens, file, &cols, &rows);
   if (!count.ok()) return count.error();
   const Result<std::vector<double>> values =
-      ReadValues(&tokens, file, static_cast<size_t>(*count), text->size());
+      ReadValues(&tokens, file, static_cast<size_t>(*count), text.size());
   if (!values.ok()) return values.error();
   return Eigen::MatrixXd(Eigen::Map<const Eigen::MatrixXd>(
       values->data(), static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols)));

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <string_view>
 
 #include "core/base/result.h"
 
@@ -14,5 +15,8 @@ namespace marionette::io {
 // non-numeric or non-finite value, fewer or more values than cols * rows. The binary variant
 // (header "0 0") is rejected as not supported.
 Result<Eigen::MatrixXd> ReadDmat(const std::string& path);
+
+// The same for the DMAT text already in memory; errors name `file`.
+Result<Eigen::MatrixXd> ParseDmat(std::string_view text, std::string_view file);
 
 }  // namespace marionette::io

@@ -30,6 +30,9 @@ constexpr std::string_view kIndexObjects[] = {"attributes", "targets"};
 // Properties that may exceed the int range (tinygltf reads them as size_t).
 constexpr std::string_view kSizeKeys[] = {"byteOffset", "byteLength", "count"};
 constexpr uint64_t kMaxInt = std::numeric_limits<int>::max();
+// Arrays and objects nested deeper than this are refused: glTF needs a handful of levels, and
+// tinygltf converts "extras" recursively (a deep one would overflow the stack).
+constexpr size_t kMaxDepth = 256;
 
 template <size_t N>
 bool Contains(const std::string_view (&keys)[N], std::string_view key) {
@@ -97,6 +100,11 @@ class IntegerChecker : public nlohmann::json_sax<Json> {
     return true;
   }
   bool Open(bool is_array) {
+    if (frames_.size() >= kMaxDepth) {
+      problem_path_ = frames_.size() > 1 ? frames_[1].path : std::string();
+      problem_ = "arrays and objects nested more than " + std::to_string(kMaxDepth) + " deep";
+      return false;
+    }
     const std::string key = NextKey();
     const bool skipped =
         (!frames_.empty() && frames_.back().skipped) || key == "extensions" || key == "extras";

@@ -17,8 +17,10 @@ namespace marionette::io {
 // "bufferView", the values of "attributes" and of morph "targets"; "byteOffset", "byteLength",
 // "byteStride", "count", "componentType", "mode", ...) must be an integer ≥ 0, at most
 // 2147483647 unless it is a byte offset, byte length or count. "extensions" and "extras" are not
-// looked into. Errors name `file` and the JSON path: "Walk.gltf: nodes[3].mesh: 0.5 is not an
-// integer", "Walk.gltf: accessors[2].byteOffset: -4 is negative".
+// looked into. Arrays and objects may nest at most 256 deep (the error names the top-level
+// property they are in). Errors name `file` and the JSON path: "Walk.gltf: nodes[3].mesh: 0.5 is
+// not an integer", "Walk.gltf: accessors[2].byteOffset: -4 is negative", "Walk.gltf: extras:
+// arrays and objects nested more than 256 deep".
 Status CheckGltfJson(std::string_view json, std::string_view file);
 
 }  // namespace marionette::io

@@ -225,15 +225,19 @@ Status CheckRequiredExtensions(const tinygltf::Model& model, std::string_view fi
 }  // namespace
 
 Result<tinygltf::Model> LoadGltfModel(const std::string& path) {
-  const std::string file = BaseName(path);
   const Result<std::string> bytes = ReadFileBytes(path);
   if (!bytes.ok()) return bytes.error();
-  if (bytes->size() > std::numeric_limits<uint32_t>::max()) {
+  return LoadGltfModelFromBytes(*bytes, path);
+}
+
+Result<tinygltf::Model> LoadGltfModelFromBytes(std::string_view bytes, const std::string& path) {
+  const std::string file = BaseName(path);
+  if (bytes.size() > std::numeric_limits<uint32_t>::max()) {
     return MakeError(file, "", "larger than 4 GiB");
   }
   FileAccess access{AbsoluteFolder(path)};
-  const bool binary = HasGlbMagic(*bytes) || NamedGlb(path);
-  std::string_view content = *bytes;
+  const bool binary = HasGlbMagic(bytes) || NamedGlb(path);
+  std::string_view content = bytes;
   std::string_view json = content;
   if (binary) {
     const Result<GlbLayout> layout = CheckGlbContainer(content, file);

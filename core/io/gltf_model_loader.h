@@ -6,6 +6,7 @@
 #include <tiny_gltf.h>
 
 #include <string>
+#include <string_view>
 
 #include "core/base/result.h"
 
@@ -26,5 +27,8 @@ namespace marionette::io {
 // (a channel it dropped) fails the load, except its complaint about a skin without
 // inverseBindMatrices, which glTF allows.
 Result<tinygltf::Model> LoadGltfModel(const std::string& path);
+
+// The same for the file's bytes already in memory, as if read from `path` (its name and folder).
+Result<tinygltf::Model> LoadGltfModelFromBytes(std::string_view bytes, const std::string& path);
 
 }  // namespace marionette::io

@@ -23,26 +23,36 @@ bool Take(Result<T> result, T* out, Error* error) {
   return true;
 }
 
-}  // namespace
-
-Result<GltfScene> ReadGltf(const std::string& path) {
-  const std::string file = BaseName(path);
-  const Result<tinygltf::Model> model = LoadGltfModel(path);
-  if (!model.ok()) return model.error();
+// The scene of the loaded `model`; errors name `file`.
+Result<GltfScene> SceneFromModel(const tinygltf::Model& model, std::string_view file) {
   GltfScene scene;
   Error error;
-  if (!Take(ReadGltfNodes(*model, file), &scene.nodes, &error) ||
-      !Take(ReadGltfMeshes(*model, file), &scene.meshes, &error) ||
-      !Take(ReadGltfSkins(*model, file), &scene.skins, &error)) {
+  if (!Take(ReadGltfNodes(model, file), &scene.nodes, &error) ||
+      !Take(ReadGltfMeshes(model, file), &scene.meshes, &error) ||
+      !Take(ReadGltfSkins(model, file), &scene.skins, &error)) {
     return error;
   }
   const Status joints = CheckGltfSkinnedJoints(scene, file);
   if (!joints.ok()) return joints.error();
-  if (!Take(ReadGltfAnimations(*model, file), &scene.animations, &error) ||
-      !Take(ReadGltfSceneRoots(*model, scene.nodes, file), &scene.scene_roots, &error)) {
+  if (!Take(ReadGltfAnimations(model, file), &scene.animations, &error) ||
+      !Take(ReadGltfSceneRoots(model, scene.nodes, file), &scene.scene_roots, &error)) {
     return error;
   }
   return scene;
+}
+
+}  // namespace
+
+Result<GltfScene> ReadGltf(const std::string& path) {
+  const Result<tinygltf::Model> model = LoadGltfModel(path);
+  if (!model.ok()) return model.error();
+  return SceneFromModel(*model, BaseName(path));
+}
+
+Result<GltfScene> ParseGltf(std::string_view bytes, const std::string& path) {
+  const Result<tinygltf::Model> model = LoadGltfModelFromBytes(bytes, path);
+  if (!model.ok()) return model.error();
+  return SceneFromModel(*model, BaseName(path));
 }
 
 }  // namespace marionette::io

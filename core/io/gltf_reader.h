@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "core/base/result.h"
 #include "core/io/gltf_scene.h"
@@ -28,5 +29,9 @@ namespace marionette::io {
 // of skinned primitives below the skin's joint count), gltf_animation_reader.h (channels,
 // samplers, key times and values).
 Result<GltfScene> ReadGltf(const std::string& path);
+
+// The same for the file's bytes already in memory, as if read from `path`: errors name its base
+// name, external buffers are looked up in its folder, a ".glb" name means binary glTF.
+Result<GltfScene> ParseGltf(std::string_view bytes, const std::string& path);
 
 }  // namespace marionette::io

@@ -202,14 +202,17 @@ rig::Mesh BuildMesh(const MeshData& data) {
 }  // namespace
 
 Result<rig::Mesh> ReadPly(const std::string& path) {
-  const std::string file = BaseName(path);
   const Result<std::string> bytes = ReadFileBytes(path);
   if (!bytes.ok()) return bytes.error();
-  const Result<PlyHeader> header = ParsePlyHeader(*bytes, file);
+  return ParsePly(*bytes, BaseName(path));
+}
+
+Result<rig::Mesh> ParsePly(std::string_view bytes, std::string_view file) {
+  const Result<PlyHeader> header = ParsePlyHeader(bytes, file);
   if (!header.ok()) return header.error();
   const Result<MeshLayout> layout = FindLayout(*header, file);
   if (!layout.ok()) return layout.error();
-  PlyDataReader reader(*bytes, *header);
+  PlyDataReader reader(bytes, *header);
   MeshData data;
   for (int e = 0; e < static_cast<int>(header->elements.size()); ++e) {
     const Status status = ReadElement(&reader, *header, e, *layout, file, &data);

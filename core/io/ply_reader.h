@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "core/base/result.h"
 #include "core/rig/mesh.h"
@@ -19,5 +20,8 @@ namespace marionette::io {
 // place: the header line ("line 4"), or the record ("vertex 12", "face 7", with " (line L)" for
 // ASCII), or for short binary data "truncated at byte N (expected M bytes)".
 Result<rig::Mesh> ReadPly(const std::string& path);
+
+// The same for the PLY file's bytes already in memory; errors name `file`.
+Result<rig::Mesh> ParsePly(std::string_view bytes, std::string_view file);
 
 }  // namespace marionette::io

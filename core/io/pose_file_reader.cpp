@@ -23,12 +23,9 @@ Result<std::vector<JsonValue>> PoseEntries(const JsonValue& root) {
   return root.Elements();
 }
 
-}  // namespace
-
-Result<std::vector<Vec3>> ReadPoseFile(const std::string& path, int bone_count) {
-  const Result<JsonDocument> document = JsonDocument::Read(path);
-  if (!document.ok()) return document.error();
-  const JsonValue root = document->root();
+// The rotations of the parsed pose file `document`.
+Result<std::vector<Vec3>> PoseFromDocument(const JsonDocument& document, int bone_count) {
+  const JsonValue root = document.root();
   const Result<std::vector<JsonValue>> entries = PoseEntries(root);
   if (!entries.ok()) return entries.error();
   if (entries->size() != static_cast<size_t>(bone_count)) {
@@ -44,6 +41,21 @@ Result<std::vector<Vec3>> ReadPoseFile(const std::string& path, int bone_count) 
     pose.push_back(*xzx);
   }
   return pose;
+}
+
+}  // namespace
+
+Result<std::vector<Vec3>> ReadPoseFile(const std::string& path, int bone_count) {
+  const Result<JsonDocument> document = JsonDocument::Read(path);
+  if (!document.ok()) return document.error();
+  return PoseFromDocument(*document, bone_count);
+}
+
+Result<std::vector<Vec3>> ParsePoseFile(std::string_view text, std::string_view file,
+                                        int bone_count) {
+  const Result<JsonDocument> document = JsonDocument::Parse(text, file);
+  if (!document.ok()) return document.error();
+  return PoseFromDocument(*document, bone_count);
 }
 
 }  // namespace marionette::io

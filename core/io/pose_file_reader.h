@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/base/math_types.h"
@@ -15,5 +16,9 @@ namespace marionette::io {
 // `bone_count`, an entry that is not an array of 3 ("[4]: expected an array of 3 elements"), a
 // non-number ("[4][1]: not a number (got a string)"), invalid JSON ("line L, column C").
 Result<std::vector<Vec3>> ReadPoseFile(const std::string& path, int bone_count);
+
+// The same for the pose file's text already in memory; errors name `file`.
+Result<std::vector<Vec3>> ParsePoseFile(std::string_view text, std::string_view file,
+                                        int bone_count);
 
 }  // namespace marionette::io

@@ -130,6 +130,10 @@ Status ReadWeights(const JsonValue& root, const fs::path& folder, RigFile* seed)
             .message);
     return Status::Ok();
   }
+  if (!fs::is_regular_file(**path, ec)) {  // a device such as /dev/zero would never end
+    return root.Get("weights")->Get("file")->ErrorAt("weight file '" + dmat_file +
+                                                     "' is not a regular file");
+  }
   Result<Eigen::MatrixXd> dense = ReadDmat((*path)->string());
   if (!dense.ok()) return dense.error();
   if (dense->rows() != seed->rig.mesh.vertex_count()) {

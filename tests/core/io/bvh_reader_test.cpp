@@ -117,8 +117,25 @@ void PrintTo(const BadText& bad, std::ostream* out) { *out << bad.name; }
 
 std::string BadTextName(const ::testing::TestParamInfo<BadText>& info) { return info.param.name; }
 
+// `count` joints, each inside the one before: "JOINT n1 { OFFSET 0 0 0 CHANNELS 0" per line.
+std::string NestedJoints(int count) {
+  std::string text;
+  for (int k = 1; k <= count; ++k) {
+    text += "JOINT n" + std::to_string(k) + " { OFFSET 0 0 0 CHANNELS 0\n";
+  }
+  return text;
+}
+
 std::vector<BadText> BadTexts() {
   return {
+      // Found with fuzz_bvh on a crafted input: the frames were allocated from "Frames:" before
+      // any was read (144 GB here).
+      {"frame_count_beyond_the_file", "Frames: 3", "Frames: 2000000000", false,
+       "bad.bvh: line 30: the file ends after 3 of 2000000000 frames"},
+      // Found with fuzz_bvh on a crafted input deeper than its own inputs reach: one recursion
+      // per level overflowed the stack at 40000 levels. n1 is at depth 2 (below Hips), n256 at 257.
+      {"joints_nested_too_deep", "  JOINT Leg", NestedJoints(256), false,
+       "bad.bvh: line 270: joint \"n256\" is nested more than 256 joints deep"},
       {"frame_with_too_few_values", "1 2 3 90 0 0 0 0 0", "1 2 3 90 0 0 0 0", false,
        "bad.bvh: line 29: frame 1 has 8 values, expected 9 (one per channel)"},
       {"nan_value", "1 2 3 90 0 0 0 0 0", "1 2 3 90 0 nan 0 0 0", false,

@@ -34,6 +34,15 @@ TEST(DmatReader, EmptyColumns) {
   EXPECT_EQ(m->cols(), 0);
 }
 
+TEST(DmatReader, ParseDmatReadsTextInMemory) {
+  const Result<Eigen::MatrixXd> m = ParseDmat("2 2\n1 2 3 4\n", "memory.dmat");
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_EQ(*m, (Eigen::MatrixXd(2, 2) << 1, 3, 2, 4).finished());
+  const Result<Eigen::MatrixXd> bad = ParseDmat("2 2\n1 2 3\n", "memory.dmat");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "memory.dmat: expected 4 values (cols * rows), found 3");
+}
+
 TEST(DmatReader, SharedRobotArmWeightsAreRigid) {
   MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.dmat");
   const Result<Eigen::MatrixXd> m = ReadDmat(testing::SharedDataPath("seed-rigs/robot-arm.dmat"));
@@ -63,6 +72,8 @@ std::vector<BadInput> BadDmatInputs() {
       {"too_many_values", "1 2\n1\n2\n3\n",
        "line 4: more values than the header's cols * rows = 2"},
       {"huge_dimensions", "100000000 100000000\n1\n", "line 1: dimensions too large"},
+      // Found by fuzz_dmat: cols * rows overflowed int64 (undefined behaviour) before the check.
+      {"dimensions_product_overflows", "3392233723 40368547223\n", "line 1: dimensions too large"},
   };
 }
 

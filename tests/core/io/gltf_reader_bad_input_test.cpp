@@ -50,6 +50,11 @@ std::vector<BadFile> BadFiles() {
       {"json_syntax.gltf",
        "json_syntax.gltf: line 4, column 21 (in nodes[0]): syntax error while parsing object "
        "key - unexpected ','; expected string literal"},
+      // Found by feeding fuzz_gltf deeper documents than its inputs reach: the integer check kept a
+      // path per level (20000 levels took 2.4 GB) and tinygltf's recursive copy of extras
+      // overflowed the stack.
+      {"deep_extras.gltf",
+       "deep_extras.gltf: extras: arrays and objects nested more than 256 deep"},
       {"float_index.gltf", "float_index.gltf: nodes[1].skin: 0.5 is not an integer"},
       {"negative_byte_offset.gltf",
        "negative_byte_offset.gltf: accessors[3].byteOffset: -4 is negative"},

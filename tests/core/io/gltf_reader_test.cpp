@@ -408,6 +408,21 @@ TEST(GltfReaderCorpus, ValidGltfAndGlbGiveTheSameScene) {
   EXPECT_EQ(gltf->animations[0].channels[0].values(1, 2), 0.70710676908493042);  // float
 }
 
+TEST(GltfReaderCorpus, ParseGltfReadsBytesInMemoryLikeTheFile) {
+  for (const std::string name : {"valid.gltf", "valid.glb"}) {
+    const Result<std::string> bytes = ReadFileBytes(CorpusPath(name));
+    ASSERT_TRUE(bytes.ok()) << bytes.error().message;
+    const Result<GltfScene> from_file = ReadGltf(CorpusPath(name));
+    const Result<GltfScene> from_bytes = ParseGltf(*bytes, "/nowhere/" + name);
+    ASSERT_TRUE(from_file.ok()) << from_file.error().message;
+    ASSERT_TRUE(from_bytes.ok()) << from_bytes.error().message;
+    ExpectSameScene(*from_file, *from_bytes);
+  }
+  const Result<GltfScene> bad = ParseGltf("glTF", "/nowhere/memory.glb");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message.rfind("memory.glb: ", 0), 0u) << bad.error().message;
+}
+
 // ---- Small files written by the tests ----
 
 class GltfReaderTest : public ::testing::Test {

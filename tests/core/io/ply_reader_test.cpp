@@ -79,6 +79,19 @@ TEST_F(PlyReaderTest, AsciiQuadBecomesTwoTriangles) {
   EXPECT_NEAR(mesh->normals.row(0).norm(), 1.0, 1e-12);
 }
 
+TEST_F(PlyReaderTest, ParsePlyReadsBytesInMemoryLikeTheFile) {
+  const Result<rig::Mesh> from_file = ReadPly(Write("quad.ply", kAsciiQuad));
+  const Result<rig::Mesh> from_bytes = ParsePly(kAsciiQuad, "memory.ply");
+  ASSERT_TRUE(from_file.ok()) << from_file.error().message;
+  ASSERT_TRUE(from_bytes.ok()) << from_bytes.error().message;
+  EXPECT_EQ(from_bytes->vertices, from_file->vertices);
+  EXPECT_EQ(from_bytes->triangles, from_file->triangles);
+  EXPECT_EQ(from_bytes->normals, from_file->normals);
+  const Result<rig::Mesh> bad = ParsePly("ply\nformat ascii 1.0\n", "memory.ply");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message.rfind("memory.ply: ", 0), 0u) << bad.error().message;
+}
+
 TEST_F(PlyReaderTest, AsciiHexagonIsFanTriangulated) {
   const std::string text =
       "ply\r\nformat ascii 1.0\r\nelement vertex 6\r\nproperty double x\r\nproperty double y\r\n"

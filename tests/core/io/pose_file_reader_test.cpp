@@ -26,6 +26,16 @@ TEST(PoseFileReader, ReadsAnArrayOfAngles) {
   EXPECT_EQ((*pose)[2], Vec3(1, 2, 3));
 }
 
+TEST(PoseFileReader, ParsePoseFileReadsTextInMemory) {
+  const Result<std::vector<Vec3>> pose = ParsePoseFile("{\"pose\": [[1, 2, 3]]}", "p.json", 1);
+  ASSERT_TRUE(pose.ok()) << pose.error().message;
+  ASSERT_EQ(pose->size(), 1u);
+  EXPECT_EQ((*pose)[0], Vec3(1, 2, 3));
+  const Result<std::vector<Vec3>> bad = ParsePoseFile("[[1, 2]]", "p.json", 1);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message.rfind("p.json: [0]", 0), 0u) << bad.error().message;
+}
+
 TEST(PoseFileReader, ReadsThePoseMemberOfAnObject) {
   const std::string dir = testing::MakeTempDir("pose");
   const std::string path = WriteTestFile(

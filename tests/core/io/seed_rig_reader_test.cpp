@@ -426,6 +426,13 @@ std::vector<BadSeed> BadSeeds() {
        {},
        {},
        "rig.json: ik_constraints: not an integer (got a string)"},
+      // Found while writing fuzz_seed_rig: the weights were read from any existing path, and a
+      // device never ends (the harness ran out of memory reading /dev/zero).
+      {"weights_file_is_a_device",
+       [](Json& j) { j["weights"]["file"] = "/dev/zero"; },
+       {},
+       {},
+       "rig.json: weights.file: weight file 'zero' is not a regular file"},
       {"ik_twice",
        [](Json& j) {
          j["ik_constraints"] = {1, 1};
