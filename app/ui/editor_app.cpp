@@ -99,7 +99,26 @@ void EditorApp::ListRecoveries() {
 void EditorApp::RunAutosave() {
   if (quit_) return;
   autosave_->Tick(*editor_, glfwGetTime());
-  if (autosave_->stats().writes != listed_writes_) ListRecoveries();
+  // The menu's list follows this document's recovery file without reading any file: each write
+  // puts it first, a clean document (whose file Tick removed) drops it.
+  const edit::AutosaveStats stats = autosave_->stats();
+  if (stats.writes != listed_writes_ && stats.last_error.empty()) {
+    DropListed(stats.last_path);
+    recoveries_.insert(
+        recoveries_.begin(),
+        {stats.last_path,
+         std::filesystem::absolute(editor_->document().path()).lexically_normal().string(),
+         stats.last_written, true});
+    listed_own_ = stats.last_path;
+  } else if (!editor_->dirty() && !listed_own_.empty()) {
+    DropListed(listed_own_);  // Tick removed the file this run wrote
+    listed_own_.clear();
+  }
+  listed_writes_ = stats.writes;
+}
+
+void EditorApp::DropListed(const std::string& recovery_path) {
+  std::erase_if(recoveries_, [&](const edit::RecoveryEntry& e) { return e.path == recovery_path; });
 }
 
 AutosaveNote EditorApp::AutosaveStatus() const {
@@ -374,7 +393,8 @@ FileOutcome EditorApp::SaveTo(const std::string& path) {
   recent_.Add(path);
   autosave_->Forget(previous);  // a clean save: no recovery file
   autosave_->Forget(path);
-  ListRecoveries();
+  DropListed(edit::RecoveryPath(autosave_->folder(), previous));
+  DropListed(edit::RecoveryPath(autosave_->folder(), path));
   return {};
 }
 

@@ -67,7 +67,8 @@ class EditorApp : private FileFlowHost {
   // recovery offered at start.
   void StartAutosave();
   void RunAutosave();
-  void ListRecoveries();
+  void ListRecoveries();  // reads every recovery file: at start and when the document changes
+  void DropListed(const std::string& recovery_path);
   AutosaveNote AutosaveStatus() const;
   // Replaces the document and its viewport.
   FileOutcome Replace(edit::OpenedDocument opened, const std::string& previous_path);
@@ -99,7 +100,8 @@ class EditorApp : private FileFlowHost {
   std::map<std::string, ImVec2> recovery_buttons_;
   std::vector<edit::RecoveryEntry> recoveries_;  // File ▸ Recover Last Session
   int listed_writes_ = -1;                       // autosave's writes when recoveries_ was listed
-  bool unsaved_open_ = false;                    // the prompt's popup is up
+  std::string listed_own_;     // the recovery file this run wrote and listed ("" = none)
+  bool unsaved_open_ = false;  // the prompt's popup is up
   bool show_shortcuts_ = false, show_about_ = false;
   bool quit_ = false;
   bool frame_on_first_draw_ = true;

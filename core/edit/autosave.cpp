@@ -70,9 +70,12 @@ void Autosave::Write(const Editor& editor) {
 }
 
 void Autosave::Forget(const std::string& document_path) {
+  if (document_path == written_document_) {
+    ForgetWritten();
+    return;
+  }
   Wait();
   RemoveRecovery(folder_, document_path);
-  if (document_path == written_document_) ForgetWritten();
 }
 
 void Autosave::ForgetWritten() {
