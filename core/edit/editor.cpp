@@ -137,7 +137,7 @@ ik::IkProblem Editor::IkDragProblem(const Vec3& target) const {
 ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds) {
   assert(dragging() && drag_->kind == DragKind::kIk);
   ik::FastSolverOptions options;
-  options.max_microseconds = budget_microseconds;
+  options.max_microseconds = NextIkDragBudget(budget_microseconds);
   options.max_restarts = 0;  // successive frames stay continuous
   const double rig_size = document_->rig().skeleton.RestSize();
   options.max_change_degrees =
@@ -148,7 +148,15 @@ ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds
   const ik::IkResult result =
       ik::SolveFast(document_->rig().skeleton, IkDragProblem(target), CurrentPose(), options);
   drag_->interaction->Update([&](DocumentState* s) { s->pose_override = result.xzx; });
+  const bool out_of_time = result.seconds * 1e6 >= options.max_microseconds;
+  drag_->budget_scale =
+      out_of_time ? std::min(2 * drag_->budget_scale, kMaxIkDragBudgetScale) : 1.0;
   return result;
+}
+
+double Editor::NextIkDragBudget(double budget_microseconds) const {
+  return budget_microseconds *
+         (dragging() && drag_->kind == DragKind::kIk ? drag_->budget_scale : 1.0);
 }
 
 std::vector<int> Editor::IkDragChain() const {

@@ -90,8 +90,16 @@ class Editor {
   // call changes no channel by more than ik::DragChangeCap of the target's motion since the last
   // call (10° while it moves at most 1 % of the rig size), so a limb never jumps; calling again
   // with the same target (the mouse held still) goes on toward it. Returns the solve.
+  // `budget_microseconds` is the solve's wall-time budget for a frame. A call whose solve the
+  // budget stopped gives the next call twice its budget, up to kMaxIkDragBudgetScale times
+  // `budget_microseconds`, and any other call goes back to it: on a slow machine or a large rig
+  // the limb keeps moving (at a lower frame rate) instead of the solve running out before it can
+  // improve on the start and returning it every frame.
   void BeginIkDrag(int bone);
   ik::IkResult UpdateIkDrag(const Vec3& target, double budget_microseconds = 2000);
+  // The budget (microseconds) the next UpdateIkDrag call with `budget_microseconds` gets.
+  double NextIkDragBudget(double budget_microseconds) const;
+  static constexpr double kMaxIkDragBudgetScale = 8.0;
   // The bones the open IK drag may move (its handle's chain, nearest first); empty otherwise.
   std::vector<int> IkDragChain() const;
   // Moving the selected keys by dt seconds (snapped to frames when snap is on).
@@ -167,6 +175,7 @@ class Editor {
     std::vector<animation::GraphPoint> graph;  // kGraph: the points as they were
     std::vector<Vec3> pose;                    // the pose when the drag began
     std::optional<Vec3> last_target;           // kIk: the target of the last update
+    double budget_scale = 1.0;                 // kIk: the next update's budget multiple
   };
   bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
   void BeginDrag(DragKind kind, int bone, const std::string& label);

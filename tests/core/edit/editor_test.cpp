@@ -272,6 +272,29 @@ TEST(Editor, ADraggedFootBendsItsKneeAndHoldingStillFinishesTheSolve) {
   EXPECT_TRUE(e.IkDragChain().empty());
 }
 
+// A frame whose solve ran out of time gives the next one twice the budget, up to 8 times the
+// base; a frame that ends otherwise (here converged at a target already reached) goes back to it.
+TEST(Editor, AnIkDragFrameThatRunsOutOfTimeDoublesTheNextBudgetUpToEightTimes) {
+  Editor e(HumanoidDocument());
+  const int foot = e.document().rig().skeleton.FindBone("foot.L");
+  const Vec3 start = TipOf(e, foot);
+  const double tiny = 1e-3;  // µs: every solve runs past it
+  EXPECT_EQ(e.NextIkDragBudget(tiny), tiny);
+  e.BeginIkDrag(foot);
+  std::vector<double> budgets;
+  for (int frame = 0; frame < 5; ++frame) {
+    EXPECT_EQ(e.UpdateIkDrag(start + Vec3(0, 0.2, 0), tiny).stop_reason, ik::StopReason::kBudget);
+    budgets.push_back(e.NextIkDragBudget(tiny) / tiny);
+  }
+  EXPECT_EQ(budgets, (std::vector<double>{2, 4, 8, 8, 8}));
+  const double ample = 1e6;
+  const ik::IkResult still = e.UpdateIkDrag(TipOf(e, foot), ample);
+  EXPECT_EQ(still.stop_reason, ik::StopReason::kConverged);
+  EXPECT_EQ(e.NextIkDragBudget(ample), ample);
+  EXPECT_TRUE(e.CommitDrag());
+  EXPECT_EQ(e.NextIkDragBudget(tiny), tiny);
+}
+
 TEST(Editor, ChainLengthAndPositionOnlyPinAreOneUndoStepEach) {
   Editor e(HumanoidDocument());
   const int foot = e.document().rig().skeleton.FindBone("foot.L");
