@@ -11,7 +11,7 @@ foreach(src ${MARIONETTE_BENCHES})
 endforeach()
 # The skinning benchmark skins the generated dense rig of the tests (tests/support/dense_rig.h).
 target_sources(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/dense_rig.cpp
-  ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp ${PROJECT_SOURCE_DIR}/tests/support/float_contract.cpp)
 target_include_directories(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR})
 # The IK benchmark's generated chain is the tests' (tests/support/rig_builders.h).
 target_sources(ik_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)

@@ -7,16 +7,22 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <vector>
 
+#include "bench/paired_timing.h"
 #include "core/base/math_types.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/rig/skin_weights.h"
 #include "core/skinning/dual_quaternion_skinning.h"
+#include "core/skinning/dual_quaternion_skinning_f.h"
 #include "core/skinning/linear_blend_skinning.h"
+#include "core/skinning/linear_blend_skinning_f.h"
+#include "core/skinning/packed_skin.h"
 #include "core/skinning/rigid_skinning.h"
 #include "tests/support/dense_rig.h"
+#include "tests/support/float_contract.h"
 
 namespace marionette {
 namespace {
@@ -195,6 +201,92 @@ void BM_DualQuaternionSkinning(benchmark::State& state, DataFunction make) {
   state.SetItemsProcessed(state.iterations() * data.rest_positions.rows());
 }
 
+// Records the float result's errors against the double one as counters (pos_err_per_extent,
+// normal_err; tests/support/float_contract.h) and reports an error when they are outside the
+// contract (1e-6): a speed of wrong results is not measured.
+bool WithinContract(benchmark::State& state, const SkinningData& data, const MatX3d& reference,
+                    const MatX3f& positions, double normal_error) {
+  const double position_error =
+      testing::PositionErrorPerExtent(data.rest_positions, reference, positions);
+  state.counters["pos_err_per_extent"] = position_error;
+  state.counters["normal_err"] = normal_error;
+  if (position_error <= 1e-6 && normal_error <= 1e-6) return true;
+  state.SkipWithError("the float kernel is outside its precision contract");
+  return false;
+}
+
+// Paired: the double kernel against the float one in one loop (bench/paired_timing.h). The
+// float inputs (PackedSkin, AffineF) are prepared once outside the loop, as the viewport keeps
+// them; the transforms' conversion is included (the float FK will produce them directly).
+void BM_PairedLinearBlend(benchmark::State& state, DataFunction make, bool with_normals) {
+  const SkinningData& data = make();
+  const MatX3d no_normals(0, 3);
+  const MatX3d& rest_normals = with_normals ? data.rest_normals : no_normals;
+  const skinning::PackedSkin skin =
+      skinning::PackSkin(data.rest_positions, rest_normals, data.weights);
+  AffineFList transforms;
+  MatX3d positions, normals;
+  MatX3f positions_f, normals_f;
+  ToAffineF(data.transforms, &transforms);
+  skinning::LinearBlendSkinning(data.rest_positions, rest_normals, data.weights, data.transforms,
+                                &positions, &normals);
+  skinning::LinearBlendSkinningF(skin, transforms, &positions_f, &normals_f);
+  if (!WithinContract(state, data, positions, positions_f,
+                      testing::ScaledNormalError(rest_normals, data.weights, data.transforms,
+                                                 normals, normals_f))) {
+    return;
+  }
+  bench::RunPaired(
+      state, data.rest_positions.rows(),
+      [&] {
+        skinning::LinearBlendSkinning(data.rest_positions, rest_normals, data.weights,
+                                      data.transforms, &positions, &normals);
+        benchmark::DoNotOptimize(positions.data());
+      },
+      [&] {
+        ToAffineF(data.transforms, &transforms);
+        skinning::LinearBlendSkinningF(skin, transforms, &positions_f, &normals_f);
+        benchmark::DoNotOptimize(positions_f.data());
+      });
+}
+
+void BM_PairedDualQuaternion(benchmark::State& state, DataFunction make) {
+  const SkinningData& data = make();
+  const skinning::PackedSkin skin =
+      skinning::PackSkin(data.rest_positions, data.rest_normals, data.weights);
+  AffineFList transforms;
+  MatX3d positions, normals;
+  MatX3f positions_f, normals_f;
+  ToAffineF(data.transforms, &transforms);
+  skinning::DualQuaternionSkinning(data.rest_positions, data.rest_normals, data.weights,
+                                   data.transforms, &positions, &normals);
+  skinning::DualQuaternionSkinningF(skin, transforms, &positions_f, &normals_f);
+  // DQS normals are rotated, never shortened: no scaling (empty weights).
+  if (!WithinContract(state, data, positions, positions_f,
+                      testing::ScaledNormalError(data.rest_normals, rig::SkinWeights{},
+                                                 data.transforms, normals, normals_f))) {
+    return;
+  }
+  bench::RunPaired(
+      state, data.rest_positions.rows(),
+      [&] {
+        skinning::DualQuaternionSkinning(data.rest_positions, data.rest_normals, data.weights,
+                                         data.transforms, &positions, &normals);
+        benchmark::DoNotOptimize(positions.data());
+      },
+      [&] {
+        ToAffineF(data.transforms, &transforms);
+        skinning::DualQuaternionSkinningF(skin, transforms, &positions_f, &normals_f);
+        benchmark::DoNotOptimize(positions_f.data());
+      });
+}
+
+BENCHMARK_CAPTURE(BM_PairedLinearBlend, sparse4, &Sparse, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PairedLinearBlend, sparse4_positions, &Sparse, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PairedLinearBlend, dense18, &Dense, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PairedDualQuaternion, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PairedDualQuaternion, dense18, &Dense)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_NaiveSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LinearBlendSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DualQuaternionSkinning, sparse4, &Sparse)->Unit(benchmark::kMillisecond);

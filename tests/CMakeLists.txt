@@ -11,6 +11,7 @@ file(GLOB_RECURSE MARIONETTE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_executable(marionette_core_tests ${MARIONETTE_CORE_TESTS}
   ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/shared_rigs.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/float_contract.cpp
   ${MARIONETTE_IK_SOAK_SUPPORT})
 target_include_directories(marionette_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_core_tests PRIVATE marionette_core GTest::gtest GTest::gmock GTest::gtest_main

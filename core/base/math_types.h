@@ -21,6 +21,7 @@ using Vec4 = Eigen::Matrix<double, 4, 1, Eigen::DontAlign>;
 // #rows by 3 arrays (vertex positions, normals, triangle indices), row-major like a vertex buffer.
 using MatX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using MatX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using MatX3f = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 // One transform per bone; Eigen's aligned allocator keeps the fixed-size storage aligned.
 using AffineList = std::vector<Affine, Eigen::aligned_allocator<Affine>>;

@@ -16,6 +16,7 @@
 #include "core/kinematics/pose.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/skinning/linear_blend_skinning.h"
+#include "tests/support/float_contract.h"
 
 namespace marionette::character {
 namespace {
@@ -264,6 +265,20 @@ TEST(DefaultCharacterCoarse, EveryPartIsAClosedSphereWithValidSymmetricWeights) 
   }
   EXPECT_LE(worst, 1e-11);  // measured 1.2e-13
   std::printf("3 cm grid: largest |w_b(v) - w_mirror(b)(mirror(v))| = %.3g\n", worst);
+}
+
+// The float skinning kernels on the default character (45k vertices, up to 8 influences), 5
+// random poses: within the contract of the double kernels (docs/PERFORMANCE.md, "Float kernels").
+TEST(DefaultCharacter, FloatSkinningIsWithinTheContractOfTheDoubleKernels) {
+  const testing::FloatSkinningErrors e = testing::MeasureFloatSkinning(Rig(), 5, 3);
+  std::printf(
+      "default character: LBS %.3g / %.3g, DQS %.3g / %.3g (position per extent / normal)\n",
+      e.lbs_position, e.lbs_normal, e.dqs_position, e.dqs_normal);
+  EXPECT_LE(e.lbs_position, 1e-6);
+  EXPECT_LE(e.lbs_normal, 1e-6);
+  EXPECT_LE(e.dqs_position, 1e-6);
+  EXPECT_LE(e.dqs_normal, 1e-6);
+  EXPECT_EQ(e.dqs_fallbacks_f, e.dqs_fallbacks);
 }
 
 }  // namespace
