@@ -8,9 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "bench/paired_timing.h"
 #include "core/base/math_types.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/forward_kinematics_f.h"
 #include "core/kinematics/pose.h"
 #include "core/rig/skeleton.h"
 
@@ -109,7 +111,42 @@ void BM_EulerAnglesToRotation(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// Paired (bench/paired_timing.h): the double FK against the float one in one loop, both from
+// given local rotations (the float side's AffineF rotations converted once, outside the loop, as
+// the float sampler will produce them). Counter max_rel_err: the float result's largest entry
+// error against the double one over 1 + the largest translation (forward_kinematics_f.h).
+void BM_PairedForwardKinematics(benchmark::State& state) {
+  const FkData data = MakeData(static_cast<int>(state.range(0)));
+  const kinematics::SkeletonF skeleton = kinematics::SkeletonF::From(data.skeleton);
+  AffineFList rotations, transforms_f;
+  kinematics::RotationsF(data.pose, &rotations);
+  AffineList transforms;
+  kinematics::ForwardKinematics(data.skeleton, data.pose, &transforms);
+  kinematics::ForwardKinematicsF(skeleton, rotations, data.pose.root_translation, &transforms_f);
+  double error = 0, scale = 1;
+  for (size_t i = 0; i < transforms.size(); ++i) {
+    scale = std::max(scale, 1 + transforms[i].translation().cwiseAbs().maxCoeff());
+    error = std::max(
+        error,
+        (transforms_f[i].ToAffine().matrix() - transforms[i].matrix()).cwiseAbs().maxCoeff());
+  }
+  state.counters["max_rel_err"] = error / scale;
+  if (!(error / scale <= 1e-6)) state.SkipWithError("ForwardKinematicsF is outside its contract");
+  bench::RunPaired(
+      state, state.range(0),
+      [&] {
+        kinematics::ForwardKinematics(data.skeleton, data.pose, &transforms);
+        benchmark::DoNotOptimize(transforms.data());
+      },
+      [&] {
+        kinematics::ForwardKinematicsF(skeleton, rotations, data.pose.root_translation,
+                                       &transforms_f);
+        benchmark::DoNotOptimize(transforms_f.data());
+      });
+}
+
 BENCHMARK(BM_ForwardKinematics)->Arg(64)->Arg(1000);
+BENCHMARK(BM_PairedForwardKinematics)->Arg(64)->Arg(1000);
 BENCHMARK(BM_EulerAnglesAndForwardKinematics)->Arg(64)->Arg(1000);
 BENCHMARK(BM_EulerAnglesToRotation)->Arg(64)->Arg(1000);
 

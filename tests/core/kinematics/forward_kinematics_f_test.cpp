@@ -1,0 +1,100 @@
+#include "core/kinematics/forward_kinematics_f.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "core/edit/open_rig_file.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "tests/support/rig_builders.h"
+#include "tests/support/shared_rigs.h"
+
+namespace marionette::kinematics {
+namespace {
+
+// The largest entry error of the float transforms against the double ones, divided by
+// 1 + the largest translation of the double ones (the contract's scale).
+double RelativeError(const AffineList& reference, const AffineFList& actual) {
+  double worst = 0, scale = 1;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    scale = std::max(scale, 1 + reference[i].translation().cwiseAbs().maxCoeff());
+    const Eigen::Matrix4d d = actual[i].ToAffine().matrix() - reference[i].matrix();
+    worst = std::max(worst, d.cwiseAbs().maxCoeff());
+  }
+  return worst / scale;
+}
+
+// Random in-limit angles (±180° on channels free of limits) and a root shift of the rig's size.
+Pose RandomPose(const rig::Skeleton& s, std::mt19937* rng) {
+  std::vector<Vec3> xzx(static_cast<size_t>(s.size()));
+  for (int b = 0; b < s.size(); ++b) {
+    for (int c = 0; c < 3; ++c) {
+      double lo = s.bone(b).xzx_min[c], hi = s.bone(b).xzx_max[c];
+      if (lo == 0 && hi == 0) lo = -180, hi = 180;
+      xzx[static_cast<size_t>(b)][c] = std::uniform_real_distribution<double>(lo, hi)(*rng);
+    }
+  }
+  Pose pose = PoseFromEulerAngles(xzx);
+  pose.root_translation = s.RestSize() * Vec3(0.5, -0.25, 1);
+  return pose;
+}
+
+double WorstOver(const rig::Skeleton& s, int poses, unsigned seed) {
+  std::mt19937 rng(seed);
+  const SkeletonF f = SkeletonF::From(s);
+  double worst = 0;
+  for (int k = 0; k < poses; ++k) {
+    const Pose pose = RandomPose(s, &rng);
+    AffineList reference;
+    ForwardKinematics(s, pose, &reference);
+    AffineFList rotations, actual;
+    RotationsF(pose, &rotations);
+    ForwardKinematicsF(f, rotations, pose.root_translation, &actual);
+    worst = std::max(worst, RelativeError(reference, actual));
+  }
+  return worst;
+}
+
+// A root at the origin turned 90° about z, its child 1 along x unturned: the child's transform
+// is the root's, so (2, 0, 0) goes to (0, 2, 0), shifted by the root translation to (0, 2, 3).
+TEST(ForwardKinematicsF, AQuarterTurnOfTheRootCarriesItsChild) {
+  const rig::Skeleton s = testing::MakeChain(2, 1.0);
+  Pose pose = RestPose(2);
+  pose.rotations[0] = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  pose.root_translation = Vec3(0, 0, 3);
+  AffineFList rotations, t;
+  RotationsF(pose, &rotations);
+  ForwardKinematicsF(SkeletonF::From(s), rotations, pose.root_translation, &t);
+  AffineList reference;
+  ForwardKinematics(s, pose, &reference);
+  const Vec3 p = t[1].ToAffine() * Vec3(2, 0, 0);
+  EXPECT_NEAR((p - Vec3(0, 2, 3)).norm(), 0, 1e-6);
+  EXPECT_LE(RelativeError(reference, t), 1e-7);
+}
+
+// Every shared rig, 10 random poses: within 1e-6 of the double FK (relative to 1 + the largest
+// translation).
+TEST(ForwardKinematicsF, EverySharedRigIsWithinTheContract) {
+  const std::vector<std::string> files = testing::SharedRigFiles();
+  if (files.empty()) GTEST_SKIP() << "shared rigs not found";
+  for (const std::string& path : files) {
+    Result<io::RigFile> file = edit::OpenRigFile(path);
+    if (!file.ok()) continue;  // a sample without a skeleton (InterpolationTest)
+    const double worst = WorstOver(file->rig.skeleton, 10, 4);
+    std::printf("%-60s %3d bones: %.3g\n", path.c_str(), file->rig.skeleton.size(), worst);
+    EXPECT_LE(worst, 1e-6) << path;
+  }
+}
+
+// A chain 64 bones deep, the contract's stated depth, in random poses.
+TEST(ForwardKinematicsF, AChain64BonesDeepIsWithinTheContract) {
+  const rig::Skeleton s = testing::MakeChain(64, 1.0 / 64);
+  const double worst = WorstOver(s, 20, 9);
+  std::printf("64-bone chain: %.3g\n", worst);
+  EXPECT_LE(worst, 1e-6);
+}
+
+}  // namespace
+}  // namespace marionette::kinematics
