@@ -9,7 +9,9 @@
 #include <random>
 #include <vector>
 
+#include "bench/paired_timing.h"
 #include "core/animation/catmull_rom.h"
+#include "core/animation/compiled_track.h"
 #include "core/animation/key_handles.h"
 #include "core/animation/sample_track.h"
 #include "core/animation/track.h"
@@ -169,6 +171,137 @@ void BM_SampleRandomSeek(benchmark::State& state, Curve curve) {
   state.SetItemsProcessed(state.iterations() * kSeekSamples);
 }
 
+// Quaternion tracks as glTF imports them: 64 tracks × 30 unit keys (random rotations up to 170°
+// from the previous key) at the clip's key times, interpolated by slerp (glTF LINEAR).
+const animation::Clip& QuaternionClip() {
+  static const animation::Clip kClip = [] {
+    animation::Clip clip = MakeClip(Curve::kCatmullRom);
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (animation::Track& track : clip.tracks) {
+      track.quaternion = true;
+      Quat q = Quat::Identity();
+      for (animation::Key& key : track.keys) {
+        const Vec3 axis = Vec3(unit(rng), unit(rng), unit(rng)).normalized();
+        q = q * Quat(Eigen::AngleAxisd(3.0 * std::abs(unit(rng)), axis));
+        key.rotation = Vec4(q.x(), q.y(), q.z(), q.w());
+        key.interpolation = animation::Interpolation::kLinear;
+      }
+    }
+    return clip;
+  }();
+  return kClip;
+}
+
+std::vector<animation::CompiledTrack> Compiled(const animation::Clip& clip) {
+  std::vector<animation::CompiledTrack> tracks;
+  for (const animation::Track& track : clip.tracks) tracks.emplace_back(track);
+  return tracks;
+}
+
+// Paired (bench/paired_timing.h): one playback of the clip, frame by frame, with the hinted
+// double SampleTrack against CompiledTrack with a cursor per track (compiled once, outside the
+// loop, as the editor compiles a clip after an edit). Angle tracks give angles on both sides.
+void BM_PairedPlayback(benchmark::State& state, Curve curve) {
+  const animation::Clip& clip = Clip(curve);
+  const std::vector<animation::CompiledTrack> compiled = Compiled(clip);
+  const int frames = static_cast<int>(kDuration / kFrame) + 1;
+  std::vector<Vec3> xzx(kBones);
+  std::vector<Float4> values(kBones);
+  bench::RunPaired(
+      state, static_cast<int64_t>(frames) * kBones,
+      [&] {
+        std::vector<size_t> hints(kBones, 0);
+        for (int f = 0; f < frames; ++f) {
+          for (size_t b = 0; b < kBones; ++b) {
+            xzx[b] = animation::SampleTrack(clip.tracks[b], f * kFrame, &hints[b]);
+          }
+          benchmark::DoNotOptimize(xzx.data());
+        }
+      },
+      [&] {
+        std::vector<uint32_t> cursors(kBones, 0);
+        for (int f = 0; f < frames; ++f) {
+          for (size_t b = 0; b < kBones; ++b)
+            values[b] = compiled[b].Sample(f * kFrame, &cursors[b]);
+          benchmark::DoNotOptimize(values.data());
+        }
+      });
+}
+
+// Paired playback of quaternion tracks: the double rotation sampler (SampleTrackRotation: a
+// quaternion, as CompiledTrack gives; it has no hint) against CompiledTrack. `euler`: the
+// baseline is instead the hinted SampleTrack, which returns the rotation's angles (what playback
+// of an imported clip computes today).
+void BM_PairedQuaternionPlayback(benchmark::State& state, bool euler) {
+  const animation::Clip& clip = QuaternionClip();
+  const std::vector<animation::CompiledTrack> compiled = Compiled(clip);
+  const int frames = static_cast<int>(kDuration / kFrame) + 1;
+  std::vector<Quat> rotations(kBones);
+  std::vector<Vec3> xzx(kBones);
+  std::vector<Float4> values(kBones);
+  bench::RunPaired(
+      state, static_cast<int64_t>(frames) * kBones,
+      [&] {
+        std::vector<size_t> hints(kBones, 0);
+        for (int f = 0; f < frames; ++f) {
+          for (size_t b = 0; b < kBones; ++b) {
+            if (euler) {
+              xzx[b] = animation::SampleTrack(clip.tracks[b], f * kFrame, &hints[b]);
+            } else {
+              rotations[b] = animation::SampleTrackRotation(clip.tracks[b], f * kFrame);
+            }
+          }
+          benchmark::DoNotOptimize(xzx.data());
+          benchmark::DoNotOptimize(rotations.data());
+        }
+      },
+      [&] {
+        std::vector<uint32_t> cursors(kBones, 0);
+        for (int f = 0; f < frames; ++f) {
+          for (size_t b = 0; b < kBones; ++b)
+            values[b] = compiled[b].Sample(f * kFrame, &cursors[b]);
+          benchmark::DoNotOptimize(values.data());
+        }
+      });
+}
+
+// Paired random seek: every sample at its own random time, no hint (a fresh cursor each).
+void BM_PairedRandomSeek(benchmark::State& state, Curve curve) {
+  const animation::Clip& clip = Clip(curve);
+  const std::vector<animation::CompiledTrack> compiled = Compiled(clip);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> time(0.0, kDuration);
+  std::vector<double> times(kSeekSamples);
+  for (double& t : times) t = time(rng);
+  std::vector<Vec3> xzx(kBones);
+  std::vector<Float4> values(kBones);
+  bench::RunPaired(
+      state, kSeekSamples,
+      [&] {
+        for (int i = 0; i < kSeekSamples; ++i) {
+          const size_t b = static_cast<size_t>(i % kBones);
+          xzx[b] = animation::SampleTrack(clip.tracks[b], times[static_cast<size_t>(i)]);
+        }
+        benchmark::DoNotOptimize(xzx.data());
+      },
+      [&] {
+        for (int i = 0; i < kSeekSamples; ++i) {
+          const size_t b = static_cast<size_t>(i % kBones);
+          uint32_t cursor = 0;
+          values[b] = compiled[b].Sample(times[static_cast<size_t>(i)], &cursor);
+        }
+        benchmark::DoNotOptimize(values.data());
+      });
+}
+
+BENCHMARK_CAPTURE(BM_PairedPlayback, catmull_rom, Curve::kCatmullRom);
+BENCHMARK_CAPTURE(BM_PairedPlayback, bezier_auto_clamped, Curve::kBezierAutoClamped);
+BENCHMARK_CAPTURE(BM_PairedPlayback, bezier_free, Curve::kBezierFree);
+BENCHMARK_CAPTURE(BM_PairedQuaternionPlayback, rotation, false);
+BENCHMARK_CAPTURE(BM_PairedQuaternionPlayback, euler, true);
+BENCHMARK_CAPTURE(BM_PairedRandomSeek, catmull_rom, Curve::kCatmullRom);
+BENCHMARK_CAPTURE(BM_PairedRandomSeek, bezier_auto_clamped, Curve::kBezierAutoClamped);
 BENCHMARK_CAPTURE(BM_SamplePlayback, catmull_rom, Curve::kCatmullRom);
 BENCHMARK_CAPTURE(BM_SamplePlayback, bezier_auto_clamped, Curve::kBezierAutoClamped);
 BENCHMARK_CAPTURE(BM_SamplePlayback, bezier_free, Curve::kBezierFree);
