@@ -15,6 +15,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri xdotool imagemagick             # GL and end-to-end tests (Xvfb + Mesa)
   clang-format                                               # formatting check
   clang libclang-rt-14-dev                                   # libFuzzer + sanitizers (tests/fuzz)
+  python3-numpy                                              # reads eval --format npz in a test
 )
 # Node.js runs the glTF validator. Debian's nodejs and npm only where there is no node or npm at
 # all: a Node.js from elsewhere (NodeSource, for one) ships its own npm and conflicts with Debian's.

@@ -10,6 +10,7 @@
 #include "core/frame/eval_document.h"
 #include "core/frame/rig_frame_source.h"
 #include "core/gltf/gltf_eval_document.h"
+#include "core/io/eval_binary_writer.h"
 #include "core/io/eval_json_writer.h"
 #include "core/io/file_kind.h"
 #include "core/io/gltf_reader.h"
@@ -22,7 +23,7 @@ namespace {
 constexpr const char* kDescription =
     "Evaluates a rig at given times.\n"
     "Writes bone transforms T_i (3x4 row-major), bone tips and skinned vertex positions as "
-    "JSON (format marionette-eval, version 1).";
+    "JSON (format marionette-eval, version 1), or as binary arrays (--format npz|raw).";
 
 struct EvalOptions {
   std::string input;
@@ -34,7 +35,37 @@ struct EvalOptions {
   int stride = 1;
   bool with_vertices = true;
   skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
+  std::string format;  // json, npz or raw; "" = by OUT's extension (.npz, .raw), else json
+  std::string dtype;   // float32 or float64 (npz and raw); "" = float64
 };
+
+bool EndsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+// The format asked for, or the one OUT's extension names.
+std::string FormatOf(const EvalOptions& options) {
+  if (!options.format.empty()) return options.format;
+  if (EndsWith(options.output, ".npz")) return "npz";
+  if (EndsWith(options.output, ".raw")) return "raw";
+  return "json";
+}
+
+// The document in the format asked for.
+Result<std::string> Encode(const io::EvalDocument& document, const EvalOptions& options) {
+  const std::string format = FormatOf(options);
+  const io::EvalDtype dtype =
+      options.dtype == "float32" ? io::EvalDtype::kFloat32 : io::EvalDtype::kFloat64;
+  if (format == "npz") return io::WriteEvalNpz(document, dtype);
+  if (format == "raw") return io::WriteEvalRaw(document, dtype);
+  return io::WriteEvalJson(document);
+}
+
+int WriteDocument(const io::EvalDocument& document, const EvalOptions& options) {
+  Result<std::string> bytes = Encode(document, options);
+  if (!bytes.ok()) return ReportError("eval", options.output + ": " + bytes.error().message);
+  return WriteOutput("eval", options.output, *bytes);
+}
 
 // The combinations the options cannot express one by one (throws CLI::ValidationError).
 void CheckEvalOptions(const EvalOptions& options) {
@@ -49,6 +80,8 @@ void CheckEvalOptions(const EvalOptions& options) {
   Check(!gltf && !options.clip.empty(), "--clip is for glTF inputs");
   Check(gltf && options.skinning != skinning::SkinningMethod::kLinearBlend,
         "--skinning dqs takes Marionette rigs; a glTF input is evaluated as glTF says (LBS)");
+  Check(!options.dtype.empty() && FormatOf(options) == "json",
+        "--dtype is for the binary formats (--format npz or raw)");
 }
 
 // The samples the options ask for: the --pose, the rest pose, or the animation at each --time.
@@ -99,7 +132,7 @@ int RunEval(const EvalOptions& options) {
   if (io::IsGltfPath(options.input)) {
     Result<io::EvalDocument> document = EvaluateGltf(options);
     if (!document.ok()) return ReportError("eval", document.error().message);
-    return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
+    return WriteDocument(*document, options);
   }
   Result<io::RigFile> input = LoadEvalInput(options);
   if (!input.ok()) return ReportError("eval", input.error().message);
@@ -108,7 +141,7 @@ int RunEval(const EvalOptions& options) {
   Result<io::EvalDocument> document = EvaluateAll(*input, options, &fallbacks);
   if (!document.ok()) return ReportError("eval", document.error().message);
   if (fallbacks > 0) Warn(skinning::DqsFallbackWarning(input->rig.name, fallbacks));
-  return WriteOutput("eval", options.output, io::WriteEvalJson(*document));
+  return WriteDocument(*document, options);
 }
 
 void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
@@ -133,6 +166,19 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
   AddIntOption(verb, "--stride", "K", "write every K-th vertex (default 1)", &options->stride, 1);
   verb->add_flag_callback(
       "--no-vertices", [options] { options->with_vertices = false; }, "write no vertex positions");
+  AddParsedOption(verb, "--format", "json|npz|raw",
+                  "json (default), or binary arrays for NumPy and game tools: npz\n"
+                  "(numpy.load) or raw (a JSON header line, then the arrays); OUT ending in\n"
+                  ".npz or .raw picks it too (docs/CLI.md)",
+                  "not json, npz or raw", [options](const std::string& value) {
+                    options->format = value;
+                    return value == "json" || value == "npz" || value == "raw";
+                  });
+  AddParsedOption(verb, "--dtype", "float32|float64", "the binary arrays' type (default float64)",
+                  "not float32 or float64", [options](const std::string& value) {
+                    options->dtype = value;
+                    return value == "float32" || value == "float64";
+                  });
   AddOutput(verb, &options->output, "OUT|-", "the output file, or - for standard output");
 }
 

@@ -70,12 +70,17 @@ void WriteSample(const EvalDocument& document, const EvalSample& sample, JsonWri
 
 }  // namespace
 
+void WriteEvalDescription(const EvalDocument& document, JsonWriter* json) {
+  json->Key("format").String("marionette-eval").Key("version").Int(1);
+  json->Key("input").String(document.input).Key("stride").Int(document.stride);
+  WriteBones(document, json);
+  WriteMeshes(document, json);
+}
+
 std::string WriteEvalJson(const EvalDocument& document) {
   JsonWriter json;
-  json.BeginObject().Key("format").String("marionette-eval").Key("version").Int(1);
-  json.Key("input").String(document.input).Key("stride").Int(document.stride);
-  WriteBones(document, &json);
-  WriteMeshes(document, &json);
+  json.BeginObject();
+  WriteEvalDescription(document, &json);
   json.NewLine(1).Key("samples").BeginArray();
   for (const EvalSample& sample : document.samples) WriteSample(document, sample, &json);
   json.EndArray().EndObject();

@@ -37,6 +37,12 @@ struct EvalDocument {
   std::vector<EvalSample> samples;
 };
 
+class JsonWriter;
+
+// The members that describe the document, written into an open object: format, version, input,
+// stride, bones and meshes (the JSON document and the binary formats' headers share them).
+void WriteEvalDescription(const EvalDocument& document, JsonWriter* json);
+
 // The JSON text: {"format": "marionette-eval", "version": 1, ...}, numbers with 17 significant
 // digits, bone transforms as 12 numbers (3x4 row-major). Ends with a newline.
 std::string WriteEvalJson(const EvalDocument& document);

@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -280,6 +283,64 @@ TEST(InfoVerb, BeastWithoutWeightsGetsAutomaticWeights) {
   EXPECT_NE(run.err.find("computed automatic skin weights (bone heat diffusion)"),
             std::string::npos)
       << run.err;
+}
+
+// The binary formats carry the JSON document's numbers: raw float64 bit for bit (read here
+// through its header line), npz by numpy.load where NumPy is installed (scripts/setup.sh installs
+// it); --dtype without a binary format is refused.
+std::vector<double> RawFloat64(const std::string& raw, const json& header,
+                               const std::string& name) {
+  for (const json& a : header["arrays"]) {
+    if (a["name"] != name) continue;
+    std::vector<double> values(a["bytes"].get<size_t>() / sizeof(double));
+    std::memcpy(values.data(),
+                raw.data() + header["data_offset"].get<size_t>() + a["offset"].get<size_t>(),
+                a["bytes"].get<size_t>());
+    return values;
+  }
+  return {};
+}
+
+TEST(EvalVerb, BinaryFormatsHoldTheJsonNumbers) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const std::string rig = testing::SharedDataPath("seed-rigs/robot-arm.json");
+  const std::string dir = testing::MakeTempDir("eval-binary");
+  const std::string args = "eval '" + rig + "' --time 0.25 --time 1.5 ";
+  ASSERT_EQ(testing::RunMarionette(args + "-o '" + dir + "/e.json'").exit_code, 0);
+  ASSERT_EQ(testing::RunMarionette(args + "-o '" + dir + "/e.raw'").exit_code, 0);
+  ASSERT_EQ(testing::RunMarionette(args + "--format npz -o '" + dir + "/e.npz'").exit_code, 0);
+  const json document = ReadJson(dir + "/e.json");
+  std::ifstream in(dir + "/e.raw", std::ios::binary);
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const json header = json::parse(raw.substr(0, raw.find('\n')));
+  EXPECT_EQ(header["dtype"], "float64");
+  EXPECT_EQ(header["bones"], document["bones"]);
+  const std::vector<double> transforms = RawFloat64(raw, header, "bone_transforms");
+  const std::vector<double> positions = RawFloat64(raw, header, "positions_0");
+  std::vector<double> expected_transforms, expected_positions;
+  for (const json& sample : document["samples"]) {
+    for (const json& t : sample["bone_transforms"]) {
+      for (const json& x : t) expected_transforms.push_back(x.get<double>());
+    }
+    for (const json& x : sample["positions"][0]) expected_positions.push_back(x.get<double>());
+  }
+  EXPECT_EQ(transforms, expected_transforms);
+  EXPECT_EQ(positions, expected_positions);
+  const testing::CommandResult refused =
+      testing::RunMarionette(args + "--dtype float32 -o '" + dir + "/x.json'");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--dtype is for the binary formats"), std::string::npos)
+      << refused.err;
+  if (std::system("/usr/bin/python3 -c 'import numpy' 2>/dev/null") != 0) {
+    GTEST_SKIP() << "NumPy not installed (scripts/setup.sh installs python3-numpy)";
+  }
+  const std::string check =
+      "/usr/bin/python3 -c \"import json, numpy as n; z = n.load('" + dir +
+      "/e.npz'); j = json.load(open('" + dir +
+      "/e.json')); t = n.array([s['bone_transforms'] for s in j['samples']]);"
+      " assert (t.reshape(z['bone_transforms'].shape) == z['bone_transforms'])"
+      ".all(); assert json.loads(z['header.json'])['dtype'] == 'float64'\"";
+  EXPECT_EQ(std::system(check.c_str()), 0) << check;
 }
 
 }  // namespace
