@@ -1,6 +1,9 @@
 #include "core/frame/eval_document.h"
 
 #include <algorithm>
+#include <vector>
+
+#include "core/base/parallel_for.h"
 
 namespace marionette::frame {
 namespace {
@@ -33,20 +36,29 @@ io::EvalDocument EvalDocumentOf(const FrameSource& source, const EvalRequest& re
   document.meshes = source.Meshes();
   FrameOptions options = request.frame;
   options.skin = request.with_vertices;
-  int most_fallbacks = 0;
-  const auto add = [&](Frame frame) {
-    most_fallbacks = std::max(most_fallbacks, frame.dqs_fallbacks);
-    document.samples.push_back(ToSample(std::move(frame), request.stride));
-  };
   if (request.times.empty()) {
-    add(source.Rest(options));
+    Frame frame = source.Rest(options);
+    if (dqs_fallbacks != nullptr) *dqs_fallbacks = frame.dqs_fallbacks;
+    document.samples.push_back(ToSample(std::move(frame), request.stride));
     document.samples.back().rest = true;
+    return document;
   }
-  for (const double t : request.times) {
-    add(source.At(t, options));
-    document.samples.back().time = t;
-  }
-  if (dqs_fallbacks != nullptr) *dqs_fallbacks = most_fallbacks;
+  // One sample per time, split over threads by sample (each is evaluated on its own, so the
+  // document is the same on any number of threads).
+  const int count = static_cast<int>(request.times.size());
+  document.samples.resize(request.times.size());
+  std::vector<int> fallbacks(request.times.size(), 0);
+  ParallelFor(count, 1, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      Frame frame = source.At(request.times[k], options);
+      fallbacks[k] = frame.dqs_fallbacks;
+      document.samples[k] = ToSample(std::move(frame), request.stride);
+      document.samples[k].time = request.times[k];
+    }
+  });
+  if (dqs_fallbacks != nullptr)
+    *dqs_fallbacks = *std::max_element(fallbacks.begin(), fallbacks.end());
   return document;
 }
 

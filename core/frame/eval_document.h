@@ -17,8 +17,9 @@ struct EvalRequest {
   FrameOptions frame{};  // how to skin (`skin` follows with_vertices)
 };
 
-// The header (bones, meshes) and samples of `source`. *dqs_fallbacks (if given): the most
-// vertices DQS skinned by LBS in one sample.
+// The header (bones, meshes) and samples of `source`, the samples evaluated on several threads
+// (ParallelFor; `source` must be safe to evaluate concurrently, as its const methods are).
+// *dqs_fallbacks (if given): the most vertices DQS skinned by LBS in one sample.
 io::EvalDocument EvalDocumentOf(const FrameSource& source, const EvalRequest& request,
                                 int* dqs_fallbacks = nullptr);
 

@@ -1,10 +1,13 @@
 #include "core/skinning/dual_quaternion_skinning_f.h"
 
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <vector>
 
+#include "core/base/parallel_for.h"
 #include "core/skinning/dual_quaternion.h"
+#include "core/skinning/linear_blend_skinning.h"
 #include "core/skinning/skin_block_f.h"
 
 namespace marionette::skinning {
@@ -156,11 +159,16 @@ int DualQuaternionSkinningF(const PackedSkin& skin, std::span<const AffineF> tra
     out_n = normals->data();
   }
   const BoneQuaternions bones = ConvertBones(transforms);
-  int fallbacks = 0;
-  for (int block = 0; block < skin.block_count(); ++block) {
-    fallbacks += SkinBlock(skin, transforms, bones, block, positions->data(), out_n);
-  }
-  return fallbacks;
+  std::atomic<int> fallbacks{0};
+  const int grain = skin.vertex_count > kParallelSkinningVertices ? 512 : skin.block_count();
+  ParallelFor(skin.block_count(), grain, [&](int first, int last) {
+    int found = 0;
+    for (int block = first; block < last; ++block) {
+      found += SkinBlock(skin, transforms, bones, block, positions->data(), out_n);
+    }
+    fallbacks += found;
+  });
+  return fallbacks.load();
 }
 
 }  // namespace marionette::skinning

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/base/parallel_for.h"
+
 namespace marionette::skinning {
 namespace {
 
@@ -74,12 +76,13 @@ void NormaliseBlock(const Eigen::Vector4d* normals, int count, double* out_n) {
 
 template <int Slots>
 void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const MatX3d& rest_p,
-             const MatX3d& rest_n, MatX3d* positions, MatX3d* normals) {
+             const MatX3d& rest_n, Eigen::Index first, Eigen::Index last, MatX3d* positions,
+             MatX3d* normals) {
   const bool with_normals = rest_n.rows() > 0;
-  const Eigen::Index n = rest_p.rows();
+  const Eigen::Index n = std::min(last, rest_p.rows());
   Eigen::Vector4d block_normals[kBlock];
   for (Eigen::Vector4d& normal : block_normals) normal.setZero();
-  for (Eigen::Index begin = 0; begin < n; begin += kBlock) {
+  for (Eigen::Index begin = first; begin < n; begin += kBlock) {
     const int count = static_cast<int>(std::min<Eigen::Index>(kBlock, n - begin));
     const Eigen::Index xyz = 3 * begin;  // first coordinate of the block in #V by 3 arrays
     SkinBlock<Slots>(bones, weights, static_cast<int>(begin), rest_p.data() + xyz,
@@ -89,8 +92,9 @@ void SkinAll(const AffineList& bones, const rig::SkinWeights& weights, const Mat
   }
 }
 
+// Skins vertices [first, last) (first a multiple of kBlock).
 using SkinFunction = void (*)(const AffineList&, const rig::SkinWeights&, const MatX3d&,
-                              const MatX3d&, MatX3d*, MatX3d*);
+                              const MatX3d&, Eigen::Index, Eigen::Index, MatX3d*, MatX3d*);
 // By SkinWeights::uniform_influences: 0 (counts differ) reads each vertex's offsets; 1 to 8 a
 // fixed stride (measured in bench/skinning_bench.cpp, docs/PERFORMANCE.md).
 constexpr SkinFunction kSkinByUniformCount[9] = {&SkinAll<0>, &SkinAll<1>, &SkinAll<2>,
@@ -115,8 +119,16 @@ void LinearBlendSkinning(const MatX3d& rest_positions, const MatX3d& rest_normal
   if (with_normals) normals->resize(n, 3);
   if (n == 0) return;
   const int uniform = weights.uniform_influences();
-  kSkinByUniformCount[uniform <= 8 ? uniform : 0](transforms, weights, rest_positions, rest_normals,
-                                                  positions, normals);
+  const SkinFunction skin = kSkinByUniformCount[uniform <= 8 ? uniform : 0];
+  if (n <= kParallelSkinningVertices) {
+    skin(transforms, weights, rest_positions, rest_normals, 0, n, positions, normals);
+    return;
+  }
+  // Chunks of whole blocks: every vertex's result is the same whichever thread skins it.
+  constexpr int kChunk = 64 * kBlock;
+  ParallelFor(static_cast<int>(n), kChunk, [&](int begin, int end) {
+    skin(transforms, weights, rest_positions, rest_normals, begin, end, positions, normals);
+  });
 }
 
 }  // namespace marionette::skinning

@@ -8,6 +8,10 @@
 
 namespace marionette::skinning {
 
+// Meshes with more vertices than this are skinned on several threads (ParallelFor, by blocks of
+// vertices; the result is bit-identical to one thread's), by this and the float kernels.
+inline constexpr int kParallelSkinningVertices = 50'000;
+
 // Inputs: rest_positions #V by 3 (rest space); rest_normals #V by 3 or 0 rows (then no normals
 // are written); weights over #V vertices; transforms #bones (rest -> posed space, from FK).
 // Outputs: *positions #V by 3 (posed space); *normals #V by 3 unit (posed space), only when

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "core/base/parallel_for.h"
+#include "core/skinning/linear_blend_skinning.h"
 #include "core/skinning/skin_block_f.h"
 
 namespace marionette::skinning {
@@ -98,7 +100,13 @@ void LinearBlendSkinningF(const PackedSkin& skin, std::span<const AffineF> trans
                           MatX3f* positions, MatX3f* normals) {
   positions->resize(skin.vertex_count, 3);
   if (skin.has_normals() && normals != nullptr) normals->resize(skin.vertex_count, 3);
-  LinearBlendSkinningBlocksF(skin, transforms, 0, skin.block_count(), positions, normals);
+  if (skin.vertex_count <= kParallelSkinningVertices) {
+    LinearBlendSkinningBlocksF(skin, transforms, 0, skin.block_count(), positions, normals);
+    return;
+  }
+  ParallelFor(skin.block_count(), 512, [&](int first, int last) {
+    LinearBlendSkinningBlocksF(skin, transforms, first, last, positions, normals);
+  });
 }
 
 }  // namespace marionette::skinning

@@ -19,7 +19,8 @@ namespace marionette::skinning {
 
 // Inputs: `skin` (PackSkin); transforms: ≥ skin.bone_count entries (rest -> posed space).
 // Outputs: *positions #V by 3 (posed space); *normals #V by 3 unit (posed space), only when the
-// skin has normals (else left alone; null allowed). Vertices [begin, end) of blocks
+// skin has normals (else left alone; null allowed). Meshes above kParallelSkinningVertices are
+// split over threads (linear_blend_skinning.h). Vertices [begin, end) of blocks
 // [first_block, last_block) only in the ranged form (the rows of the other vertices are left
 // as they are; the outputs must already have #V rows): threads split a mesh by blocks.
 void LinearBlendSkinningF(const PackedSkin& skin, std::span<const AffineF> transforms,

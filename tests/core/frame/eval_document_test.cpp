@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/parallel_for.h"
 #include "core/frame/rig_frame_source.h"
 #include "tests/support/rig_builders.h"
 
@@ -52,6 +53,34 @@ TEST(EvalDocumentOf, NoTimesGiveOneRestSampleOrTheGivenPose) {
   const RigFrameSource posed(rig, clip, {Vec3(0, 90, 0), Vec3::Zero()});
   const io::EvalDocument document = EvalDocumentOf(posed, {.with_vertices = false});
   EXPECT_NEAR((document.samples[0].tips[1] - Vec3(0, 2, 0)).norm(), 0, 1e-12);
+}
+
+// Samples are evaluated on several threads: 2 threads give the document 1 gives, bit for bit.
+TEST(EvalDocumentOf, TwoThreadsGiveTheDocumentOfOne) {
+  const rig::Rig rig = ChainWithThreeVertices();
+  animation::Clip clip;
+  clip.tracks.push_back(
+      {.bone = 1,
+       .keys = {{.time = 0, .xzx = Vec3(0, 0, 0)}, {.time = 2, .xzx = Vec3(30, 90, 10)}}});
+  const RigFrameSource source(rig, clip);
+  std::vector<double> times;
+  for (int i = 0; i < 200; ++i) times.push_back(i / 100.0);
+  io::EvalDocument documents[2];
+  for (int threads : {1, 2}) {
+    SetThreadCount(threads);
+    documents[threads - 1] = EvalDocumentOf(source, {.input = "chain.json", .times = times});
+  }
+  ASSERT_EQ(documents[1].samples.size(), 200u);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const io::EvalSample &a = documents[0].samples[k], &b = documents[1].samples[k];
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(b.time, times[k]);
+    for (size_t i = 0; i < a.bone_transforms.size(); ++i) {
+      EXPECT_TRUE(a.bone_transforms[i].matrix() == b.bone_transforms[i].matrix());
+    }
+    EXPECT_EQ(a.tips, b.tips);
+    EXPECT_TRUE(a.positions[0] == b.positions[0]);
+  }
 }
 
 }  // namespace

@@ -7,8 +7,12 @@
 #include <limits>
 #include <random>
 
+#include "core/base/parallel_for.h"
 #include "core/edit/open_rig_file.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/skinning/dual_quaternion_skinning_f.h"
 #include "core/skinning/linear_blend_skinning.h"
+#include "tests/support/dense_rig.h"
 #include "tests/support/float_contract.h"
 #include "tests/support/shared_rigs.h"
 
@@ -135,6 +139,31 @@ TEST(FloatSkinningOnSharedRigs, EveryRigIsWithinTheContract) {
     EXPECT_EQ(e.dqs_fallbacks_f, e.dqs_fallbacks) << path;
   }
   EXPECT_GE(rigs, 8);  // 3 seed rigs and at least 5 skinned glTF samples
+}
+
+// Above kParallelSkinningVertices the kernels split the mesh over threads: on 2 threads the
+// double and float LBS and the float DQS give the same bits as on 1.
+TEST(ParallelSkinning, TwoThreadsGiveTheBitsOfOne) {
+  const rig::Rig rig = testing::MakeDenseRig(6, 300, 200, 3);  // 60 000 vertices
+  ASSERT_GT(rig.mesh.vertices.rows(), kParallelSkinningVertices);
+  std::vector<Vec3> xzx(static_cast<size_t>(rig.skeleton.size()), Vec3(20, 35, -10));
+  const AffineList t = kinematics::PosedTransforms(rig.skeleton, xzx);
+  const AffineFList tf = ToAffineF(t);
+  const PackedSkin skin = PackSkin(rig.mesh.vertices, rig.mesh.normals, rig.weights);
+  MatX3d p[2], n[2];
+  MatX3f pf[2], nf[2], qf[2], mf[2];
+  int fallbacks[2] = {};
+  for (int threads : {1, 2}) {
+    SetThreadCount(threads);
+    const int i = threads - 1;
+    LinearBlendSkinning(rig.mesh.vertices, rig.mesh.normals, rig.weights, t, &p[i], &n[i]);
+    LinearBlendSkinningF(skin, tf, &pf[i], &nf[i]);
+    fallbacks[i] = DualQuaternionSkinningF(skin, tf, &qf[i], &mf[i]);
+  }
+  EXPECT_TRUE(p[0] == p[1] && n[0] == n[1]);
+  EXPECT_TRUE(pf[0] == pf[1] && nf[0] == nf[1]);
+  EXPECT_TRUE(qf[0] == qf[1] && mf[0] == mf[1]);
+  EXPECT_EQ(fallbacks[0], fallbacks[1]);
 }
 
 }  // namespace
