@@ -35,8 +35,9 @@ struct EvalOptions {
   int stride = 1;
   bool with_vertices = true;
   skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
-  std::string format;  // json, npz or raw; "" = by OUT's extension (.npz, .raw), else json
-  std::string dtype;   // float32 or float64 (npz and raw); "" = float64
+  std::string format;          // json, npz or raw; "" = by OUT's extension (.npz, .raw), else json
+  std::string dtype;           // float32 or float64 (npz and raw); "" = float64
+  bool float_kernels = false;  // --precision float
 };
 
 bool EndsWith(const std::string& text, const std::string& end) {
@@ -80,6 +81,8 @@ void CheckEvalOptions(const EvalOptions& options) {
   Check(!gltf && !options.clip.empty(), "--clip is for glTF inputs");
   Check(gltf && options.skinning != skinning::SkinningMethod::kLinearBlend,
         "--skinning dqs takes Marionette rigs; a glTF input is evaluated as glTF says (LBS)");
+  Check(gltf && options.float_kernels,
+        "--precision float takes Marionette rigs; a glTF input is evaluated in double");
   Check(!options.dtype.empty() && FormatOf(options) == "json",
         "--dtype is for the binary formats (--format npz or raw)");
 }
@@ -95,13 +98,14 @@ Result<io::EvalDocument> EvaluateAll(const io::RigFile& input, const EvalOptions
     pose = std::move(read).value();
   }
   const frame::RigFrameSource source(input.rig, input.clip, std::move(pose));
-  io::EvalDocument document = frame::EvalDocumentOf(source,
-                                                    {.input = BaseName(input.path),
-                                                     .times = options.times,
-                                                     .stride = options.stride,
-                                                     .with_vertices = options.with_vertices,
-                                                     .frame = {.method = options.skinning}},
-                                                    fallbacks);
+  io::EvalDocument document = frame::EvalDocumentOf(
+      source,
+      {.input = BaseName(input.path),
+       .times = options.times,
+       .stride = options.stride,
+       .with_vertices = options.with_vertices,
+       .frame = {.method = options.skinning, .float_kernels = options.float_kernels}},
+      fallbacks);
   if (options.times.empty()) document.samples.back().rest = options.pose_file.empty();
   return document;
 }
@@ -173,6 +177,13 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
                   "not json, npz or raw", [options](const std::string& value) {
                     options->format = value;
                     return value == "json" || value == "npz" || value == "raw";
+                  });
+  AddParsedOption(verb, "--precision", "double|float",
+                  "double (default: the reference) or float: FK and skinning by the fast\n"
+                  "float kernels, within 1e-6 of the extent of the double result (docs/CLI.md)",
+                  "not double or float", [options](const std::string& value) {
+                    options->float_kernels = value == "float";
+                    return value == "double" || value == "float";
                   });
   AddParsedOption(verb, "--dtype", "float32|float64", "the binary arrays' type (default float64)",
                   "not float32 or float64", [options](const std::string& value) {

@@ -2,10 +2,15 @@
 
 #include <cassert>
 #include <cmath>
+#include <optional>
 
 #include "core/animation/sample_track.h"
+#include "core/frame/float_rig.h"
 #include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/forward_kinematics_f.h"
 #include "core/kinematics/transformed_tips.h"
+#include "core/skinning/dual_quaternion_skinning_f.h"
+#include "core/skinning/linear_blend_skinning_f.h"
 #include "core/skinning/skin_mesh.h"
 
 namespace marionette::frame {
@@ -32,6 +37,27 @@ bool EvaluateFrameJob::Validate() const {
   return rig->weights.vertex_count() == rig->mesh.vertex_count();
 }
 
+void EvaluateFrameJob::RunFloat(std::span<const Vec3> xzx, const Vec3& root,
+                                const FloatRig* prepared, Frame* out) const {
+  std::optional<FloatRig> own;
+  if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig));
+  AffineFList rotations, transforms;
+  kinematics::RotationsF(kinematics::PoseFromEulerAngles(xzx), &rotations);
+  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, root, &transforms);
+  out->transforms.clear();
+  for (const AffineF& t : transforms) out->transforms.push_back(t.ToAffine());
+  out->tips = kinematics::TransformedTips(rig->skeleton, out->transforms);
+  if (!options.skin || !rig->has_mesh()) return;
+  MatX3f positions;
+  if (options.method == skinning::SkinningMethod::kDualQuaternion) {
+    out->dqs_fallbacks =
+        skinning::DualQuaternionSkinningF(prepared->skin, transforms, &positions, nullptr);
+  } else {
+    skinning::LinearBlendSkinningF(prepared->skin, transforms, &positions, nullptr);
+  }
+  out->positions.push_back(positions.cast<double>());
+}
+
 bool EvaluateFrameJob::Run() const {
   if (!Validate()) return false;
   Frame& out = *output;
@@ -42,10 +68,14 @@ bool EvaluateFrameJob::Run() const {
     animation::SampleClip(*clip, time, rig->skeleton.size(), &out.xzx);
     out.root_translation = animation::SampleRootTranslation(*clip, time);
   }
-  out.transforms = kinematics::PosedTransforms(rig->skeleton, out.xzx, out.root_translation);
-  out.tips = kinematics::TransformedTips(rig->skeleton, out.transforms);
   out.positions.clear();
   out.dqs_fallbacks = 0;
+  if (options.float_kernels) {
+    RunFloat(out.xzx, out.root_translation, float_rig, &out);
+    return true;
+  }
+  out.transforms = kinematics::PosedTransforms(rig->skeleton, out.xzx, out.root_translation);
+  out.tips = kinematics::TransformedTips(rig->skeleton, out.transforms);
   if (options.skin && rig->has_mesh()) {
     MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
     out.dqs_fallbacks =
@@ -60,10 +90,12 @@ namespace {
 
 // *job (its clip or pose set) run on `rig` with `options` into a new frame; the inputs must be
 // valid (asserted).
-Frame RunValid(EvaluateFrameJob* job, const rig::Rig& rig, const FrameOptions& options) {
+Frame RunValid(EvaluateFrameJob* job, const rig::Rig& rig, const FrameOptions& options,
+               const FloatRig* float_rig) {
   Frame frame;
   job->rig = &rig;
   job->options = options;
+  job->float_rig = float_rig;
   job->output = &frame;
   [[maybe_unused]] const bool ok = job->Run();
   assert(ok && "EvaluateFrame: invalid inputs");
@@ -73,19 +105,19 @@ Frame RunValid(EvaluateFrameJob* job, const rig::Rig& rig, const FrameOptions& o
 }  // namespace
 
 Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
-                    const FrameOptions& options) {
+                    const FrameOptions& options, const FloatRig* float_rig) {
   EvaluateFrameJob job;
   job.clip = &clip;
   job.time = t;
-  return RunValid(&job, rig, options);
+  return RunValid(&job, rig, options, float_rig);
 }
 
 Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx, const Vec3& root_translation,
-                   const FrameOptions& options) {
+                   const FrameOptions& options, const FloatRig* float_rig) {
   EvaluateFrameJob job;
   job.pose = xzx;
   job.root_translation = root_translation;
-  return RunValid(&job, rig, options);
+  return RunValid(&job, rig, options, float_rig);
 }
 
 }  // namespace marionette::frame

@@ -13,6 +13,8 @@
 
 namespace marionette::frame {
 
+struct FloatRig;
+
 struct EvaluateFrameJob {
   // Inputs.
   const rig::Rig* rig = nullptr;
@@ -24,6 +26,9 @@ struct EvaluateFrameJob {
   std::optional<std::span<const Vec3>> pose{};
   Vec3 root_translation = Vec3::Zero();
   FrameOptions options{};
+  // With options.float_kernels: the rig prepared for them (float_rig.h), or null to prepare it
+  // for this call.
+  const FloatRig* float_rig = nullptr;
   // Output: every field of *output is overwritten.
   Frame* output = nullptr;
 
@@ -32,14 +37,20 @@ struct EvaluateFrameJob {
   bool Validate() const;
   // Validates, then evaluates into *output; false (and *output untouched) when invalid.
   bool Run() const;
+
+ private:
+  // The float kernels' FK and skinning of the sampled pose into *out.
+  void RunFloat(std::span<const Vec3> xzx, const Vec3& root, const FloatRig* prepared,
+                Frame* out) const;
 };
 
 // `rig` with `clip` at `t` seconds (asserts the inputs are valid).
 Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
-                    const FrameOptions& options = {});
+                    const FrameOptions& options = {}, const FloatRig* float_rig = nullptr);
 
 // `rig` in the pose `xzx` (#bones, degrees) with `root_translation` (asserts as above).
 Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx,
-                   const Vec3& root_translation = Vec3::Zero(), const FrameOptions& options = {});
+                   const Vec3& root_translation = Vec3::Zero(), const FrameOptions& options = {},
+                   const FloatRig* float_rig = nullptr);
 
 }  // namespace marionette::frame

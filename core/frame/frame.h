@@ -12,6 +12,10 @@ namespace marionette::frame {
 struct FrameOptions {
   bool skin = false;  // also skin the meshes (Frame::positions)
   skinning::SkinningMethod method = skinning::SkinningMethod::kLinearBlend;
+  // FK and skinning by the float kernels (forward_kinematics_f.h, linear_blend_skinning_f.h,
+  // dual_quaternion_skinning_f.h), within their precision contracts of the double result;
+  // sampling stays double. `eval --precision float`.
+  bool float_kernels = false;
 };
 
 struct Frame {

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/frame/evaluate_frame.h"
+#include "core/frame/float_rig.h"
 
 namespace marionette::frame {
 
@@ -11,6 +12,8 @@ RigFrameSource::RigFrameSource(const rig::Rig& rig, const animation::Clip& clip,
     : rig_(rig), clip_(clip), rest_pose_(std::move(rest_pose)) {
   if (rest_pose_.empty()) rest_pose_.assign(static_cast<size_t>(rig.skeleton.size()), Vec3::Zero());
 }
+
+RigFrameSource::~RigFrameSource() = default;
 
 std::vector<io::EvalBone> RigFrameSource::Bones() const {
   std::vector<io::EvalBone> bones;
@@ -23,12 +26,19 @@ std::vector<io::EvalMesh> RigFrameSource::Meshes() const {
   return {{rig_.name, rig_.mesh.vertex_count(), -1, -1}};
 }
 
+const FloatRig* RigFrameSource::PreparedFloatRig(const FrameOptions& options) const {
+  if (!options.float_kernels) return nullptr;
+  std::call_once(float_once_,
+                 [this] { float_rig_ = std::make_unique<FloatRig>(MakeFloatRig(rig_)); });
+  return float_rig_.get();
+}
+
 Frame RigFrameSource::Rest(const FrameOptions& options) const {
-  return EvaluatePose(rig_, rest_pose_, Vec3::Zero(), options);
+  return EvaluatePose(rig_, rest_pose_, Vec3::Zero(), options, PreparedFloatRig(options));
 }
 
 Frame RigFrameSource::At(double t, const FrameOptions& options) const {
-  return EvaluateFrame(rig_, clip_, t, options);
+  return EvaluateFrame(rig_, clip_, t, options, PreparedFloatRig(options));
 }
 
 }  // namespace marionette::frame

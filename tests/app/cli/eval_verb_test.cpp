@@ -343,5 +343,35 @@ TEST(EvalVerb, BinaryFormatsHoldTheJsonNumbers) {
   EXPECT_EQ(std::system(check.c_str()), 0) << check;
 }
 
+// --precision float: the float kernels' vertices within 1e-6 × the extent of the double ones;
+// refused for glTF inputs (evaluated by the specification, in double).
+TEST(EvalVerb, FloatPrecisionIsWithinTheContractOfDouble) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const std::string rig = testing::SharedDataPath("seed-rigs/robot-arm.json");
+  const std::string dir = testing::MakeTempDir("eval-float");
+  const std::string args = "eval '" + rig + "' --time 0.5 --time 2 ";
+  ASSERT_EQ(testing::RunMarionette(args + "-o '" + dir + "/d.json'").exit_code, 0);
+  ASSERT_EQ(testing::RunMarionette(args + "--precision float -o '" + dir + "/f.json'").exit_code,
+            0);
+  const json d = ReadJson(dir + "/d.json"), f = ReadJson(dir + "/f.json");
+  double extent = 0, error = 0;
+  for (size_t s = 0; s < 2; ++s) {
+    const json &a = d["samples"][s]["positions"][0], &b = f["samples"][s]["positions"][0];
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      extent = std::max(extent, std::abs(a[i].get<double>()));
+      error = std::max(error, std::abs(a[i].get<double>() - b[i].get<double>()));
+    }
+  }
+  EXPECT_GT(error, 0);  // the float path ran
+  EXPECT_LE(error / extent, 1e-6);
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/SimpleSkin/SimpleSkin.gltf");
+  const testing::CommandResult refused =
+      testing::RunMarionette("eval '" + testing::SharedDataPath("gltf/SimpleSkin/SimpleSkin.gltf") +
+                             "' --precision float -o -");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--precision float takes Marionette rigs"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace marionette

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "core/frame/float_rig.h"
+#include "tests/support/dense_rig.h"
 #include "tests/support/rig_builders.h"
 
 namespace marionette::frame {
@@ -105,6 +108,42 @@ TEST(EvaluateFrameJob, InvalidInputsAreRefusedAndLeaveTheOutputAlone) {
   job.rig = &rig;
   EXPECT_TRUE(job.Run());
   ExpectNear(output.xzx[0], Vec3(0, 22.5, 0));
+}
+
+// The float kernels (`eval --precision float`): transforms within 1e-6 × (1 + the largest
+// translation) and vertices within 1e-6 × the extent of the double frame, LBS and DQS, at
+// several times, on the tests' dense rig with a root translation.
+TEST(EvaluateFrame, TheFloatKernelsAreWithinTheirContractOfTheDoubleFrame) {
+  const rig::Rig rig = testing::MakeDenseRig(6, 40, 50, 2);
+  animation::Clip clip;
+  for (int b = 0; b < rig.skeleton.size(); ++b) {
+    clip.tracks.push_back(
+        {.bone = b,
+         .keys = {{.time = 0, .xzx = Vec3(0, 0, 0)}, {.time = 1, .xzx = Vec3(40.0 * b, 70, -30)}}});
+  }
+  clip.root_translation = {{0, Vec3(0, 0, 0)}, {1, Vec3(2, -1, 0.5)}};
+  const FloatRig prepared = MakeFloatRig(rig);
+  for (skinning::SkinningMethod method :
+       {skinning::SkinningMethod::kLinearBlend, skinning::SkinningMethod::kDualQuaternion}) {
+    for (double t : {0.0, 0.3, 0.75, 1.0}) {
+      const Frame d = EvaluateFrame(rig, clip, t, {.skin = true, .method = method});
+      const Frame f =
+          EvaluateFrame(rig, clip, t, {.skin = true, .method = method, .float_kernels = true},
+                        t < 0.5 ? &prepared : nullptr);
+      double scale = 1, transform_error = 0;
+      for (size_t i = 0; i < d.transforms.size(); ++i) {
+        scale = std::max(scale, 1 + d.transforms[i].translation().cwiseAbs().maxCoeff());
+        transform_error =
+            std::max(transform_error,
+                     (f.transforms[i].matrix() - d.transforms[i].matrix()).cwiseAbs().maxCoeff());
+      }
+      EXPECT_LE(transform_error / scale, 1e-6) << t;
+      const double extent =
+          std::max(d.positions[0].cwiseAbs().maxCoeff(), rig.mesh.vertices.cwiseAbs().maxCoeff());
+      EXPECT_LE((f.positions[0] - d.positions[0]).cwiseAbs().maxCoeff() / extent, 1e-6) << t;
+      EXPECT_EQ(f.dqs_fallbacks, d.dqs_fallbacks);
+    }
+  }
 }
 
 }  // namespace
