@@ -1,4 +1,5 @@
-// CPU skinning throughput, positions + normals, one thread, on two meshes: "sparse4" (100k
+// CPU skinning throughput, positions + normals, one thread (MARIONETTE_THREADS=1 for the plain
+// benchmarks; the paired ones set it), on two meshes: "sparse4" (100k
 // vertices, 4 influences per vertex, 64 bones) and "dense18" (the tests' generated dense rig,
 // 100k vertices, 18 bones each with a weight on every vertex, some slightly negative). Compares
 // marionette::skinning::LinearBlendSkinning with a naive per-influence Eigen baseline, and
@@ -13,6 +14,7 @@
 
 #include "bench/paired_timing.h"
 #include "core/base/math_types.h"
+#include "core/base/parallel_for.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/rig/skin_weights.h"
 #include "core/skinning/dual_quaternion_skinning.h"
@@ -219,6 +221,7 @@ bool WithinContract(benchmark::State& state, const SkinningData& data, const Mat
 // float inputs (PackedSkin, AffineF) are prepared once outside the loop, as the viewport keeps
 // them; the transforms' conversion is included (the float FK will produce them directly).
 void BM_PairedLinearBlend(benchmark::State& state, DataFunction make, bool with_normals) {
+  SetThreadCount(1);  // the kernels themselves: one thread (threads_bench measures two)
   const SkinningData& data = make();
   const MatX3d no_normals(0, 3);
   const MatX3d& rest_normals = with_normals ? data.rest_normals : no_normals;
@@ -251,6 +254,7 @@ void BM_PairedLinearBlend(benchmark::State& state, DataFunction make, bool with_
 }
 
 void BM_PairedDualQuaternion(benchmark::State& state, DataFunction make) {
+  SetThreadCount(1);
   const SkinningData& data = make();
   const skinning::PackedSkin skin =
       skinning::PackSkin(data.rest_positions, data.rest_normals, data.weights);
