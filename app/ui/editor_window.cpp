@@ -32,8 +32,13 @@ constexpr const char* kWindowTitle = "Marionette";
 constexpr int kInitialWidth = 1280;  // screen pixels
 constexpr int kInitialHeight = 800;  // screen pixels
 constexpr const char* kGlslVersion = "#version 330 core";
-// Longest wait for input between two frames while nothing plays, seconds.
-constexpr double kMaxIdleWaitSeconds = 1.0 / 60.0;
+// While nothing plays or drags, the loop waits for input between frames. For kSettleFrames
+// frames after input it waits at most a 60 Hz frame (Dear ImGui settles hover, focus and layout
+// over a frame or two); then up to kIdleWaitSeconds, so an idle editor draws 4 frames a second
+// instead of 60 (autosave, the status bar's messages and the report file follow at that rate).
+constexpr double kSettleWaitSeconds = 1.0 / 60.0;
+constexpr double kIdleWaitSeconds = 0.25;
+constexpr int kSettleFrames = 3;
 constexpr const char* kNoWindowMessage =
     "marionette: cannot open a window (no display? run under Xvfb: xvfb-run marionette)";
 
@@ -102,12 +107,18 @@ class Reporter {
 void RunEventLoop(EditorApp& app, std::optional<long> exit_after_frames) {
   Reporter reporter;
   double last = glfwGetTime();
+  int settle = kSettleFrames;  // frames left at the settle rate
   for (long frame = 0;; ++frame) {
     if (exit_after_frames && frame >= *exit_after_frames) break;
     if (app.editor().timeline().playing() || app.editor().dragging()) {
       glfwPollEvents();
+      settle = kSettleFrames;
     } else {
-      glfwWaitEventsTimeout(kMaxIdleWaitSeconds);
+      const double wait = settle > 0 ? kSettleWaitSeconds : kIdleWaitSeconds;
+      const double before = glfwGetTime();
+      glfwWaitEventsTimeout(wait);
+      // Woken before the timeout: input (or a window event) arrived.
+      settle = glfwGetTime() - before < 0.9 * wait ? kSettleFrames : std::max(0, settle - 1);
     }
     const double now = glfwGetTime();
     const bool keep_going = app.Frame(now - last);
