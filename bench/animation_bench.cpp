@@ -199,6 +199,17 @@ std::vector<animation::CompiledTrack> Compiled(const animation::Clip& clip) {
   return tracks;
 }
 
+// One playback through the compiled tracks, frame by frame, a cursor per track.
+void PlayCompiled(const std::vector<animation::CompiledTrack>& compiled, int frames,
+                  std::vector<Float4>* values) {
+  std::vector<uint32_t> cursors(compiled.size(), 0);
+  for (int f = 0; f < frames; ++f) {
+    for (size_t b = 0; b < compiled.size(); ++b)
+      (*values)[b] = compiled[b].Sample(f * kFrame, &cursors[b]);
+    benchmark::DoNotOptimize(values->data());
+  }
+}
+
 // Paired (bench/paired_timing.h): one playback of the clip, frame by frame, with the hinted
 // double SampleTrack against CompiledTrack with a cursor per track (compiled once, outside the
 // loop, as the editor compiles a clip after an edit). Angle tracks give angles on both sides.
@@ -219,14 +230,7 @@ void BM_PairedPlayback(benchmark::State& state, Curve curve) {
           benchmark::DoNotOptimize(xzx.data());
         }
       },
-      [&] {
-        std::vector<uint32_t> cursors(kBones, 0);
-        for (int f = 0; f < frames; ++f) {
-          for (size_t b = 0; b < kBones; ++b)
-            values[b] = compiled[b].Sample(f * kFrame, &cursors[b]);
-          benchmark::DoNotOptimize(values.data());
-        }
-      });
+      [&] { PlayCompiled(compiled, frames, &values); });
 }
 
 // Paired playback of quaternion tracks: the double rotation sampler (SampleTrackRotation: a
@@ -256,14 +260,7 @@ void BM_PairedQuaternionPlayback(benchmark::State& state, bool euler) {
           benchmark::DoNotOptimize(rotations.data());
         }
       },
-      [&] {
-        std::vector<uint32_t> cursors(kBones, 0);
-        for (int f = 0; f < frames; ++f) {
-          for (size_t b = 0; b < kBones; ++b)
-            values[b] = compiled[b].Sample(f * kFrame, &cursors[b]);
-          benchmark::DoNotOptimize(values.data());
-        }
-      });
+      [&] { PlayCompiled(compiled, frames, &values); });
 }
 
 // Paired random seek: every sample at its own random time, no hint (a fresh cursor each).

@@ -8,7 +8,8 @@
 // on that chain, and measured slower.)
 //
 // Precision: every entry within 1e-6 × (1 + the largest translation) of the double result for
-// skeletons up to 64 bones deep; rounding grows with depth, by about 1e-7 per level.
+// skeletons up to 64 bones deep (measured 2.6e-7 on a 64-bone chain; rounding grows with
+// depth).
 #pragma once
 
 #include <span>

@@ -40,9 +40,7 @@ double ScaledNormalError(const MatX3d& rest_normals, const rig::SkinWeights& wei
   return worst;
 }
 
-namespace {
-
-AffineList RandomTransforms(const rig::Skeleton& s, std::mt19937* rng) {
+std::vector<Vec3> RandomInLimitAngles(const rig::Skeleton& s, std::mt19937* rng) {
   std::vector<Vec3> xzx(static_cast<size_t>(s.size()));
   for (int b = 0; b < s.size(); ++b) {
     for (int c = 0; c < 3; ++c) {
@@ -51,6 +49,13 @@ AffineList RandomTransforms(const rig::Skeleton& s, std::mt19937* rng) {
       xzx[static_cast<size_t>(b)][c] = std::uniform_real_distribution<double>(lo, hi)(*rng);
     }
   }
+  return xzx;
+}
+
+namespace {
+
+AffineList RandomTransforms(const rig::Skeleton& s, std::mt19937* rng) {
+  const std::vector<Vec3> xzx = RandomInLimitAngles(s, rng);
   std::uniform_real_distribution<double> unit(-1, 1);
   const Vec3 root = s.RestSize() * Vec3(unit(*rng), unit(*rng), unit(*rng));
   return kinematics::PosedTransforms(s, xzx, root);

@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
+#include <vector>
 
 #include "core/base/math_types.h"
 #include "core/rig/rig.h"
@@ -23,6 +25,10 @@ double PositionErrorPerExtent(const MatX3d& rest, const MatX3d& reference, const
 double ScaledNormalError(const MatX3d& rest_normals, const rig::SkinWeights& weights,
                          const AffineList& transforms, const MatX3d& reference,
                          const MatX3f& actual);
+
+// Random twist-bend-twist angles (#bones, degrees), each channel uniform within its limits, or
+// in ±180° where a channel has none (min == max == 0).
+std::vector<Vec3> RandomInLimitAngles(const rig::Skeleton& s, std::mt19937* rng);
 
 // The largest errors of the float skinning kernels against the double ones on a rig, over
 // random poses: each channel uniform within its limits (±180° where a channel is free of

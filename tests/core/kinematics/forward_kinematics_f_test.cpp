@@ -8,6 +8,7 @@
 
 #include "core/edit/open_rig_file.h"
 #include "core/kinematics/forward_kinematics.h"
+#include "tests/support/float_contract.h"
 #include "tests/support/rig_builders.h"
 #include "tests/support/shared_rigs.h"
 
@@ -26,17 +27,9 @@ double RelativeError(const AffineList& reference, const AffineFList& actual) {
   return worst / scale;
 }
 
-// Random in-limit angles (±180° on channels free of limits) and a root shift of the rig's size.
+// Random in-limit angles and a root shift of the rig's size.
 Pose RandomPose(const rig::Skeleton& s, std::mt19937* rng) {
-  std::vector<Vec3> xzx(static_cast<size_t>(s.size()));
-  for (int b = 0; b < s.size(); ++b) {
-    for (int c = 0; c < 3; ++c) {
-      double lo = s.bone(b).xzx_min[c], hi = s.bone(b).xzx_max[c];
-      if (lo == 0 && hi == 0) lo = -180, hi = 180;
-      xzx[static_cast<size_t>(b)][c] = std::uniform_real_distribution<double>(lo, hi)(*rng);
-    }
-  }
-  Pose pose = PoseFromEulerAngles(xzx);
+  Pose pose = PoseFromEulerAngles(testing::RandomInLimitAngles(s, rng));
   pose.root_translation = s.RestSize() * Vec3(0.5, -0.25, 1);
   return pose;
 }
