@@ -1,10 +1,13 @@
-// marionette_make_character OUT_DIR: writes the default character (character::MakeDefaultCharacter)
-// as files the editor and the verbs open:
+// marionette_make_character OUT_DIR [CELL_METRES]: writes the default character
+// (character::MakeDefaultCharacter, its skin meshed on a grid of CELL_METRES, by default
+// character::kDefaultCellSize) as files the editor and the verbs open:
 //   OUT_DIR/default_character.json, .ply, .dmat   the rig (seed rig format: bones, skin, weights)
 //   OUT_DIR/wave.keys.json                        the demo clip and IK handles (keyframe file)
-// The build runs it (target marionette_default_character); the output is deterministic.
+// The build runs it (target marionette_default_character); the output is deterministic. A finer
+// cell makes a denser character for benchmarks: 0.0093 m gives about 100k vertices.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -40,8 +43,17 @@ io::KeyframeDocument WaveDocument(const character::DefaultCharacter& character) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: marionette_make_character OUT_DIR\n");
+  double cell = character::kDefaultCellSize;
+  if (argc == 3) {
+    char* end = nullptr;
+    cell = std::strtod(argv[2], &end);
+    if (end == argv[2] || *end != '\0' || !(cell >= 0.002 && cell <= 0.1)) {
+      return Fail(std::string("CELL_METRES '") + argv[2] +
+                  "': expected a number from 0.002 to 0.1");
+    }
+  }
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr, "usage: marionette_make_character OUT_DIR [CELL_METRES]\n");
     return 2;
   }
   const std::filesystem::path out = argv[1];
@@ -49,7 +61,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out, error);
   if (error) return Fail(out.string() + ": cannot create the folder: " + error.message());
   const auto start = std::chrono::steady_clock::now();
-  auto character = character::MakeDefaultCharacter();
+  auto character = character::MakeDefaultCharacter(cell);
   if (!character.ok()) return Fail(character.error().message);
   std::vector<int> handle_bones;
   for (const rig::IkHandleSetup& handle : character->handles) handle_bones.push_back(handle.bone);

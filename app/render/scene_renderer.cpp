@@ -89,6 +89,7 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const rig::Rig& rig
     renderer->mesh_ = std::make_unique<SkinnedMeshGpu>(rig.mesh, rig.weights, rig.skeleton.size());
   }
   renderer->grid_ = std::make_unique<ColoredGeometry>();
+  renderer->grid_image_ = std::make_unique<GridImage>();
   renderer->overlay_ = std::make_unique<ColoredGeometry>();
   renderer->BuildGrid();
   return renderer;
@@ -106,15 +107,24 @@ void SceneRenderer::BuildGrid() {
 }
 
 void SceneRenderer::Draw(const SceneFrame& frame) {
-  glViewport(frame.x, frame.y, frame.width, frame.height);
-  glScissor(frame.x, frame.y, frame.width, frame.height);
-  glEnable(GL_SCISSOR_TEST);  // clears stay inside the frame's area
-  glClearColor(frame.background[0], frame.background[1], frame.background[2], 1.0F);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (frame.grid && frame.grid_image) {
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    grid_image_->Draw(lines_, *grid_, ToFloat(frame.camera.projection * frame.camera.view),
+                      frame.background, static_cast<GLuint>(target), frame.x, frame.y, frame.width,
+                      frame.height);
+    glClear(GL_DEPTH_BUFFER_BIT);
+  } else {
+    glViewport(frame.x, frame.y, frame.width, frame.height);
+    glScissor(frame.x, frame.y, frame.width, frame.height);
+    glEnable(GL_SCISSOR_TEST);  // clears stay inside the frame's area
+    glClearColor(frame.background[0], frame.background[1], frame.background[2], 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
-  if (frame.grid) {
+  if (frame.grid && !frame.grid_image) {
     glUseProgram(lines_.id());
     SetViewProjection(lines_, frame.camera);
     grid_->Draw();

@@ -10,6 +10,7 @@
 
 #include "app/render/colored_geometry.h"
 #include "app/render/gl_program.h"
+#include "app/render/grid_image.h"
 #include "app/render/skinned_mesh_gpu.h"
 #include "core/base/result.h"
 #include "core/rig/rig.h"
@@ -54,6 +55,9 @@ struct SceneFrame {
   int width = 0, height = 0;  // size of the drawn area, framebuffer pixels
   AffineList transforms;      // #bones: the pose of the mesh (empty: rest)
   bool grid = true;
+  // The grid from an image kept while the camera stays still (GridImage: under everything, for
+  // single-sampled targets such as the editor's window); false draws its lines in the depth test.
+  bool grid_image = false;
   bool mesh = true;
   bool wireframe = false;  // wires over the shaded mesh
   int heat_bone = -1;      // ≥ 0: colour the mesh by this bone's weight
@@ -76,6 +80,8 @@ class SceneRenderer {
 
   // Clears the frame's area of the bound framebuffer and draws `frame` into it.
   void Draw(const SceneFrame& frame);
+  // How many times the grid's image was drawn (SceneFrame::grid_image).
+  int grid_redraws() const { return grid_image_->redraws(); }
 
  private:
   SceneRenderer() = default;
@@ -89,6 +95,7 @@ class SceneRenderer {
   GlProgram lines_;
   std::unique_ptr<SkinnedMeshGpu> mesh_;
   std::unique_ptr<ColoredGeometry> grid_;
+  std::unique_ptr<GridImage> grid_image_;
   std::unique_ptr<ColoredGeometry> overlay_;
 };
 

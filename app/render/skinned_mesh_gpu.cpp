@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/closed_surface_facing.h"
 #include "core/skinning/dual_quaternion.h"
 #include "core/skinning/shader_abi.h"
 
@@ -71,7 +72,8 @@ SkinnedMeshGpu::SkinnedMeshGpu(const rig::Mesh& mesh, const rig::SkinWeights& we
       triangle_count_(mesh.triangle_count()),
       bone_count_(bone_count),
       fixed_influences_(attribute_influences &&
-                        weights.max_influences() <= abi::kMaxAttributeInfluences) {
+                        weights.max_influences() <= abi::kMaxAttributeInfluences),
+      facing_(geometry::ClosedSurfaceFacing(mesh.vertices, mesh.triangles)) {
   glGenVertexArrays(1, &vertex_array_);
   glGenBuffers(1, &float_buffer_);
   glGenBuffers(1, &range_buffer_);
@@ -195,7 +197,15 @@ void SkinnedMeshGpu::Bind() const {
 }
 
 void SkinnedMeshGpu::DrawTriangles() const {
+  // Skinning keeps the rest mesh's topology, so a closed rest surface stays closed when posed.
+  if (facing_ != geometry::SurfaceFacing::kUnknown) {
+    glEnable(GL_CULL_FACE);
+    glFrontFace(facing_ == geometry::SurfaceFacing::kCounterClockwise ? GL_CCW : GL_CW);
+    glCullFace(GL_BACK);
+  }
   glDrawElements(GL_TRIANGLES, triangle_count_ * 3, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
 }
 
 void SkinnedMeshGpu::Capture(MatX3d* positions, MatX3d* normals) const {

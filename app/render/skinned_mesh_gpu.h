@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/base/math_types.h"
+#include "core/geometry/closed_surface_facing.h"
 #include "core/rig/mesh.h"
 #include "core/rig/skin_weights.h"
 #include "core/skinning/skinning_method.h"
@@ -45,8 +46,10 @@ class SkinnedMeshGpu {
   // Binds the vertex array and the three texture buffers (units of shader_abi); the caller has
   // the program bound with SetUniforms.
   void Bind() const;
-  // Draws the triangles (after Bind).
+  // Draws the triangles (after Bind); those facing away from the eye are skipped when the rest
+  // mesh is a closed surface (geometry::ClosedSurfaceFacing), where they can never show.
   void DrawTriangles() const;
+  bool culls_back_faces() const { return facing_ != geometry::SurfaceFacing::kUnknown; }
   // Runs the vertices through `program` (linked with transform feedback varyings v_position,
   // v_normal, interleaved) with rasterisation off, and reads back the skinned positions and
   // normals (#V by 3 each, posed space). The program must be bound and its uniforms set.
@@ -62,6 +65,7 @@ class SkinnedMeshGpu {
   int triangle_count_ = 0;
   int bone_count_ = 0;
   bool fixed_influences_ = true;
+  geometry::SurfaceFacing facing_ = geometry::SurfaceFacing::kUnknown;
   GLuint vertex_array_ = 0;
   enum Texture { kBoneTexture = 0, kInfluenceTexture = 1, kDualQuaternionTexture = 2 };
   GLuint float_buffer_ = 0;  // per vertex: position, normal, weights0, weights1 (14 floats)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/tools/item_drag.h"
+#include "app/ui/flat_fill.h"
 #include "app/ui/key_diamond.h"
 #include "app/ui/key_queue.h"
 #include "app/ui/selection_box.h"
@@ -192,28 +193,41 @@ std::string RowName(const edit::Editor& editor, int bone) {
   return editor.document().rig().skeleton.bone(bone).name;
 }
 
+// One band of rows from y0 to y1 (screen pixels): the sheet colour, the playback range
+// [r0, r1) lighter, under `tint` (0: none).
+void FillBand(ImDrawList* draw_list, float x_min, float x_max, float r0, float r1, float y0,
+              float y1, ImU32 tint) {
+  if (y1 <= y0) return;
+  const ImU32 sheet = tint == 0 ? kSheetColor : OpaqueOver(kSheetColor, tint);
+  const ImU32 range = tint == 0 ? kRangeColor : OpaqueOver(kRangeColor, tint);
+  FillWithSpan(draw_list, ImVec2(x_min, y0), ImVec2(x_max, y1), r0, r1, sheet, range);
+}
+
 // Backgrounds: the playback range lighter, every other row and the selected bones' rows tinted.
+// Each pixel is filled once, opaque (flat_fill.h).
 void DrawRowBackgrounds(const edit::Editor& editor, const view::TimelineLayout& layout,
                         const view::DopeSheet& sheet, const ImVec2& min, const ImVec2& max) {
   ImDrawList* draw_list = ImGui::GetWindowDrawList();
   const float x0 = static_cast<float>(layout.x0());
-  draw_list->AddRectFilled(min, max, kSheetColor);
   const animation::TimeRange& range = editor.document().state().range;
   const float r0 = std::max(x0, static_cast<float>(layout.FrameToX(range.start_frame)));
   const float r1 = std::min(max.x, static_cast<float>(layout.FrameToX(range.end_frame)));
-  if (r1 > r0) draw_list->AddRectFilled(ImVec2(r0, min.y), ImVec2(r1, max.y), kRangeColor);
   const std::vector<int>& bones = editor.selection().bones;
+  float y = min.y;  // filled above y
   for (int row = layout.first_row(); row < static_cast<int>(sheet.row_bones.size()); ++row) {
-    const float top = static_cast<float>(layout.RowTop(row));
+    const float top = std::max(y, static_cast<float>(layout.RowTop(row)));
     if (top >= max.y) break;
-    const ImVec2 a(min.x, top), b(max.x, top + static_cast<float>(layout.row_height()));
+    const float bottom = std::min(max.y, top + static_cast<float>(layout.row_height()));
+    FillBand(draw_list, min.x, max.x, r0, r1, y, top, 0);
     const int bone = sheet.row_bones[static_cast<size_t>(row)];
-    if (std::find(bones.begin(), bones.end(), bone) != bones.end()) {
-      draw_list->AddRectFilled(a, b, kSelectedRowColor);
-    } else if (row % 2 == 1) {
-      draw_list->AddRectFilled(a, b, kOddRowColor);
-    }
+    const ImU32 tint = std::find(bones.begin(), bones.end(), bone) != bones.end()
+                           ? kSelectedRowColor
+                       : row % 2 == 1 ? kOddRowColor
+                                      : 0;
+    FillBand(draw_list, min.x, max.x, r0, r1, top, bottom, tint);
+    y = bottom;
   }
+  FillBand(draw_list, min.x, max.x, r0, r1, y, max.y, 0);
 }
 
 void DrawNames(const edit::Editor& editor, const view::TimelineLayout& layout,

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <string>
@@ -143,6 +144,14 @@ Stats Summarize(std::vector<double> values) {
   return s;
 }
 
+// CPU seconds of every thread of the process (the editor's and the GL driver's), for the
+// benchmark's CPU time per frame: steadier than wall time on a loaded machine.
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Playback frames, then frames of a hand's IK handle dragged around a circle.
 void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
   glfwSwapInterval(0);
@@ -153,6 +162,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
   std::vector<double> play_ms, drag_ms, ik_us;
   editor.Play();
   double last = glfwGetTime();
+  const double play_cpu = ProcessCpuSeconds();
   for (int f = 0; f < frames; ++f) {
     glfwPollEvents();
     const double now = glfwGetTime();
@@ -160,6 +170,7 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
     play_ms.push_back(1000 * (glfwGetTime() - now));
     last = now;
   }
+  const double play_cpu_ms = 1000 * (ProcessCpuSeconds() - play_cpu) / frames;
   editor.Pause();
   int bone = -1;
   for (const rig::IkHandleSetup& handle : editor.document().state().handles) {
@@ -186,8 +197,10 @@ void RunBenchmark(GLFWwindow* window, EditorApp& app, int frames) {
   std::printf("benchmark: %dx%d, %d vertices, %d bones, renderer %s\n", width, height,
               editor.document().rig().mesh.vertex_count(), skeleton.size(),
               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
-  std::printf("playback: %d frames, frame ms mean %.2f median %.2f p95 %.2f max %.2f\n", frames,
-              play.mean, play.median, play.p95, play.max);
+  std::printf(
+      "playback: %d frames, frame ms mean %.2f median %.2f p95 %.2f max %.2f; CPU ms per frame "
+      "%.2f (all threads)\n",
+      frames, play.mean, play.median, play.p95, play.max, play_cpu_ms);
   if (bone >= 0) {
     std::printf(
         "IK drag (%s): %d frames, frame ms mean %.2f median %.2f p95 %.2f max %.2f; "

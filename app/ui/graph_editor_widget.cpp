@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "app/ui/flat_fill.h"
 #include "app/ui/graph_editor_input.h"
 #include "app/ui/key_diamond.h"
 #include "app/ui/selection_box.h"
@@ -76,12 +77,10 @@ double GridStep(const view::GraphLayout& layout) {
 void DrawBackground(const edit::Editor& editor, const view::GraphLayout& layout, const ImVec2& min,
                     const ImVec2& max) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRectFilled(min, max, kBackgroundColor);
   const animation::TimeRange& range = editor.document().state().range;
-  const float r0 =
-      std::max(min.x, static_cast<float>(layout.TimeToX(range.start_frame / range.fps)));
-  const float r1 = std::min(max.x, static_cast<float>(layout.TimeToX(range.end_frame / range.fps)));
-  if (r1 > r0) draw->AddRectFilled(ImVec2(r0, min.y), ImVec2(r1, max.y), kRangeColor);
+  FillWithSpan(draw, min, max, static_cast<float>(layout.TimeToX(range.start_frame / range.fps)),
+               static_cast<float>(layout.TimeToX(range.end_frame / range.fps)), kBackgroundColor,
+               kRangeColor);
   const double step = GridStep(layout);
   for (double v = std::ceil(layout.v_min() / step) * step; v <= layout.v_max(); v += step) {
     const float y = static_cast<float>(layout.ValueToY(v));

@@ -1,5 +1,8 @@
 // The fixed windows of the editor's layout: placed and sized by the caller every frame, never
 // moved, resized, collapsed, saved to imgui.ini or raised over the others.
+// Their backgrounds are not drawn by Dear ImGui (a blended, textured rectangle per window, which
+// a software rasteriser pays for on every pixel) but cleared by OpenGL before the UI is drawn
+// (ClearPanelBackgrounds): the same colour, opaque.
 #pragma once
 
 #include <imgui.h>
@@ -8,11 +11,18 @@ namespace marionette::app {
 
 inline constexpr ImGuiWindowFlags kPanelWindowFlags =
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+    ImGuiWindowFlags_NoBackground;
 
 // Begins the window `name` at `pos` with `size` (screen pixels) and kPanelWindowFlags plus
-// `extra_flags`. Returns whether its contents are visible; call ImGui::End() in either case.
+// `extra_flags`, and notes its area for ClearPanelBackgrounds. Returns whether its contents are
+// visible; call ImGui::End() in either case.
 bool BeginPanelWindow(const char* name, const ImVec2& pos, const ImVec2& size,
                       ImGuiWindowFlags extra_flags = 0);
+
+// Clears the area of every panel begun since the last call to the style's window colour (made
+// opaque), in the bound framebuffer of `framebuffer_height` pixels with `scale` framebuffer
+// pixels per screen pixel; then forgets them. Call after the 3D view, before the UI's draw data.
+void ClearPanelBackgrounds(int framebuffer_height, float scale);
 
 }  // namespace marionette::app

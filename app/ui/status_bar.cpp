@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "app/ui/panel_window.h"
 #include "core/base/error_location.h"
 #include "core/base/printable_text.h"
 
@@ -42,13 +43,8 @@ void DrawSkinning(const edit::Editor& editor, const Viewport& viewport) {
 
 void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double frame_ms,
                    const AutosaveNote& autosave, float y, float width, float height) {
-  ImGui::SetNextWindowPos(ImVec2(0, y));
-  ImGui::SetNextWindowSize(ImVec2(width, height));
-  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                      ImGuiWindowFlags_NoSavedSettings |
-                                      ImGuiWindowFlags_NoBringToFrontOnFocus;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
-  ImGui::Begin("##status", nullptr, kFlags);
+  BeginPanelWindow("##status", ImVec2(0, y), ImVec2(width, height), ImGuiWindowFlags_NoDecoration);
   ImGui::Text("frame %.1f ms", frame_ms);
   ImGui::SameLine(0, 24);
   DrawIk(editor, viewport);

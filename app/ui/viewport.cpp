@@ -193,6 +193,7 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   const double aspect = width_ / height_;
   frame.camera = {camera_.View(), camera_.Projection(aspect), camera_.Eye()};
   frame.grid = options.grid;
+  frame.grid_image = true;  // the window is single-sampled
   frame.wireframe = options.wireframe;
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
@@ -217,6 +218,10 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   if (options.onion_skin) frame.ghosts = Ghosts(document, editor.timeline().playhead());
   rotate_.AddDrawings(editor, RotateArea(), tool_ == Tool::kNone, &frame);
   renderer_->Draw(frame);
+  // A tile-based software rasteriser (Mesa llvmpipe) starts on the 3D view now, on its own
+  // threads, while this thread lays out the UI's draw calls; on a GPU a flush costs next to
+  // nothing.
+  glFlush();
 }
 
 void Viewport::AddHandles(const edit::Editor& editor, const std::vector<Vec3>& tips,

@@ -1,6 +1,8 @@
 // Combinatorial checks of a triangle mesh: closedness, manifold edges, orientation, components.
 #pragma once
 
+#include <vector>
+
 #include "core/base/math_types.h"
 
 namespace marionette::geometry {
@@ -23,6 +25,10 @@ struct MeshTopology {
            degenerate_triangles == 0;
   }
 };
+
+// The connected part of each of the #V = `vertex_count` vertices through `triangles` (#F by 3):
+// labels 0, 1, ... in the order of each part's lowest vertex; -1 for a vertex no triangle uses.
+std::vector<int> VertexComponents(const MatX3i& triangles, int vertex_count);
 
 // The topology of `triangles` (#F by 3 indices into #V = `vertex_count` vertices).
 MeshTopology AnalyzeMeshTopology(const MatX3i& triangles, int vertex_count);

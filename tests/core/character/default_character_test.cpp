@@ -11,6 +11,7 @@
 
 #include "core/animation/sample_track.h"
 #include "core/edit/pose_mirror.h"
+#include "core/geometry/closed_surface_facing.h"
 #include "core/geometry/mesh_topology.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/pose.h"
@@ -57,6 +58,9 @@ TEST(DefaultCharacter, SkinIsOneClosedManifoldSphere) {
   EXPECT_EQ(topology.vertex_count, mesh.vertex_count());  // no unused vertex
   EXPECT_EQ(topology.components, 1);
   EXPECT_EQ(topology.EulerCharacteristic(), 2);  // genus 0: no handle, no hole
+  // Wound counter-clockwise seen from outside, so the viewport culls its back faces.
+  EXPECT_EQ(geometry::ClosedSurfaceFacing(mesh.vertices, mesh.triangles),
+            geometry::SurfaceFacing::kCounterClockwise);
 }
 
 TEST(DefaultCharacter, PositionsNormalsAndWeightsAreFiniteAndNormalsPointOut) {
