@@ -21,9 +21,10 @@ target_sources(ik_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/rig_builders
 target_include_directories(ik_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
 if(TARGET marionette_app_lib)
-  add_executable(gpu_skinning_bench gpu_skinning_bench.cpp
+  add_executable(gpu_skinning_bench gpu_skinning_bench.cpp headless_egl_context.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/dense_rig.cpp ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
-  target_link_libraries(gpu_skinning_bench PRIVATE marionette_app_lib benchmark::benchmark)
+  target_link_libraries(gpu_skinning_bench PRIVATE marionette_app_lib marionette_glad_egl
+    benchmark::benchmark)
   target_include_directories(gpu_skinning_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(gpu_skinning_bench PRIVATE ${MARIONETTE_WARNINGS})
 endif()

@@ -16,6 +16,7 @@ packages=(
   clang-format                                               # formatting check
   clang libclang-rt-14-dev                                   # libFuzzer + sanitizers (tests/fuzz)
   python3-numpy                                              # reads eval --format npz in a test
+  libegl1                                                    # headless EGL for scripts/gpu_bench.sh
 )
 # Node.js runs the glTF validator. Debian's nodejs and npm only where there is no node or npm at
 # all: a Node.js from elsewhere (NodeSource, for one) ships its own npm and conflicts with Debian's.

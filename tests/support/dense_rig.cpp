@@ -1,9 +1,12 @@
 #include "tests/support/dense_rig.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "tests/support/rig_builders.h"
 
@@ -60,17 +63,50 @@ Eigen::MatrixXd DenseWeights(const MatX3d& vertices, int bones, unsigned seed) {
   return w;
 }
 
-}  // namespace
-
-rig::Rig MakeDenseRig(int bones, int rings, int segments, unsigned seed) {
-  rig::Rig rig;
-  rig.name = "dense";
+rig::Skeleton Chain(int bones) {
   std::vector<rig::Bone> chain;
   for (int i = 0; i < bones; ++i) {
     chain.push_back(MakeBone(i - 1, Vec3(kLength * i / bones, 0, 0), kLength / bones));
     chain.back().weight_column = i;
   }
-  rig.skeleton = std::move(rig::Skeleton::Create(std::move(chain), "dense").value());
+  return std::move(rig::Skeleton::Create(std::move(chain), "dense").value());
+}
+
+// #V by `influences` slots, row-major: the bones nearest each vertex along x, Gaussian weights.
+rig::SkinWeights NearestWeights(const MatX3d& vertices, int bones, int influences) {
+  const size_t slots = static_cast<size_t>(influences);
+  std::vector<int32_t> ids(static_cast<size_t>(vertices.rows()) * slots);
+  std::vector<double> weights(ids.size());
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
+    const double at = vertices(v, 0) / kLength * bones - 0.5;  // in bone middles
+    const int first =
+        std::clamp(static_cast<int>(std::ceil(at - 0.5 * influences)), 0, bones - influences);
+    for (size_t k = 0; k < slots; ++k) {
+      const int b = first + static_cast<int>(k);
+      const double d = vertices(v, 0) - kLength * (b + 0.5) / bones;
+      ids[static_cast<size_t>(v) * slots + k] = b;
+      weights[static_cast<size_t>(v) * slots + k] = std::exp(-(d * d) / (kSigma * kSigma)) + 1e-9;
+    }
+  }
+  return rig::SkinWeights::FromSparse(static_cast<int>(vertices.rows()), influences, ids, weights);
+}
+
+}  // namespace
+
+rig::Rig MakeSparseTubeRig(int bones, int influences, int rings, int segments) {
+  assert(influences >= 1 && influences <= bones);
+  rig::Rig rig;
+  rig.name = "sparse tube";
+  rig.skeleton = Chain(bones);
+  rig.mesh = Tube(rings, segments);
+  rig.weights = NearestWeights(rig.mesh.vertices, bones, influences);
+  return rig;
+}
+
+rig::Rig MakeDenseRig(int bones, int rings, int segments, unsigned seed) {
+  rig::Rig rig;
+  rig.name = "dense";
+  rig.skeleton = Chain(bones);
   rig.mesh = Tube(rings, segments);
   Result<rig::SkinWeights> weights = rig::SkinWeights::FromDense(
       DenseWeights(rig.mesh.vertices, bones, seed), rig.skeleton, "dense");

@@ -15,4 +15,10 @@ namespace marionette::testing {
 // weight so each row sums to 1 (to rounding). Every vertex has `bones` nonzero influences.
 rig::Rig MakeDenseRig(int bones, int rings, int segments, unsigned seed);
 
+// The same chain and tube, each vertex weighted to the `influences` (≤ bones) bones whose middles
+// are nearest along x (the same Gaussian, renormalised to sum 1), as a game rig's fixed slots:
+// for big meshes with many bones (1M vertices, 200 bones, 4 influences: 16 bytes of weights per
+// vertex instead of 200 × 12).
+rig::Rig MakeSparseTubeRig(int bones, int influences, int rings, int segments);
+
 }  // namespace marionette::testing
