@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/parallel_for.h"
 #include "core/frame/evaluate_frame.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 
@@ -101,6 +102,11 @@ void AddMesh(const rig::Rig& rig, io::GltfScene* scene) {
   scene->nodes.push_back(node);
 }
 
+// Work per chunk of the baking's ParallelFor: a frame's FK costs microseconds, a bone's channel
+// about 50 ns a frame, so small animations stay on one thread.
+constexpr int kFramesPerChunk = 64;
+constexpr int kBonesPerChunk = 8;
+
 // The frames' times (seconds) the animation is baked at.
 std::vector<double> BakeTimes(const animation::TimeRange& range) {
   std::vector<double> times;
@@ -154,15 +160,28 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
                   const animation::TimeRange& range, io::GltfScene* scene) {
   const std::vector<double> times = BakeTimes(range);
   if (times.empty()) return;
-  std::vector<frame::Frame> frames;
-  for (const double t : times) frames.push_back(frame::EvaluateFrame(rig, clip, t));
+  // Frames split by sample, then channels by bone, over threads (ParallelFor): each writes its
+  // own entry, so the scene does not depend on the thread count.
+  std::vector<frame::Frame> frames(times.size());
+  ParallelFor(static_cast<int>(times.size()), kFramesPerChunk, [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      frames[static_cast<size_t>(k)] =
+          frame::EvaluateFrame(rig, clip, times[static_cast<size_t>(k)]);
+    }
+  });
+  std::vector<int> keyed;  // bones with keys, in the clip's order
+  for (const animation::Track& track : clip.tracks) {
+    if (!track.keys.empty()) keyed.push_back(track.bone);
+  }
   io::GltfAnimation animation;
   animation.name = clip.name.empty() ? "clip" : clip.name;
-  for (const animation::Track& track : clip.tracks) {
-    if (!track.keys.empty()) {
-      animation.channels.push_back(RotationChannel(rig.skeleton, track.bone, times, frames));
+  animation.channels.resize(keyed.size());
+  ParallelFor(static_cast<int>(keyed.size()), kBonesPerChunk, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      animation.channels[static_cast<size_t>(i)] =
+          RotationChannel(rig.skeleton, keyed[static_cast<size_t>(i)], times, frames);
     }
-  }
+  });
   if (!clip.root_translation.empty()) {
     for (int i = 0; i < rig.skeleton.size(); ++i) {
       if (rig.skeleton.bone(i).parent >= 0) continue;

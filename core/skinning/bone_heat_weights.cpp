@@ -7,6 +7,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/base/parallel_for.h"
+
 namespace marionette::skinning {
 namespace {
 
@@ -120,7 +122,12 @@ Result<rig::SkinWeights> BoneHeatWeights(const rig::Mesh& mesh, const rig::Skele
   if (solver.info() != Eigen::Success) {
     return Error{"bone heat weights: the diffusion system could not be factorised"};
   }
-  const Eigen::MatrixXd heat = solver.solve(rhs);
+  // One solve per bone, split over threads: each column is solved as the multi-column solve
+  // would (the factor is only read), so the weights do not depend on the thread count.
+  Eigen::MatrixXd heat(n, rhs.cols());
+  ParallelFor(static_cast<int>(rhs.cols()), 1, [&](int begin, int end) {
+    for (int j = begin; j < end; ++j) heat.col(j) = solver.solve(rhs.col(j));
+  });
   std::vector<int32_t> bones;
   std::vector<double> weights;
   const int slots = std::min<int>(max_influences, static_cast<int>(segments.size()));

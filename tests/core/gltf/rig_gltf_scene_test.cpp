@@ -8,6 +8,7 @@
 
 #include "core/animation/handle_edits.h"
 #include "core/animation/sample_track.h"
+#include "core/base/parallel_for.h"
 #include "core/character/default_character.h"
 #include "core/gltf/gltf_evaluation.h"
 #include "core/gltf/gltf_rig.h"
@@ -53,6 +54,34 @@ TEST(RigGltfScene, BoneNodesAreTheCanonicalFramesAndKeysAreBakedPerFrame) {
   // Frame 1 (0.5 s): the linear key is halfway, 45°.
   const double s = std::sin(std::numbers::pi / 8), c = std::cos(std::numbers::pi / 8);
   EXPECT_NEAR((channel.values.row(1) - Eigen::RowVector4d(0, 0, s, c)).norm(), 0, 1e-15);
+}
+
+TEST(RigGltfScene, TwoThreadsBakeTheAnimationOfOne) {
+  // 40 keyed bones (5 chunks of bones) over 241 frames (4 chunks of frames).
+  const rig::Rig rig = testing::MakeChainRig(40, 0.1);
+  animation::Clip clip;
+  for (int b = 0; b < 40; ++b) {
+    clip.tracks.push_back(
+        {b, {{0.0, Vec3(b, 0, 0)}, {3.0, Vec3(0, 2.0 * b, -b)}, {10.0, Vec3(5, 0, 1)}}});
+  }
+  const int threads = ThreadCount();
+  SetThreadCount(1);
+  const io::GltfScene one = RigGltfScene(rig, clip, {24.0, 0, 240});
+  SetThreadCount(2);
+  const io::GltfScene two = RigGltfScene(rig, clip, {24.0, 0, 240});
+  SetThreadCount(threads);
+  ASSERT_EQ(one.animations.size(), 1u);
+  ASSERT_EQ(two.animations.size(), 1u);
+  const std::vector<io::GltfChannel>& a = one.animations[0].channels;
+  const std::vector<io::GltfChannel>& b = two.animations[0].channels;
+  ASSERT_EQ(a.size(), 40u);
+  ASSERT_EQ(b.size(), 40u);
+  for (size_t c = 0; c < a.size(); ++c) {
+    EXPECT_EQ(a[c].node, b[c].node);
+    EXPECT_EQ(a[c].node, static_cast<int>(c));  // in the clip's order
+    EXPECT_EQ(a[c].times, b[c].times);
+    EXPECT_EQ(a[c].values, b[c].values) << "channel " << c;  // bit for bit
+  }
 }
 
 struct Reimport {

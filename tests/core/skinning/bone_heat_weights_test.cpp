@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/base/parallel_for.h"
 #include "core/io/seed_rig_reader.h"
 #include "core/skinning/linear_blend_skinning.h"
 #include "tests/support/rig_builders.h"
@@ -132,6 +133,22 @@ TEST(BoneHeatWeights, NoWeightedBoneIsAnError) {
   std::vector<rig::Bone> bones = {testing::MakeBone(-1, Vec3::Zero(), 1.0)};
   const rig::Skeleton s = std::move(rig::Skeleton::Create(bones, "s").value());
   EXPECT_FALSE(BoneHeatWeights(Tube(), s).ok());
+}
+
+TEST(BoneHeatWeights, TwoThreadsGiveTheWeightsOfOne) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/beast.json");
+  const io::RigFile beast =
+      io::ReadSeedRig(testing::SharedDataPath("seed-rigs/beast.json")).value();
+  const int threads = ThreadCount();
+  SetThreadCount(1);
+  const rig::SkinWeights one = BoneHeatWeights(beast.rig.mesh, beast.rig.skeleton).value();
+  SetThreadCount(2);
+  const rig::SkinWeights two = BoneHeatWeights(beast.rig.mesh, beast.rig.skeleton).value();
+  SetThreadCount(threads);
+  EXPECT_EQ(one.offsets(), two.offsets());
+  EXPECT_EQ(one.all_bones(), two.all_bones());
+  EXPECT_EQ(one.all_weights(), two.all_weights());  // bit for bit
+  EXPECT_GT(one.all_weights().size(), 0U);
 }
 
 TEST(BoneHeatWeights, TheSeedBeastGetsValidWeights) {
