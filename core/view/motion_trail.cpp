@@ -1,6 +1,7 @@
 #include "core/view/motion_trail.h"
 
 #include "core/frame/evaluate_frame.h"
+#include "core/frame/float_rig.h"
 
 namespace marionette::view {
 
@@ -8,9 +9,12 @@ const std::vector<Vec3>& MotionTrail::Points(const edit::Document& document, int
   if (revision_ == document.revision() && bone_ == bone) return points_;
   const edit::DocumentState& state = document.state();
   points_.clear();
+  // Forward kinematics by the float kernels (forward_kinematics_f.h): a trail is drawn in float,
+  // never measured, and within 1e-6 × (1 + the largest translation) of the double FK.
+  const frame::FloatRig skeleton{kinematics::SkeletonF::From(document.rig().skeleton), {}};
   for (int f = state.range.start_frame; f <= state.range.end_frame; ++f) {
-    const frame::Frame posed =
-        frame::EvaluateFrame(document.rig(), state.clip, f / state.range.fps);
+    const frame::Frame posed = frame::EvaluateFrame(document.rig(), state.clip, f / state.range.fps,
+                                                    {.float_kernels = true}, &skeleton);
     points_.push_back(posed.tips[static_cast<size_t>(bone)]);
   }
   revision_ = document.revision();

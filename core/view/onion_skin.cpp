@@ -1,6 +1,7 @@
 #include "core/view/onion_skin.h"
 
 #include "core/frame/evaluate_frame.h"
+#include "core/frame/float_rig.h"
 
 namespace marionette::view {
 
@@ -17,9 +18,13 @@ const std::vector<GhostPose>& OnionSkin::Ghosts(const edit::Document& document, 
   std::vector<double> times = NeighbourKeyTimes(document.state().clip, playhead);
   if (revision_ == document.revision() && times_ == times) return ghosts_;
   ghosts_.clear();
+  // Forward kinematics by the float kernels (forward_kinematics_f.h): the ghosts' transforms go
+  // to the GPU in float anyway.
+  const frame::FloatRig skeleton{kinematics::SkeletonF::From(document.rig().skeleton), {}};
   for (const double t : times) {
-    ghosts_.push_back(
-        {t, frame::EvaluateFrame(document.rig(), document.state().clip, t).transforms});
+    ghosts_.push_back({t, frame::EvaluateFrame(document.rig(), document.state().clip, t,
+                                               {.float_kernels = true}, &skeleton)
+                              .transforms});
   }
   revision_ = document.revision();
   times_ = std::move(times);

@@ -13,6 +13,9 @@
 namespace marionette::view {
 namespace {
 
+// The float FK's contract (forward_kinematics_f.h) on these 2-unit chains: 1e-6 × (1 + 2).
+constexpr double kFloatFk = 3e-6;
+
 // A two-bone chain (length 1 each, along +x) whose root bends 0° -> 90° (θ2, linear) over 1 s,
 // keyed 4 frames at 4 fps.
 std::unique_ptr<edit::Document> BendingChain() {
@@ -36,7 +39,7 @@ TEST(MotionTrail, FollowsTheTipAtEveryFrameOfTheRange) {
   for (int f = 0; f <= 4; ++f) {
     const double a = f * 22.5 * M_PI / 180;  // 22.5° per frame
     EXPECT_NEAR((points[static_cast<size_t>(f)] - Vec3(2 * std::cos(a), 2 * std::sin(a), 0)).norm(),
-                0, 1e-12)
+                0, kFloatFk)
         << "frame " << f;
   }
 }
@@ -47,8 +50,8 @@ TEST(MotionTrail, IsRecomputedOnlyWhenTheDocumentOrTheBoneChanges) {
   const std::vector<Vec3>* first = &trail.Points(*document, 1);
   const Vec3 end = first->back();
   EXPECT_EQ(&trail.Points(*document, 1), first);
-  EXPECT_NEAR((trail.Points(*document, 0).back() - Vec3(0, 1, 0)).norm(), 0, 1e-12);
-  EXPECT_NEAR((trail.Points(*document, 1).back() - end).norm(), 0, 1e-12);
+  EXPECT_NEAR((trail.Points(*document, 0).back() - Vec3(0, 1, 0)).norm(), 0, kFloatFk);
+  EXPECT_NEAR((trail.Points(*document, 1).back() - end).norm(), 0, kFloatFk);
   // A command that moves the last key to 45° changes the revision, so the trail follows.
   edit::DocumentState after = document->state();
   after.clip.tracks[0].keys[1].xzx = Vec3(0, 45, 0);
@@ -58,9 +61,9 @@ TEST(MotionTrail, IsRecomputedOnlyWhenTheDocumentOrTheBoneChanges) {
                             edit::Command::FromStates("Move key", document->state(), after)));
   EXPECT_NE(document->revision(), revision);
   const double c = std::sqrt(0.5);
-  EXPECT_NEAR((trail.Points(*document, 1).back() - Vec3(2 * c, 2 * c, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((trail.Points(*document, 1).back() - Vec3(2 * c, 2 * c, 0)).norm(), 0, kFloatFk);
   ASSERT_TRUE(stack.Undo(document.get()));
-  EXPECT_NEAR((trail.Points(*document, 1).back() - end).norm(), 0, 1e-12);
+  EXPECT_NEAR((trail.Points(*document, 1).back() - end).norm(), 0, kFloatFk);
 }
 
 // Two documents never share a revision, so a trail cached for one is not shown for another, even
@@ -76,8 +79,8 @@ TEST(MotionTrail, ANewDocumentIsNeverMistakenForTheOldOne) {
   ASSERT_TRUE(
       stack.Execute(second.get(), edit::Command::FromStates("Flatten", second->state(), still)));
   EXPECT_NE(first->revision(), second->revision());
-  EXPECT_NEAR((bent - Vec3(0, 2, 0)).norm(), 0, 1e-12);
-  EXPECT_NEAR((trail.Points(*second, 1).back() - Vec3(2, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((bent - Vec3(0, 2, 0)).norm(), 0, kFloatFk);
+  EXPECT_NEAR((trail.Points(*second, 1).back() - Vec3(2, 0, 0)).norm(), 0, kFloatFk);
 }
 
 }  // namespace

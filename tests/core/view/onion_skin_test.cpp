@@ -10,6 +10,9 @@
 namespace marionette::view {
 namespace {
 
+// The float FK's contract (forward_kinematics_f.h) on these 2-unit chains: 1e-6 × (1 + 2).
+constexpr double kFloatFk = 3e-6;
+
 std::unique_ptr<edit::Document> ChainWithThreeKeys() {
   rig::Rig rig;
   rig.skeleton = testing::MakeChain(1, 1.0);
@@ -36,8 +39,8 @@ TEST(OnionSkin, GhostsArePosesAtThoseKeysAndStayCachedBetweenThem) {
   ASSERT_EQ(ghosts->size(), 2u);
   EXPECT_EQ((*ghosts)[0].time, 1.0);
   // At the 90° key the bone's tip (1, 0, 0) is at (0, 1, 0); at 180°, at (−1, 0, 0).
-  EXPECT_NEAR(((*ghosts)[0].transforms[0] * Vec3(1, 0, 0) - Vec3(0, 1, 0)).norm(), 0, 1e-12);
-  EXPECT_NEAR(((*ghosts)[1].transforms[0] * Vec3(1, 0, 0) - Vec3(-1, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR(((*ghosts)[0].transforms[0] * Vec3(1, 0, 0) - Vec3(0, 1, 0)).norm(), 0, kFloatFk);
+  EXPECT_NEAR(((*ghosts)[1].transforms[0] * Vec3(1, 0, 0) - Vec3(-1, 0, 0)).norm(), 0, kFloatFk);
   EXPECT_EQ(&onion.Ghosts(*document, 1.7), ghosts);  // same neighbours, nothing recomputed
   EXPECT_EQ(onion.Ghosts(*document, 0.5)[0].time, 0.0);
 }
