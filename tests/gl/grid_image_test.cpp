@@ -2,12 +2,14 @@
 // single-sampled framebuffer on real OpenGL (Mesa llvmpipe under Xvfb); skips without a display.
 #include "app/render/grid_image.h"
 
-#include <GLFW/glfw3.h>  // GLFW_INCLUDE_NONE (set by marionette_gui_deps): no <GL/gl.h>
 #include <glad/gl.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
+
+#include "app/render/hidden_gl_context.h"
 
 namespace marionette::render {
 namespace {
@@ -17,16 +19,9 @@ constexpr int kWidth = 96, kHeight = 64;  // the framebuffer, pixels
 class GridImageTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (glfwInit() == GLFW_FALSE) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
-    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    window_ = glfwCreateWindow(16, 16, "grid_image_test", nullptr, nullptr);
-    ASSERT_NE(window_, nullptr);
-    glfwMakeContextCurrent(window_);
-    ASSERT_NE(gladLoadGL(glfwGetProcAddress), 0);
+    Result<std::unique_ptr<HiddenGlContext>> context = HiddenGlContext::Create();
+    if (!context.ok()) GTEST_SKIP() << context.error().message;
+    context_ = std::move(context).value();
     glGenFramebuffers(1, &framebuffer_);
     glGenRenderbuffers(1, &color_);
     glBindRenderbuffer(GL_RENDERBUFFER, color_);
@@ -49,8 +44,7 @@ class GridImageTest : public ::testing::Test {
     lines_ = GlProgram();
     if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
     if (color_ != 0) glDeleteRenderbuffers(1, &color_);
-    if (window_ != nullptr) glfwDestroyWindow(window_);
-    glfwTerminate();
+    context_.reset();
   }
 
   // Looking down the y axis, tilted so the lines are not axis-aligned on screen.
@@ -92,7 +86,7 @@ class GridImageTest : public ::testing::Test {
     return pixels;
   }
 
-  GLFWwindow* window_ = nullptr;
+  std::unique_ptr<HiddenGlContext> context_;
   GLuint framebuffer_ = 0, color_ = 0;
   GlProgram lines_;
   std::unique_ptr<ColoredGeometry> grid_;
