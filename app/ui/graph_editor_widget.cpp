@@ -175,8 +175,9 @@ void DrawNotes(const GraphScene& scene, const ImVec2& min) {
     y += ImGui::GetTextLineHeightWithSpacing();
   }
   if (scene.curves.empty() && scene.notes.empty()) {
-    draw->AddText(ImVec2(min.x + 40, y), kHintColor,
-                  "Select bones with keys to see their curves (θ1 red, θ2 green, θ3 blue)");
+    draw->AddText(
+        ImVec2(min.x + 40, y), kHintColor,
+        "Select bones with keys to see their curves (theta1 red, theta2 green, theta3 blue)");
   }
 }
 
