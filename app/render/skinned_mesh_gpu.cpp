@@ -149,6 +149,8 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
 
 void SkinnedMeshGpu::SetBoneTransforms(const AffineList& transforms) {
   const size_t bones = static_cast<size_t>(bone_count_);
+  mirrored_ = std::any_of(transforms.begin(), transforms.end(),
+                          [](const Affine& t) { return t.linear().determinant() < 0; });
   std::vector<float> rows(bones * abi::kTexelsPerBone * 4, 0.0F);
   std::vector<float> dual_quaternions(bones * abi::kTexelsPerDualQuaternion * 4, 0.0F);
   for (size_t b = 0; b < bones && b < transforms.size(); ++b) {
@@ -198,7 +200,7 @@ void SkinnedMeshGpu::Bind() const {
 
 void SkinnedMeshGpu::DrawTriangles() const {
   // Skinning keeps the rest mesh's topology, so a closed rest surface stays closed when posed.
-  if (facing_ != geometry::SurfaceFacing::kUnknown) {
+  if (culls_back_faces()) {
     glEnable(GL_CULL_FACE);
     glFrontFace(facing_ == geometry::SurfaceFacing::kCounterClockwise ? GL_CCW : GL_CW);
     glCullFace(GL_BACK);

@@ -47,9 +47,12 @@ class SkinnedMeshGpu {
   // the program bound with SetUniforms.
   void Bind() const;
   // Draws the triangles (after Bind); those facing away from the eye are skipped when the rest
-  // mesh is a closed surface (geometry::ClosedSurfaceFacing), where they can never show.
+  // mesh is a closed surface (geometry::ClosedSurfaceFacing), where they can never show, and no
+  // bone transform mirrors (a negative determinant turns its triangles' winding over).
   void DrawTriangles() const;
-  bool culls_back_faces() const { return facing_ != geometry::SurfaceFacing::kUnknown; }
+  bool culls_back_faces() const {
+    return facing_ != geometry::SurfaceFacing::kUnknown && !mirrored_;
+  }
   // Runs the vertices through `program` (linked with transform feedback varyings v_position,
   // v_normal, interleaved) with rasterisation off, and reads back the skinned positions and
   // normals (#V by 3 each, posed space). The program must be bound and its uniforms set.
@@ -66,6 +69,7 @@ class SkinnedMeshGpu {
   int bone_count_ = 0;
   bool fixed_influences_ = true;
   geometry::SurfaceFacing facing_ = geometry::SurfaceFacing::kUnknown;
+  bool mirrored_ = false;  // some bone transform of the last SetBoneTransforms has det < 0
   GLuint vertex_array_ = 0;
   enum Texture { kBoneTexture = 0, kInfluenceTexture = 1, kDualQuaternionTexture = 2 };
   GLuint float_buffer_ = 0;  // per vertex: position, normal, weights0, weights1 (14 floats)

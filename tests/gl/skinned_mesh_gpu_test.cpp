@@ -1,0 +1,60 @@
+// SkinnedMeshGpu's back-face culling: on for a closed rest surface, off for an open one and
+// while a bone transform mirrors. Real OpenGL (Mesa llvmpipe under Xvfb); skips without a display.
+#include "app/render/skinned_mesh_gpu.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "app/render/hidden_gl_context.h"
+
+namespace marionette::render {
+namespace {
+
+// The unit corner tetrahedron, wound counter-clockwise seen from outside, on one bone.
+rig::Mesh Tetrahedron(int faces) {
+  rig::Mesh mesh;
+  mesh.vertices.resize(4, 3);
+  mesh.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  mesh.normals = mesh.vertices.rowwise().normalized();
+  mesh.normals.row(0) << -1, -1, -1;
+  MatX3i all(4, 3);
+  all << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2;
+  mesh.triangles = all.topRows(faces);
+  return mesh;
+}
+
+rig::SkinWeights OneBone() {
+  return rig::SkinWeights::FromSparse(4, 1, {0, 0, 0, 0}, {1, 1, 1, 1});
+}
+
+class SkinnedMeshGpuTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Result<std::unique_ptr<HiddenGlContext>> context = HiddenGlContext::Create();
+    if (!context.ok()) GTEST_SKIP() << context.error().message;
+    context_ = std::move(context).value();
+  }
+  std::unique_ptr<HiddenGlContext> context_;
+};
+
+TEST_F(SkinnedMeshGpuTest, ClosedSurfaceCullsBackFacesUnlessABoneMirrors) {
+  SkinnedMeshGpu gpu(Tetrahedron(4), OneBone(), 1);
+  EXPECT_TRUE(gpu.culls_back_faces());
+  Affine mirror = Affine::Identity();
+  mirror.linear().diagonal() << -1, 1, 1;
+  gpu.SetBoneTransforms({mirror});
+  EXPECT_FALSE(gpu.culls_back_faces());
+  Affine turned = Affine::Identity();
+  turned.linear() = Eigen::AngleAxisd(2.0, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  gpu.SetBoneTransforms({turned});
+  EXPECT_TRUE(gpu.culls_back_faces());
+}
+
+TEST_F(SkinnedMeshGpuTest, OpenSurfaceDrawsBothSides) {
+  SkinnedMeshGpu gpu(Tetrahedron(3), OneBone(), 1);
+  EXPECT_FALSE(gpu.culls_back_faces());
+}
+
+}  // namespace
+}  // namespace marionette::render
