@@ -1,6 +1,6 @@
 // End to end: saves that survive a kill. A real `marionette` editor saves a keyframe file of
 // more than 20 MB (a long clip on the default character) and is sent SIGKILL at random moments
-// during the save, 20 times; each time the file on disk must be either the old file or the
+// during the save, kTries times; each time the file on disk must be either the old file or the
 // complete new one, byte for byte, and the next start must leave no temporary file behind. The
 // same holds for `marionette export` and `marionette eval` outputs (io::WriteFileAtomic).
 #include <random>
@@ -58,6 +58,10 @@ std::string WriteLongClip(const std::string& keys_path, const std::string& out) 
   return Slurp(out);
 }
 
+// Kills per run: each costs about 3 s (a start and a 1.4 s save); twelve spread the kill over
+// the whole save (delays up to 1.5 × its duration) within the CI's time.
+constexpr int kTries = 12;
+
 class KillDuringSaveEndToEnd : public EditorEndToEnd {
  protected:
   void BeforeStart() override {
@@ -100,7 +104,7 @@ TEST_F(KillDuringSaveEndToEnd, TheFileIsTheOldOrTheNewOneAndNoTemporaryOutlivesT
   std::mt19937 random(20261220);
   std::uniform_real_distribution<double> delay(0.0, 1.5 * save_ms);
   int olds = 0, news = 0, temporaries_left = 0;
-  for (int attempt = 1; attempt <= 20; ++attempt) {
+  for (int attempt = 1; attempt <= kTries; ++attempt) {
     Kill();
     Put(long_, old_);
     int left = -1;
@@ -128,8 +132,8 @@ TEST_F(KillDuringSaveEndToEnd, TheFileIsTheOldOrTheNewOneAndNoTemporaryOutlivesT
   ASSERT_TRUE(WaitFor([](const json& r) { return r["handles"].size() == 4; }));
   EXPECT_EQ(Temporaries(long_), 0);
   std::printf(
-      "20 tries: %d old, %d new, %d temporary files left by kills, 0 after the next start\n", olds,
-      news, temporaries_left);
+      "%d tries: %d old, %d new, %d temporary files left by kills, 0 after the next start\n",
+      kTries, olds, news, temporaries_left);
 }
 
 // `marionette export` and `marionette eval` killed while writing: the old output or the new.
