@@ -172,7 +172,7 @@ bool EditorApp::Frame(double elapsed_seconds) {
     frame_on_first_draw_ = false;
   }
   viewport_->Render(*editor_, view_, framebuffer.scale, framebuffer.height);
-  PresentPlatformFrame(window_);
+  PresentPlatformFrame(window_, framebuffer);
   RunAutosave();
   SetWindowTitle(
       window_,

@@ -47,11 +47,8 @@ FramebufferSize EndPlatformLayout(GLFWwindow* window) {
   return size;
 }
 
-void PresentPlatformFrame(GLFWwindow* window) {
-  int width = 0, height = 0;
-  glfwGetFramebufferSize(window, &width, &height);
-  const float display_width = ImGui::GetIO().DisplaySize.x;
-  ClearPanelBackgrounds(height, display_width > 0 ? static_cast<float>(width) / display_width : 1);
+void PresentPlatformFrame(GLFWwindow* window, const FramebufferSize& framebuffer) {
+  ClearPanelBackgrounds(framebuffer.height, static_cast<float>(framebuffer.scale));
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(window);
 }

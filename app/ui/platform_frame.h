@@ -17,8 +17,9 @@ struct FramebufferSize {
 void BeginPlatformFrame();
 // Ends the UI layout (ImGui::Render); the framebuffer's size for drawing the 3D view.
 FramebufferSize EndPlatformLayout(GLFWwindow* window);
-// Draws the UI over the 3D view and swaps the buffers.
-void PresentPlatformFrame(GLFWwindow* window);
+// Draws the UI over the 3D view (in the framebuffer EndPlatformLayout measured) and swaps the
+// buffers.
+void PresentPlatformFrame(GLFWwindow* window, const FramebufferSize& framebuffer);
 
 // Sets the window's title when it differs from *shown (which then holds it).
 void SetWindowTitle(GLFWwindow* window, const std::string& title, std::string* shown);

@@ -40,7 +40,7 @@ bool EvaluateFrameJob::Validate() const {
 void EvaluateFrameJob::RunFloat(std::span<const Vec3> xzx, const Vec3& root,
                                 const FloatRig* prepared, Frame* out) const {
   std::optional<FloatRig> own;
-  if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig));
+  if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig, options.skin));
   AffineFList rotations, transforms;
   kinematics::RotationsF(kinematics::PoseFromEulerAngles(xzx), &rotations);
   kinematics::ForwardKinematicsF(prepared->skeleton, rotations, root, &transforms);
@@ -48,6 +48,7 @@ void EvaluateFrameJob::RunFloat(std::span<const Vec3> xzx, const Vec3& root,
   for (const AffineF& t : transforms) out->transforms.push_back(t.ToAffine());
   out->tips = kinematics::TransformedTips(rig->skeleton, out->transforms);
   if (!options.skin || !rig->has_mesh()) return;
+  assert(prepared->skin.vertex_count == rig->mesh.vertex_count() && "prepared without its skin");
   MatX3f positions;
   if (options.method == skinning::SkinningMethod::kDualQuaternion) {
     out->dqs_fallbacks =

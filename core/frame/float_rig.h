@@ -11,9 +11,11 @@ namespace marionette::frame {
 
 struct FloatRig {
   kinematics::SkeletonF skeleton;
-  skinning::PackedSkin skin;  // no normals (frames carry positions only)
+  skinning::PackedSkin skin;  // no normals (frames carry positions only); empty without the skin
 };
 
-FloatRig MakeFloatRig(const rig::Rig& rig);
+// `with_skin` false leaves the skin out, for frames that only pose the skeleton
+// (FrameOptions::skin false: the motion trail, the ghosts).
+FloatRig MakeFloatRig(const rig::Rig& rig, bool with_skin = true);
 
 }  // namespace marionette::frame

@@ -20,7 +20,7 @@ const std::vector<GhostPose>& OnionSkin::Ghosts(const edit::Document& document, 
   ghosts_.clear();
   // Forward kinematics by the float kernels (forward_kinematics_f.h): the ghosts' transforms go
   // to the GPU in float anyway.
-  const frame::FloatRig skeleton{kinematics::SkeletonF::From(document.rig().skeleton), {}};
+  const frame::FloatRig skeleton = frame::MakeFloatRig(document.rig(), /*with_skin=*/false);
   for (const double t : times) {
     ghosts_.push_back({t, frame::EvaluateFrame(document.rig(), document.state().clip, t,
                                                {.float_kernels = true}, &skeleton)

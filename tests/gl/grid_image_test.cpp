@@ -9,19 +9,18 @@
 #include <memory>
 #include <vector>
 
-#include "app/render/hidden_gl_context.h"
+#include "tests/support/hidden_gl_test.h"
 
 namespace marionette::render {
 namespace {
 
 constexpr int kWidth = 96, kHeight = 64;  // the framebuffer, pixels
 
-class GridImageTest : public ::testing::Test {
+class GridImageTest : public testing::HiddenGlTest {
  protected:
   void SetUp() override {
-    Result<std::unique_ptr<HiddenGlContext>> context = HiddenGlContext::Create();
-    if (!context.ok()) GTEST_SKIP() << context.error().message;
-    context_ = std::move(context).value();
+    HiddenGlTest::SetUp();
+    if (IsSkipped()) return;
     glGenFramebuffers(1, &framebuffer_);
     glGenRenderbuffers(1, &color_);
     glBindRenderbuffer(GL_RENDERBUFFER, color_);
@@ -44,7 +43,6 @@ class GridImageTest : public ::testing::Test {
     lines_ = GlProgram();
     if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
     if (color_ != 0) glDeleteRenderbuffers(1, &color_);
-    context_.reset();
   }
 
   // Looking down the y axis, tilted so the lines are not axis-aligned on screen.
@@ -86,7 +84,6 @@ class GridImageTest : public ::testing::Test {
     return pixels;
   }
 
-  std::unique_ptr<HiddenGlContext> context_;
   GLuint framebuffer_ = 0, color_ = 0;
   GlProgram lines_;
   std::unique_ptr<ColoredGeometry> grid_;

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "app/render/hidden_gl_context.h"
+#include "tests/support/hidden_gl_test.h"
 
 namespace marionette::render {
 namespace {
@@ -28,15 +28,7 @@ rig::SkinWeights OneBone() {
   return rig::SkinWeights::FromSparse(4, 1, {0, 0, 0, 0}, {1, 1, 1, 1});
 }
 
-class SkinnedMeshGpuTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    Result<std::unique_ptr<HiddenGlContext>> context = HiddenGlContext::Create();
-    if (!context.ok()) GTEST_SKIP() << context.error().message;
-    context_ = std::move(context).value();
-  }
-  std::unique_ptr<HiddenGlContext> context_;
-};
+class SkinnedMeshGpuTest : public testing::HiddenGlTest {};
 
 TEST_F(SkinnedMeshGpuTest, ClosedSurfaceCullsBackFacesUnlessABoneMirrors) {
   SkinnedMeshGpu gpu(Tetrahedron(4), OneBone(), 1);
