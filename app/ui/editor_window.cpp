@@ -70,13 +70,13 @@ GLFWwindow* CreateEditorWindow() {
 }
 
 void InitImGui(GLFWwindow* window) {
-  InstallKeyQueue(window);  // before ImGui's callbacks, which chain to it
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the working folder; layout is fixed
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0;
   ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
+  InstallKeyQueue(window);  // after ImGui's callbacks: it passes key events on to them
   ImGui_ImplOpenGL3_Init(kGlslVersion);
 }
 

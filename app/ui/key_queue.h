@@ -14,8 +14,13 @@ struct KeyPress {
   bool repeat = false;  // auto-repeat while held
 };
 
-// Sets the window's key callback (call before ImGui installs its own, which chains to it).
+// Sets the window's key callback, which passes every event on to Dear ImGui's (call after
+// ImGui's GLFW backend installed its own), holding back releases ImGui would not see pressed
+// (key_release_hold.h).
 void InstallKeyQueue(GLFWwindow* window);
+// Call as each frame begins, before Dear ImGui's NewFrame: passes on the held releases that are
+// due.
+void BeginKeyFrame();
 // The presses since the last call, oldest first; they are also this frame's presses for
 // PressedThisFrame until the next call.
 std::vector<KeyPress> TakeKeyPresses();

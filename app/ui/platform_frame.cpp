@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "app/ui/key_queue.h"
 #include "app/ui/panel_window.h"
 
 namespace marionette::app {
@@ -32,6 +33,7 @@ void SampleFontAtlasNearest() {
 }  // namespace
 
 void BeginPlatformFrame() {
+  BeginKeyFrame();
   ImGui_ImplOpenGL3_NewFrame();
   SampleFontAtlasNearest();
   ImGui_ImplGlfw_NewFrame();
