@@ -112,13 +112,14 @@ void BM_EulerAnglesToRotation(benchmark::State& state) {
 }
 
 // Paired (bench/paired_timing.h): the double FK against the float one in one loop, both from
-// given local rotations (the float side's AffineF rotations converted once, outside the loop, as
+// given local rotations (the float side's rotation blocks converted once, outside the loop, as
 // the float sampler will produce them). Counter max_rel_err: the float result's largest entry
 // error against the double one over 1 + the largest translation (forward_kinematics_f.h).
 void BM_PairedForwardKinematics(benchmark::State& state) {
   const FkData data = MakeData(static_cast<int>(state.range(0)));
   const kinematics::SkeletonF skeleton = kinematics::SkeletonF::From(data.skeleton);
-  AffineFList rotations, transforms_f;
+  kinematics::RotationBlocksF rotations;
+  AffineFList transforms_f;
   kinematics::RotationsF(data.pose, &rotations);
   AffineList transforms;
   kinematics::ForwardKinematics(data.skeleton, data.pose, &transforms);

@@ -51,43 +51,4 @@ inline Float4 Apply(const Float8& lo, const Float8& hi, float x, float y, float 
   return FoldHalves(lo * Float8{x, x, x, x, y, y, y, y} + hi * Float8{z, z, z, z, h, h, h, h});
 }
 
-// The two operand forms of a product a · b (the 3x4 product, b's implied last row 0 0 0 1):
-// column j of a · b is Σ_k a.col(k) b(k, j), plus a's translation for j = 3. With a's columns
-// repeated in both halves and b's entries repeated over the lanes of their column, the product is
-// six 8-lane multiply-adds; a constant operand (a rest transform) is put in its form once.
-struct AffineFColumns {  // a: columns 0, 1, 2 in both halves, the translation in the upper one
-  Float8 c0, c1, c2, t;
-};
-struct AffineFSpread {  // b: entry (k, j) over the lanes of column j, for j = 0, 1 (lo), 2, 3 (hi)
-  Float8 lo[3], hi[3];
-};
-
-inline AffineFColumns Columns(const AffineF& a) {
-  return AffineFColumns{__builtin_shufflevector(a.lo, a.lo, 0, 1, 2, 3, 0, 1, 2, 3),
-                        __builtin_shufflevector(a.lo, a.lo, 4, 5, 6, 7, 4, 5, 6, 7),
-                        __builtin_shufflevector(a.hi, a.hi, 0, 1, 2, 3, 0, 1, 2, 3),
-                        __builtin_shufflevector(a.hi, Float8{}, 8, 8, 8, 8, 4, 5, 6, 7)};
-}
-
-inline AffineFSpread Spread(const AffineF& b) {
-  AffineFSpread s;
-  s.lo[0] = __builtin_shufflevector(b.lo, b.lo, 0, 0, 0, 0, 4, 4, 4, 4);
-  s.lo[1] = __builtin_shufflevector(b.lo, b.lo, 1, 1, 1, 1, 5, 5, 5, 5);
-  s.lo[2] = __builtin_shufflevector(b.lo, b.lo, 2, 2, 2, 2, 6, 6, 6, 6);
-  s.hi[0] = __builtin_shufflevector(b.hi, b.hi, 0, 0, 0, 0, 4, 4, 4, 4);
-  s.hi[1] = __builtin_shufflevector(b.hi, b.hi, 1, 1, 1, 1, 5, 5, 5, 5);
-  s.hi[2] = __builtin_shufflevector(b.hi, b.hi, 2, 2, 2, 2, 6, 6, 6, 6);
-  return s;
-}
-
-inline AffineF Multiply(const AffineFColumns& a, const AffineFSpread& b) {
-  return AffineF{a.c0 * b.lo[0] + a.c1 * b.lo[1] + a.c2 * b.lo[2],
-                 a.c0 * b.hi[0] + a.c1 * b.hi[1] + a.c2 * b.hi[2] + a.t};
-}
-
-// a · b as above.
-inline AffineF operator*(const AffineF& a, const AffineF& b) {
-  return Multiply(Columns(a), Spread(b));
-}
-
 }  // namespace marionette

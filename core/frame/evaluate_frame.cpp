@@ -41,7 +41,8 @@ void EvaluateFrameJob::RunFloat(std::span<const Vec3> xzx, const Vec3& root,
                                 const FloatRig* prepared, Frame* out) const {
   std::optional<FloatRig> own;
   if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig, options.skin));
-  AffineFList rotations, transforms;
+  kinematics::RotationBlocksF rotations;
+  AffineFList transforms;
   kinematics::RotationsF(kinematics::PoseFromEulerAngles(xzx), &rotations);
   kinematics::ForwardKinematicsF(prepared->skeleton, rotations, root, &transforms);
   out->transforms.clear();

@@ -1,11 +1,16 @@
 // Forward kinematics in single precision, the fast kernel beside the double reference
 // (forward_kinematics.h): the same T_i = T_parent(i) · rest_T_i · R_i · rest_T_i⁻¹ (rest space ->
-// posed space; roots get the root translation last), on AffineF transforms (affine_f.h), each
-// product 6 multiply-adds on 8 lanes, the constant operands (rest_T_i, rest_T_i⁻¹) in their
-// product forms once. Only T_parent · local is on the chain from bone to bone; the locals are
-// independent of each other and overlap with it. (Going through the posed bone frames W_i =
-// T_i · rest_T_i = W_parent · rest_T_parent⁻¹ rest_T_i · R_i saves shuffles but puts two products
-// on that chain, and measured slower.)
+// posed space; roots get the root translation last), into AffineF transforms (affine_f.h).
+//
+// Two stages per block of 8 bones (bone 8 b + lane):
+//   1. the locals L_i = rest_T_i · R_i · rest_T_i⁻¹ = [A R A⁻¹ | t − A R A⁻¹ t], where
+//      rest_T_i = [A | t], of the 8 bones at once, one bone per lane (structure of arrays), from A,
+//      A⁻¹ and t put in that form once (SkeletonF::From) and the rotations given in it
+//      (RotationBlocksF): 8-lane multiply-adds only, no shuffles;
+//   2. T_i = T_parent · L_i bone by bone, parent before child (a parent in the same block is
+//      already done): column j is Σ_k T_parent.col(k) L_i(k, j) (+ T_parent's translation for
+//      j = 3), 4-lane multiply-adds with each L_i(k, j) broadcast from memory.
+// Only stage 2 is on the chain from bone to bone.
 //
 // Precision: every entry within 1e-6 × (1 + the largest translation) of the double result for
 // skeletons up to 64 bones deep (measured 2.6e-7 on a 64-bone chain; rounding grows with
@@ -21,24 +26,39 @@
 
 namespace marionette::kinematics {
 
-// What FK needs of a skeleton, in float, computed once, in the operand forms of the products
-// (affine_f.h).
+// 3x3 matrices of 8 bones, one per lane: m[i][j][lane] = entry (i, j) of bone 8 b + lane.
+struct alignas(32) Matrix3Block {
+  Float8 m[3][3];
+};
+
+// The rest transforms of 8 bones, one per lane: rest_T = [a | t], rest_T⁻¹ = [a_inverse | ·].
+// Lanes past the last bone hold the identity.
+struct RestBlock {
+  Matrix3Block a, a_inverse;
+  Float8 t[3];
+};
+
+// What FK needs of a skeleton, in float, computed once.
 struct SkeletonF {
-  std::vector<int> parents;                 // #bones, -1 for a root, parent before child
-  std::vector<AffineFColumns> rest;         // #bones, rest_T_i
-  std::vector<AffineFSpread> rest_inverse;  // #bones, rest_T_i⁻¹
+  std::vector<int> parents;     // #bones, -1 for a root, parent before child
+  std::vector<RestBlock> rest;  // ceil(#bones / 8)
 
   static SkeletonF From(const rig::Skeleton& skeleton);
   int size() const { return static_cast<int>(parents.size()); }
 };
 
-// Inputs: `skeleton`; rotations: #bones local rotations R_i (each an AffineF whose linear part
-// is R_i, translation ignored); root_translation (rest-space units).
+// Local rotations R_i, 8 bones a block (Matrix3Block), ceil(#bones / 8) blocks; lanes past the
+// last bone are ignored.
+using RotationBlocksF = std::vector<Matrix3Block>;
+
+// Inputs: `skeleton`; rotations: the local rotations R_i (ceil(#bones / 8) blocks);
+// root_translation (rest-space units).
 // Output: *transforms resized to #bones, T_i as above.
-void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const AffineF> rotations,
+void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const Matrix3Block> rotations,
                         const Vec3& root_translation, AffineFList* transforms);
 
-// The rotations of `pose` as AffineF (linear part R_i, no translation) into *rotations.
-void RotationsF(const Pose& pose, AffineFList* rotations);
+// The rotations of `pose` in blocks into *rotations (resized; the lanes past the last bone are
+// the identity).
+void RotationsF(const Pose& pose, RotationBlocksF* rotations);
 
 }  // namespace marionette::kinematics

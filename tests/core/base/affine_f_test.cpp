@@ -27,24 +27,6 @@ TEST(AffineF, HoldsTheColumnsOfTheMatrixRoundedToFloat) {
   EXPECT_LE((f.ToAffine().matrix() - t.matrix()).cwiseAbs().maxCoeff(), 1e-7);
 }
 
-// The product is the 3x4 product of the double matrices, rounded; the identity is neutral and
-// the pads stay 0 0 0 1.
-TEST(AffineF, TheProductIsTheAffineProduct) {
-  const Affine a = RandomAffine(1), b = RandomAffine(2);
-  const AffineF p = AffineF::FromAffine(a) * AffineF::FromAffine(b);
-  EXPECT_LE((p.ToAffine().matrix() - (a * b).matrix()).cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_EQ(p.hi[7], 1.0f);
-  EXPECT_EQ(p.lo[3], 0.0f);
-  const AffineF f = AffineF::FromAffine(a);
-  const AffineF left = AffineF::Identity() * f, right = f * AffineF::Identity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      EXPECT_EQ(left(i, j), f(i, j));
-      EXPECT_EQ(right(i, j), f(i, j));
-    }
-  }
-}
-
 // Apply: a point gets the translation, a direction does not.
 TEST(AffineF, ApplyMapsPointsAndDirections) {
   const Affine t = RandomAffine(4);

@@ -42,7 +42,8 @@ double WorstOver(const rig::Skeleton& s, int poses, unsigned seed) {
     const Pose pose = RandomPose(s, &rng);
     AffineList reference;
     ForwardKinematics(s, pose, &reference);
-    AffineFList rotations, actual;
+    RotationBlocksF rotations;
+    AffineFList actual;
     RotationsF(pose, &rotations);
     ForwardKinematicsF(f, rotations, pose.root_translation, &actual);
     worst = std::max(worst, RelativeError(reference, actual));
@@ -57,7 +58,8 @@ TEST(ForwardKinematicsF, AQuarterTurnOfTheRootCarriesItsChild) {
   Pose pose = RestPose(2);
   pose.rotations[0] = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
   pose.root_translation = Vec3(0, 0, 3);
-  AffineFList rotations, t;
+  RotationBlocksF rotations;
+  AffineFList t;
   RotationsF(pose, &rotations);
   ForwardKinematicsF(SkeletonF::From(s), rotations, pose.root_translation, &t);
   AffineList reference;
@@ -65,6 +67,12 @@ TEST(ForwardKinematicsF, AQuarterTurnOfTheRootCarriesItsChild) {
   const Vec3 p = t[1].ToAffine() * Vec3(2, 0, 0);
   EXPECT_NEAR((p - Vec3(0, 2, 3)).norm(), 0, 1e-6);
   EXPECT_LE(RelativeError(reference, t), 1e-7);
+  for (const AffineF& f : t) {  // the pads of the columns stay 0 0 0 1
+    EXPECT_EQ(f.lo[3], 0.0f);
+    EXPECT_EQ(f.lo[7], 0.0f);
+    EXPECT_EQ(f.hi[3], 0.0f);
+    EXPECT_EQ(f.hi[7], 1.0f);
+  }
 }
 
 // Every shared rig, 10 random poses: within 1e-6 of the double FK (relative to 1 + the largest
@@ -86,6 +94,26 @@ TEST(ForwardKinematicsF, AChain64BonesDeepIsWithinTheContract) {
   const rig::Skeleton s = testing::MakeChain(64, 1.0 / 64);
   const double worst = WorstOver(s, 20, 9);
   std::printf("64-bone chain: %.3g\n", worst);
+  EXPECT_LE(worst, 1e-6);
+}
+
+// 21 bones (two full blocks of 8 and part of a third): a random earlier parent for each, a second
+// and a third root inside the blocks (bones 5 and 17), and rest frames turned about random axes,
+// so parents inside and across blocks, and the padding lanes, are all exercised.
+TEST(ForwardKinematicsF, AForestAcrossPartialBlocksIsWithinTheContract) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<rig::Bone> bones;
+  for (int i = 0; i < 21; ++i) {
+    const int parent = (i == 0 || i == 5 || i == 17) ? -1 : static_cast<int>(rng() % i);
+    const Mat3 turn =
+        Eigen::AngleAxisd(M_PI * u(rng), Vec3(u(rng), u(rng), 1).normalized()).toRotationMatrix();
+    bones.push_back(testing::MakeBone(parent, Vec3(u(rng), u(rng), u(rng)), 0.3, turn));
+    bones.back().name = "b" + std::to_string(i);
+  }
+  const rig::Skeleton s = rig::Skeleton::Create(bones, "forest").value();
+  const double worst = WorstOver(s, 20, 5);
+  std::printf("21-bone forest: %.3g\n", worst);
   EXPECT_LE(worst, 1e-6);
 }
 
