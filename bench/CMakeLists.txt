@@ -16,6 +16,9 @@ target_include_directories(skinning_bench PRIVATE ${PROJECT_SOURCE_DIR})
 # The thread benchmark skins and evaluates the generated dense rig too.
 target_sources(threads_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/dense_rig.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
+# The FK benchmark measures the float kernel by the tests' contract (tests/support/float_contract.h).
+target_sources(forward_kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/float_contract.cpp)
+target_include_directories(forward_kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR})
 # The IK benchmark's generated chain is the tests' (tests/support/rig_builders.h).
 target_sources(ik_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/rig_builders.cpp)
 target_include_directories(ik_bench PRIVATE ${PROJECT_SOURCE_DIR})

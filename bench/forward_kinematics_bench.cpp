@@ -15,6 +15,7 @@
 #include "core/kinematics/forward_kinematics_f.h"
 #include "core/kinematics/pose.h"
 #include "core/rig/skeleton.h"
+#include "tests/support/float_contract.h"
 
 namespace marionette {
 namespace {
@@ -112,9 +113,9 @@ void BM_EulerAnglesToRotation(benchmark::State& state) {
 }
 
 // Paired (bench/paired_timing.h): the double FK against the float one in one loop, both from
-// given local rotations (the float side's rotation blocks converted once, outside the loop, as
-// the float sampler will produce them). Counter max_rel_err: the float result's largest entry
-// error against the double one over 1 + the largest translation (forward_kinematics_f.h).
+// given local rotations (the float side's rotation blocks converted once, outside the loop).
+// Counter max_rel_err: the float result's error by the contract's measure
+// (tests/support/float_contract.h, TransformErrorPerExtent).
 void BM_PairedForwardKinematics(benchmark::State& state) {
   const FkData data = MakeData(static_cast<int>(state.range(0)));
   const kinematics::SkeletonF skeleton = kinematics::SkeletonF::From(data.skeleton);
@@ -124,15 +125,11 @@ void BM_PairedForwardKinematics(benchmark::State& state) {
   AffineList transforms;
   kinematics::ForwardKinematics(data.skeleton, data.pose, &transforms);
   kinematics::ForwardKinematicsF(skeleton, rotations, data.pose.root_translation, &transforms_f);
-  double error = 0, scale = 1;
-  for (size_t i = 0; i < transforms.size(); ++i) {
-    scale = std::max(scale, 1 + transforms[i].translation().cwiseAbs().maxCoeff());
-    error = std::max(
-        error,
-        (transforms_f[i].ToAffine().matrix() - transforms[i].matrix()).cwiseAbs().maxCoeff());
-  }
-  state.counters["max_rel_err"] = error / scale;
-  if (!(error / scale <= 1e-6)) state.SkipWithError("ForwardKinematicsF is outside its contract");
+  AffineList converted;
+  for (const AffineF& t : transforms_f) converted.push_back(t.ToAffine());
+  const double error = testing::TransformErrorPerExtent(data.skeleton, transforms, converted);
+  state.counters["max_rel_err"] = error;
+  if (!(error <= 1e-6)) state.SkipWithError("ForwardKinematicsF is outside its contract");
   bench::RunPaired(
       state, state.range(0),
       [&] {

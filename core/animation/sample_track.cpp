@@ -257,7 +257,10 @@ void SampleClip(const Clip& clip, double t, int bone_count, std::vector<Vec3>* x
 }
 
 Vec3 SampleRootTranslation(const Clip& clip, double t) {
-  const std::vector<TranslationKey>& keys = clip.root_translation;
+  return SampleRootTranslation(clip.root_translation, t);
+}
+
+Vec3 SampleRootTranslation(std::span<const TranslationKey> keys, double t) {
   if (keys.empty()) return Vec3::Zero();
   if (!(t > keys.front().time)) return keys.front().offset;  // also catches NaN t
   if (t >= keys.back().time) return keys.back().offset;

@@ -4,6 +4,7 @@
 // key; inside, the segment's left key picks Catmull-Rom, linear or step. Angles are not wrapped.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "core/animation/track.h"
@@ -28,5 +29,7 @@ void SampleClip(const Clip& clip, double t, int bone_count, std::vector<Vec3>* x
 // The clip's root translation at time t (rest-space units): linear between its keys, the end
 // key's outside them, zero without keys.
 Vec3 SampleRootTranslation(const Clip& clip, double t);
+// The same of root translation keys alone (strictly increasing times).
+Vec3 SampleRootTranslation(std::span<const TranslationKey> keys, double t);
 
 }  // namespace marionette::animation

@@ -6,8 +6,10 @@
 
 #include "core/animation/sample_track.h"
 #include "core/frame/float_rig.h"
+#include "core/kinematics/euler_angles_to_transform.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/forward_kinematics_f.h"
+#include "core/kinematics/rotation_to_euler_angles.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/skinning/dual_quaternion_skinning_f.h"
 #include "core/skinning/linear_blend_skinning_f.h"
@@ -37,14 +39,42 @@ bool EvaluateFrameJob::Validate() const {
   return rig->weights.vertex_count() == rig->mesh.vertex_count();
 }
 
-void EvaluateFrameJob::RunFloat(std::span<const Vec3> xzx, const Vec3& root,
-                                const FloatRig* prepared, Frame* out) const {
+void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::Pose* rotations) const {
+  const int n = rig->skeleton.size();
+  assert(compiled_clip->bone_count() == n && "compiled for another skeleton");
+  animation::ClipCursors own;
+  animation::ClipCursors* c = cursors;
+  if (c == nullptr || static_cast<int>(c->size()) != n) {
+    c = cursors != nullptr ? cursors : &own;
+    c->assign(static_cast<size_t>(n), 0);
+  }
+  out->xzx.resize(static_cast<size_t>(n));
+  rotations->rotations.resize(static_cast<size_t>(n));
+  for (int b = 0; b < n; ++b) {
+    const Float4 s = compiled_clip->Sample(b, time, &(*c)[static_cast<size_t>(b)]);
+    Mat3& r = rotations->rotations[static_cast<size_t>(b)];
+    Vec3& xzx = out->xzx[static_cast<size_t>(b)];
+    if (compiled_clip->quaternion(b)) {  // as SampleTrack gives a quaternion track's angles
+      r = Quat(s[3], s[0], s[1], s[2]).normalized().toRotationMatrix();
+      xzx = kinematics::RotationToEulerAngles(r);
+    } else {
+      xzx = Vec3(s[0], s[1], s[2]);
+      r = kinematics::EulerAnglesToRotation(xzx);
+    }
+  }
+  out->root_translation = compiled_clip->RootTranslation(time);
+  rotations->root_translation = out->root_translation;
+}
+
+void EvaluateFrameJob::RunFloat(const kinematics::Pose& local, const FloatRig* prepared,
+                                Frame* out) const {
   std::optional<FloatRig> own;
   if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig, options.skin));
   kinematics::RotationBlocksF rotations;
   AffineFList transforms;
-  kinematics::RotationsF(kinematics::PoseFromEulerAngles(xzx), &rotations);
-  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, root, &transforms);
+  kinematics::RotationsF(local, &rotations);
+  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, local.root_translation,
+                                 &transforms);
   out->transforms.clear();
   for (const AffineF& t : transforms) out->transforms.push_back(t.ToAffine());
   out->tips = kinematics::TransformedTips(rig->skeleton, out->transforms);
@@ -63,6 +93,14 @@ void EvaluateFrameJob::RunFloat(std::span<const Vec3> xzx, const Vec3& root,
 bool EvaluateFrameJob::Run() const {
   if (!Validate()) return false;
   Frame& out = *output;
+  out.positions.clear();
+  out.dqs_fallbacks = 0;
+  if (options.float_kernels && !pose && compiled_clip != nullptr) {
+    kinematics::Pose rotations;
+    SampleCompiled(&out, &rotations);
+    RunFloat(rotations, float_rig, &out);
+    return true;
+  }
   if (pose) {
     out.xzx.assign(pose->begin(), pose->end());
     out.root_translation = root_translation;
@@ -70,10 +108,10 @@ bool EvaluateFrameJob::Run() const {
     animation::SampleClip(*clip, time, rig->skeleton.size(), &out.xzx);
     out.root_translation = animation::SampleRootTranslation(*clip, time);
   }
-  out.positions.clear();
-  out.dqs_fallbacks = 0;
   if (options.float_kernels) {
-    RunFloat(out.xzx, out.root_translation, float_rig, &out);
+    kinematics::Pose rotations = kinematics::PoseFromEulerAngles(out.xzx);
+    rotations.root_translation = out.root_translation;
+    RunFloat(rotations, float_rig, &out);
     return true;
   }
   out.transforms = kinematics::PosedTransforms(rig->skeleton, out.xzx, out.root_translation);
@@ -111,6 +149,18 @@ Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
   EvaluateFrameJob job;
   job.clip = &clip;
   job.time = t;
+  return RunValid(&job, rig, options, float_rig);
+}
+
+Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip,
+                    const animation::CompiledClip& compiled, animation::ClipCursors* cursors,
+                    double t, const FrameOptions& options, const FloatRig* float_rig) {
+  assert(options.float_kernels && "the compiled clip is sampled by the float kernels only");
+  EvaluateFrameJob job;
+  job.clip = &clip;
+  job.time = t;
+  job.compiled_clip = &compiled;
+  job.cursors = cursors;
   return RunValid(&job, rig, options, float_rig);
 }
 

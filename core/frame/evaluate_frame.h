@@ -7,8 +7,10 @@
 #include <optional>
 #include <span>
 
+#include "core/animation/compiled_clip.h"
 #include "core/animation/track.h"
 #include "core/frame/frame.h"
+#include "core/kinematics/pose.h"
 #include "core/rig/rig.h"
 
 namespace marionette::frame {
@@ -29,6 +31,12 @@ struct EvaluateFrameJob {
   // With options.float_kernels: the rig prepared for them (float_rig.h), or null to prepare it
   // for this call.
   const FloatRig* float_rig = nullptr;
+  // With options.float_kernels and a clip: `clip` compiled for #bones of the rig
+  // (compiled_clip.h), sampled in float (quaternion tracks straight to their rotations), or null
+  // to sample `clip` by the double reference; *cursors its playback cursors, updated (null: each
+  // sample searches for its segments).
+  const animation::CompiledClip* compiled_clip = nullptr;
+  animation::ClipCursors* cursors = nullptr;
   // Output: every field of *output is overwritten.
   Frame* output = nullptr;
 
@@ -39,14 +47,20 @@ struct EvaluateFrameJob {
   bool Run() const;
 
  private:
-  // The float kernels' FK and skinning of the sampled pose into *out.
-  void RunFloat(std::span<const Vec3> xzx, const Vec3& root, const FloatRig* prepared,
-                Frame* out) const;
+  // compiled_clip at `time` into out->xzx and out->root_translation, its local rotations into
+  // *rotations.
+  void SampleCompiled(Frame* out, kinematics::Pose* rotations) const;
+  // The float kernels' FK and skinning of the local rotations into *out.
+  void RunFloat(const kinematics::Pose& local, const FloatRig* prepared, Frame* out) const;
 };
 
 // `rig` with `clip` at `t` seconds (asserts the inputs are valid).
 Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip, double t,
                     const FrameOptions& options = {}, const FloatRig* float_rig = nullptr);
+// The same sampled from `compiled` (`clip` compiled, float kernels only) with *cursors (or null).
+Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip,
+                    const animation::CompiledClip& compiled, animation::ClipCursors* cursors,
+                    double t, const FrameOptions& options, const FloatRig* float_rig);
 
 // `rig` in the pose `xzx` (#bones, degrees) with `root_translation` (asserts as above).
 Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx,

@@ -28,8 +28,10 @@ std::vector<io::EvalMesh> RigFrameSource::Meshes() const {
 
 const FloatRig* RigFrameSource::PreparedFloatRig(const FrameOptions& options) const {
   if (!options.float_kernels) return nullptr;
-  std::call_once(float_once_,
-                 [this] { float_rig_ = std::make_unique<FloatRig>(MakeFloatRig(rig_)); });
+  std::call_once(float_once_, [this] {
+    float_rig_ = std::make_unique<FloatRig>(MakeFloatRig(rig_));
+    compiled_clip_ = std::make_unique<animation::CompiledClip>(clip_, rig_.skeleton.size());
+  });
   return float_rig_.get();
 }
 
@@ -38,7 +40,12 @@ Frame RigFrameSource::Rest(const FrameOptions& options) const {
 }
 
 Frame RigFrameSource::At(double t, const FrameOptions& options) const {
-  return EvaluateFrame(rig_, clip_, t, options, PreparedFloatRig(options));
+  const FloatRig* prepared = PreparedFloatRig(options);
+  if (prepared == nullptr) return EvaluateFrame(rig_, clip_, t, options);
+  // Each thread samples its own run of times in order (eval splits by sample): cursors per
+  // thread (a cursor left by another source only costs a search).
+  thread_local animation::ClipCursors cursors;
+  return EvaluateFrame(rig_, clip_, *compiled_clip_, &cursors, t, options, prepared);
 }
 
 }  // namespace marionette::frame

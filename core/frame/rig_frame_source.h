@@ -10,6 +10,10 @@
 #include "core/frame/frame_source.h"
 #include "core/rig/rig.h"
 
+namespace marionette::animation {
+class CompiledClip;
+}  // namespace marionette::animation
+
 namespace marionette::frame {
 
 struct FloatRig;
@@ -29,8 +33,8 @@ class RigFrameSource final : public FrameSource {
   Frame At(double t, const FrameOptions& options) const override;
 
  private:
-  // The rig prepared for the float kernels, made at the first call that asks for them (once,
-  // whichever thread gets there first).
+  // The rig prepared for the float kernels, and the clip compiled for them, made at the first
+  // call that asks for them (once, whichever thread gets there first).
   const FloatRig* PreparedFloatRig(const FrameOptions& options) const;
 
   const rig::Rig& rig_;
@@ -38,6 +42,7 @@ class RigFrameSource final : public FrameSource {
   std::vector<Vec3> rest_pose_;
   mutable std::once_flag float_once_;
   mutable std::unique_ptr<FloatRig> float_rig_;
+  mutable std::unique_ptr<animation::CompiledClip> compiled_clip_;
 };
 
 }  // namespace marionette::frame

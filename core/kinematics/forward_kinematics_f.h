@@ -12,9 +12,13 @@
 //      j = 3), 4-lane multiply-adds with each L_i(k, j) broadcast from memory.
 // Only stage 2 is on the chain from bone to bone.
 //
-// Precision: every entry within 1e-6 × (1 + the largest translation) of the double result for
-// skeletons up to 64 bones deep (measured 2.6e-7 on a 64-bone chain; rounding grows with
-// depth).
+// Precision (tests/support/float_contract.h, TransformErrorPerExtent): every bone's posed head
+// and tip within 1e-6 × the skeleton's extent (the largest absolute coordinate of the rest or
+// posed heads and tips) of the double result, and every linear part's entries within 1e-6 ×
+// max(1, their magnitude), for skeletons up to 64 bones deep (measured: 5.8e-7 on a 64-bone chain,
+// at most 4.8e-7 on the shared rigs; rounding grows with depth). A translation entry itself is
+// not bounded so: it is where the rest-space origin goes, and carries the linear part's rounding
+// times the distance from the origin to the bone.
 #pragma once
 
 #include <span>

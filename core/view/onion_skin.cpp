@@ -18,11 +18,16 @@ const std::vector<GhostPose>& OnionSkin::Ghosts(const edit::Document& document, 
   std::vector<double> times = NeighbourKeyTimes(document.state().clip, playhead);
   if (revision_ == document.revision() && times_ == times) return ghosts_;
   ghosts_.clear();
-  // Forward kinematics by the float kernels (forward_kinematics_f.h): the ghosts' transforms go
-  // to the GPU in float anyway.
+  // Sampling and forward kinematics by the float kernels (compiled_clip.h,
+  // forward_kinematics_f.h): the ghosts' transforms go to the GPU in float anyway.
   const frame::FloatRig skeleton = frame::MakeFloatRig(document.rig(), /*with_skin=*/false);
+  const animation::Clip& clip = document.state().clip;
+  if (compiled_revision_ != document.revision()) {
+    compiled_ = animation::CompiledClip(clip, document.bone_count());
+    compiled_revision_ = document.revision();
+  }
   for (const double t : times) {
-    ghosts_.push_back({t, frame::EvaluateFrame(document.rig(), document.state().clip, t,
+    ghosts_.push_back({t, frame::EvaluateFrame(document.rig(), clip, compiled_, nullptr, t,
                                                {.float_kernels = true}, &skeleton)
                               .transforms});
   }

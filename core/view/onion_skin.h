@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/animation/compiled_clip.h"
 #include "core/animation/track.h"
 #include "core/base/math_types.h"
 #include "core/edit/document.h"
@@ -27,6 +28,10 @@ class OnionSkin {
 
  private:
   std::optional<uint64_t> revision_;  // nothing: not computed yet
+  // The clip compiled at compiled_revision_ (the ghosts' times change during playback, the clip
+  // only with an edit).
+  animation::CompiledClip compiled_;
+  std::optional<uint64_t> compiled_revision_;
   std::vector<double> times_;
   std::vector<GhostPose> ghosts_;
 };

@@ -19,6 +19,24 @@ double PositionErrorPerExtent(const MatX3d& rest, const MatX3d& reference, const
   return (actual.cast<double>() - reference).cwiseAbs().maxCoeff() / std::max(extent, 1e-300);
 }
 
+double TransformErrorPerExtent(const rig::Skeleton& s, const AffineList& reference,
+                               const AffineList& actual) {
+  double extent = 1, point_error = 0, linear_error = 0;
+  for (int i = 0; i < s.size(); ++i) {
+    const rig::Bone& bone = s.bone(i);
+    const Affine &d = reference[static_cast<size_t>(i)], &f = actual[static_cast<size_t>(i)];
+    for (const Vec3& rest :
+         {Vec3(bone.rest_T.translation()), bone.rest_T * Vec3(bone.length, 0, 0)}) {
+      extent = std::max({extent, rest.cwiseAbs().maxCoeff(), (d * rest).cwiseAbs().maxCoeff()});
+      point_error = std::max(point_error, (f * rest - d * rest).cwiseAbs().maxCoeff());
+    }
+    const double magnitude = std::max(1.0, d.linear().cwiseAbs().maxCoeff());
+    linear_error =
+        std::max(linear_error, (f.linear() - d.linear()).cwiseAbs().maxCoeff() / magnitude);
+  }
+  return std::max(point_error / extent, linear_error);
+}
+
 double ScaledNormalError(const MatX3d& rest_normals, const rig::SkinWeights& weights,
                          const AffineList& transforms, const MatX3d& reference,
                          const MatX3f& actual) {

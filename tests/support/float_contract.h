@@ -26,6 +26,16 @@ double ScaledNormalError(const MatX3d& rest_normals, const rig::SkinWeights& wei
                          const AffineList& transforms, const MatX3d& reference,
                          const MatX3f& actual);
 
+// Forward kinematics, per bone i: the posed head and tip (T_i applied to the rest head,
+// rest_T_i's translation, and to the rest tip, rest_T_i · (length, 0, 0)) against the double
+// ones, divided by the extent, the largest absolute coordinate of the rest or the double posed
+// heads and tips (at least 1); and the entries of T_i's linear part against the double ones,
+// divided by max(1, their largest magnitude). The larger of the two; the contract is ≤ 1e-6.
+// (A transform's translation is where the rest-space origin goes, far from most bones: its error
+// is the linear part's times that distance, and is no measure of what is drawn.)
+double TransformErrorPerExtent(const rig::Skeleton& s, const AffineList& reference,
+                               const AffineList& actual);
+
 // Random twist-bend-twist angles (#bones, degrees), each channel uniform within its limits, or
 // in ±180° where a channel has none (min == max == 0).
 std::vector<Vec3> RandomInLimitAngles(const rig::Skeleton& s, std::mt19937* rng);

@@ -6,12 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
+#include "core/edit/open_rig_file.h"
 #include "core/frame/float_rig.h"
 #include "tests/support/dense_rig.h"
+#include "tests/support/float_contract.h"
 #include "tests/support/rig_builders.h"
+#include "tests/support/test_data.h"
 
 namespace marionette::frame {
 namespace {
@@ -110,8 +114,8 @@ TEST(EvaluateFrameJob, InvalidInputsAreRefusedAndLeaveTheOutputAlone) {
   ExpectNear(output.xzx[0], Vec3(0, 22.5, 0));
 }
 
-// The float kernels (`eval --precision float`): transforms within 1e-6 × (1 + the largest
-// translation) and vertices within 1e-6 × the extent of the double frame, LBS and DQS, at
+// The float kernels (`eval --precision float`): transforms (tests/support/float_contract.h) and
+// vertices within 1e-6 × the extent of the double frame, LBS and DQS, at
 // several times, on the tests' dense rig with a root translation.
 TEST(EvaluateFrame, TheFloatKernelsAreWithinTheirContractOfTheDoubleFrame) {
   const rig::Rig rig = testing::MakeDenseRig(6, 40, 50, 2);
@@ -130,20 +134,87 @@ TEST(EvaluateFrame, TheFloatKernelsAreWithinTheirContractOfTheDoubleFrame) {
       const Frame f =
           EvaluateFrame(rig, clip, t, {.skin = true, .method = method, .float_kernels = true},
                         t < 0.5 ? &prepared : nullptr);
-      double scale = 1, transform_error = 0;
-      for (size_t i = 0; i < d.transforms.size(); ++i) {
-        scale = std::max(scale, 1 + d.transforms[i].translation().cwiseAbs().maxCoeff());
-        transform_error =
-            std::max(transform_error,
-                     (f.transforms[i].matrix() - d.transforms[i].matrix()).cwiseAbs().maxCoeff());
-      }
-      EXPECT_LE(transform_error / scale, 1e-6) << t;
+      EXPECT_LE(testing::TransformErrorPerExtent(rig.skeleton, d.transforms, f.transforms), 1e-6)
+          << t;
       const double extent =
           std::max(d.positions[0].cwiseAbs().maxCoeff(), rig.mesh.vertices.cwiseAbs().maxCoeff());
       EXPECT_LE((f.positions[0] - d.positions[0]).cwiseAbs().maxCoeff() / extent, 1e-6) << t;
       EXPECT_EQ(f.dqs_fallbacks, d.dqs_fallbacks);
     }
   }
+}
+
+// The float contract's measure of f's transforms against d's (tests/support/float_contract.h).
+double RelativeTransformError(const rig::Rig& rig, const Frame& d, const Frame& f) {
+  return testing::TransformErrorPerExtent(rig.skeleton, d.transforms, f.transforms);
+}
+
+// Sampled from the compiled clip (float sampling, then the float kernels), in playback order with
+// cursors and at random times without: the angles within the compiled tracks' contract of
+// SampleClip, transforms and vertices within the float contract of the double frame.
+TEST(EvaluateFrame, TheCompiledClipIsWithinTheContractOfTheDoubleFrame) {
+  const rig::Rig rig = testing::MakeDenseRig(6, 40, 50, 2);
+  animation::Clip clip;
+  for (int b = 0; b < rig.skeleton.size(); ++b) {
+    clip.tracks.push_back({.bone = b,
+                           .keys = {{.time = 0, .xzx = Vec3(0, 0, 0)},
+                                    {.time = 0.6, .xzx = Vec3(-20, 35, 10.0 * b)},
+                                    {.time = 1, .xzx = Vec3(40.0 * b, 70, -30)}}});
+  }
+  clip.root_translation = {{0, Vec3(0, 0, 0)}, {1, Vec3(2, -1, 0.5)}};
+  const FloatRig prepared = MakeFloatRig(rig);
+  const animation::CompiledClip compiled(clip, rig.skeleton.size());
+  animation::ClipCursors cursors;
+  const FrameOptions options{.skin = true, .float_kernels = true};
+  for (double t : {0.0, 0.1, 0.35, 0.6, 0.61, 0.9, 1.0, 0.2, 0.8}) {
+    const Frame d = EvaluateFrame(rig, clip, t, {.skin = true});
+    const Frame f =
+        EvaluateFrame(rig, clip, compiled, t < 0.5 ? &cursors : nullptr, t, options, &prepared);
+    EXPECT_EQ(cursors.size(), static_cast<size_t>(rig.skeleton.size()));
+    double angle_error = 0;
+    for (size_t b = 0; b < d.xzx.size(); ++b) {
+      angle_error = std::max(angle_error, (f.xzx[b] - d.xzx[b]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(angle_error, 1e-6 * (1 + 40.0 * 5)) << t;
+    EXPECT_EQ(f.root_translation, d.root_translation) << t;
+    EXPECT_LE(RelativeTransformError(rig, d, f), 1e-6) << t;
+    const double extent =
+        std::max(d.positions[0].cwiseAbs().maxCoeff(), rig.mesh.vertices.cwiseAbs().maxCoeff());
+    EXPECT_LE((f.positions[0] - d.positions[0]).cwiseAbs().maxCoeff() / extent, 1e-6) << t;
+  }
+}
+
+// Quaternion tracks (Fox's clip, imported from glTF) go from their sampled quaternion straight
+// to the rotation: at 201 times in playback order, transforms and vertices within the float
+// contract of the double frame (which samples angles through RotationToEulerAngles and back).
+TEST(EvaluateFrame, TheCompiledFoxClipIsWithinTheContractOfTheDoubleFrame) {
+  const std::string path = "gltf/Fox/Fox.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(path);
+  Result<io::RigFile> file = edit::OpenRigFile(testing::SharedDataPath(path));
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  const rig::Rig& rig = file->rig;
+  const animation::Clip& clip = file->clip;
+  const animation::CompiledClip compiled(clip, rig.skeleton.size());
+  int quaternion_bones = 0;
+  for (int b = 0; b < rig.skeleton.size(); ++b) quaternion_bones += compiled.quaternion(b);
+  EXPECT_GT(quaternion_bones, 0);
+  const FloatRig prepared = MakeFloatRig(rig);
+  animation::ClipCursors cursors;
+  double transforms = 0, positions = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = clip.StartTime() + i * (clip.EndTime() - clip.StartTime()) / 200;
+    const Frame d = EvaluateFrame(rig, clip, t, {.skin = true});
+    const Frame f = EvaluateFrame(rig, clip, compiled, &cursors, t,
+                                  {.skin = true, .float_kernels = true}, &prepared);
+    transforms = std::max(transforms, RelativeTransformError(rig, d, f));
+    const double extent =
+        std::max(d.positions[0].cwiseAbs().maxCoeff(), rig.mesh.vertices.cwiseAbs().maxCoeff());
+    positions =
+        std::max(positions, (f.positions[0] - d.positions[0]).cwiseAbs().maxCoeff() / extent);
+  }
+  std::printf("Fox, compiled clip: transforms %.3g, positions %.3g\n", transforms, positions);
+  EXPECT_LE(transforms, 1e-6);
+  EXPECT_LE(positions, 1e-6);
 }
 
 }  // namespace

@@ -15,16 +15,12 @@
 namespace marionette::kinematics {
 namespace {
 
-// The largest entry error of the float transforms against the double ones, divided by
-// 1 + the largest translation of the double ones (the contract's scale).
-double RelativeError(const AffineList& reference, const AffineFList& actual) {
-  double worst = 0, scale = 1;
-  for (size_t i = 0; i < reference.size(); ++i) {
-    scale = std::max(scale, 1 + reference[i].translation().cwiseAbs().maxCoeff());
-    const Eigen::Matrix4d d = actual[i].ToAffine().matrix() - reference[i].matrix();
-    worst = std::max(worst, d.cwiseAbs().maxCoeff());
-  }
-  return worst / scale;
+// The contract's measure (tests/support/float_contract.h) of the float transforms.
+double RelativeError(const rig::Skeleton& s, const AffineList& reference,
+                     const AffineFList& actual) {
+  AffineList converted;
+  for (const AffineF& t : actual) converted.push_back(t.ToAffine());
+  return testing::TransformErrorPerExtent(s, reference, converted);
 }
 
 // Random in-limit angles and a root shift of the rig's size.
@@ -46,7 +42,7 @@ double WorstOver(const rig::Skeleton& s, int poses, unsigned seed) {
     AffineFList actual;
     RotationsF(pose, &rotations);
     ForwardKinematicsF(f, rotations, pose.root_translation, &actual);
-    worst = std::max(worst, RelativeError(reference, actual));
+    worst = std::max(worst, RelativeError(s, reference, actual));
   }
   return worst;
 }
@@ -66,7 +62,7 @@ TEST(ForwardKinematicsF, AQuarterTurnOfTheRootCarriesItsChild) {
   ForwardKinematics(s, pose, &reference);
   const Vec3 p = t[1].ToAffine() * Vec3(2, 0, 0);
   EXPECT_NEAR((p - Vec3(0, 2, 3)).norm(), 0, 1e-6);
-  EXPECT_LE(RelativeError(reference, t), 1e-7);
+  EXPECT_LE(RelativeError(s, reference, t), 1e-7);
   for (const AffineF& f : t) {  // the pads of the columns stay 0 0 0 1
     EXPECT_EQ(f.lo[3], 0.0f);
     EXPECT_EQ(f.lo[7], 0.0f);
