@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "bench/paired_timing.h"
@@ -15,7 +16,13 @@
 #include "core/animation/key_handles.h"
 #include "core/animation/sample_track.h"
 #include "core/animation/track.h"
+#include "core/base/affine_f.h"
 #include "core/base/math_types.h"
+#include "core/kinematics/euler_angles_to_rotations_f.h"
+#include "core/kinematics/forward_kinematics.h"
+#include "core/kinematics/forward_kinematics_f.h"
+#include "core/kinematics/pose.h"
+#include "core/rig/skeleton.h"
 
 namespace marionette {
 namespace {
@@ -292,6 +299,67 @@ void BM_PairedRandomSeek(benchmark::State& state, Curve curve) {
       });
 }
 
+// A random tree of kBones bones for the posed playback: bone i's parent a random earlier bone,
+// rest transforms rigid and random (as bench/forward_kinematics_bench.cpp builds its trees).
+const rig::Skeleton& Tree() {
+  static const rig::Skeleton kTree = [] {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::vector<rig::Bone> bones(kBones);
+    for (int i = 0; i < kBones; ++i) {
+      bones[i].name = "b" + std::to_string(i);
+      bones[i].parent = i == 0 ? -1 : static_cast<int>(rng() % static_cast<unsigned>(i));
+      const Vec3 axis = Vec3(unit(rng), unit(rng), unit(rng)).normalized();
+      bones[i].rest_T = Affine(Eigen::AngleAxisd(3.0 * unit(rng), axis));
+      bones[i].rest_T.translation() = Vec3(unit(rng), unit(rng), unit(rng));
+      bones[i].length = 0.5;
+    }
+    return rig::Skeleton::Create(bones, "tree").value();
+  }();
+  return kTree;
+}
+
+// Paired posed playback, the whole way from the clip to the bones' transforms, frame by frame:
+// the hinted double SampleTrack, PoseFromEulerAngles and ForwardKinematics against CompiledTrack
+// with cursors, EulerAnglesToRotationsF and ForwardKinematicsF (the float path of
+// EvaluateFrameJob). Items: bones posed (frames × 64).
+void BM_PairedPosedPlayback(benchmark::State& state) {
+  const animation::Clip& clip = Clip(Curve::kCatmullRom);
+  const rig::Skeleton& skeleton = Tree();
+  const kinematics::SkeletonF skeleton_f = kinematics::SkeletonF::From(skeleton);
+  const std::vector<animation::CompiledTrack> compiled = Compiled(clip);
+  const int frames = static_cast<int>(kDuration / kFrame) + 1;
+  std::vector<Vec3> xzx(kBones);
+  std::vector<Float4> angles(kBones);
+  AffineList transforms;
+  AffineFList transforms_f;
+  kinematics::RotationBlocksF rotations;
+  bench::RunPaired(
+      state, static_cast<int64_t>(frames) * kBones,
+      [&] {
+        std::vector<size_t> hints(kBones, 0);
+        for (int f = 0; f < frames; ++f) {
+          for (size_t b = 0; b < kBones; ++b) {
+            xzx[b] = animation::SampleTrack(clip.tracks[b], f * kFrame, &hints[b]);
+          }
+          kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(xzx),
+                                        &transforms);
+          benchmark::DoNotOptimize(transforms.data());
+        }
+      },
+      [&] {
+        std::vector<uint32_t> cursors(kBones, 0);
+        for (int f = 0; f < frames; ++f) {
+          for (size_t b = 0; b < kBones; ++b)
+            angles[b] = compiled[b].Sample(f * kFrame, &cursors[b]);
+          kinematics::EulerAnglesToRotationsF(angles, &rotations);
+          kinematics::ForwardKinematicsF(skeleton_f, rotations, Vec3::Zero(), &transforms_f);
+          benchmark::DoNotOptimize(transforms_f.data());
+        }
+      });
+}
+
+BENCHMARK(BM_PairedPosedPlayback);
 BENCHMARK_CAPTURE(BM_PairedPlayback, catmull_rom, Curve::kCatmullRom);
 BENCHMARK_CAPTURE(BM_PairedPlayback, bezier_auto_clamped, Curve::kBezierAutoClamped);
 BENCHMARK_CAPTURE(BM_PairedPlayback, bezier_free, Curve::kBezierFree);

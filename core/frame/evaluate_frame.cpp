@@ -6,7 +6,7 @@
 
 #include "core/animation/sample_track.h"
 #include "core/frame/float_rig.h"
-#include "core/kinematics/euler_angles_to_transform.h"
+#include "core/kinematics/euler_angles_to_rotations_f.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/forward_kinematics_f.h"
 #include "core/kinematics/rotation_to_euler_angles.h"
@@ -39,7 +39,7 @@ bool EvaluateFrameJob::Validate() const {
   return rig->weights.vertex_count() == rig->mesh.vertex_count();
 }
 
-void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::Pose* rotations) const {
+void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::RotationBlocksF* rotations) const {
   const int n = rig->skeleton.size();
   assert(compiled_clip->bone_count() == n && "compiled for another skeleton");
   animation::ClipCursors own;
@@ -48,33 +48,33 @@ void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::Pose* rotations) c
     c = cursors != nullptr ? cursors : &own;
     c->assign(static_cast<size_t>(n), 0);
   }
-  out->xzx.resize(static_cast<size_t>(n));
-  rotations->rotations.resize(static_cast<size_t>(n));
+  std::vector<Float4> samples(static_cast<size_t>(n)), angles(static_cast<size_t>(n));
   for (int b = 0; b < n; ++b) {
-    const Float4 s = compiled_clip->Sample(b, time, &(*c)[static_cast<size_t>(b)]);
-    Mat3& r = rotations->rotations[static_cast<size_t>(b)];
-    Vec3& xzx = out->xzx[static_cast<size_t>(b)];
-    if (compiled_clip->quaternion(b)) {  // as SampleTrack gives a quaternion track's angles
-      r = Quat(s[3], s[0], s[1], s[2]).normalized().toRotationMatrix();
-      xzx = kinematics::RotationToEulerAngles(r);
+    samples[static_cast<size_t>(b)] = compiled_clip->Sample(b, time, &(*c)[static_cast<size_t>(b)]);
+    if (!compiled_clip->quaternion(b))
+      angles[static_cast<size_t>(b)] = samples[static_cast<size_t>(b)];
+  }
+  kinematics::EulerAnglesToRotationsF(angles, rotations);  // quaternion bones: 0°, set below
+  out->xzx.resize(static_cast<size_t>(n));
+  for (int b = 0; b < n; ++b) {
+    const Float4& s = samples[static_cast<size_t>(b)];
+    if (compiled_clip->quaternion(b)) {  // the angles as SampleTrack gives them
+      const Mat3 r = Quat(s[3], s[0], s[1], s[2]).normalized().toRotationMatrix();
+      kinematics::SetRotationF(b, r, rotations);
+      out->xzx[static_cast<size_t>(b)] = kinematics::RotationToEulerAngles(r);
     } else {
-      xzx = Vec3(s[0], s[1], s[2]);
-      r = kinematics::EulerAnglesToRotation(xzx);
+      out->xzx[static_cast<size_t>(b)] = Vec3(s[0], s[1], s[2]);
     }
   }
   out->root_translation = compiled_clip->RootTranslation(time);
-  rotations->root_translation = out->root_translation;
 }
 
-void EvaluateFrameJob::RunFloat(const kinematics::Pose& local, const FloatRig* prepared,
-                                Frame* out) const {
+void EvaluateFrameJob::RunFloat(const kinematics::RotationBlocksF& rotations,
+                                const FloatRig* prepared, Frame* out) const {
   std::optional<FloatRig> own;
   if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig, options.skin));
-  kinematics::RotationBlocksF rotations;
   AffineFList transforms;
-  kinematics::RotationsF(local, &rotations);
-  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, local.root_translation,
-                                 &transforms);
+  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, out->root_translation, &transforms);
   out->transforms.clear();
   for (const AffineF& t : transforms) out->transforms.push_back(t.ToAffine());
   out->tips = kinematics::TransformedTips(rig->skeleton, out->transforms);
@@ -96,7 +96,7 @@ bool EvaluateFrameJob::Run() const {
   out.positions.clear();
   out.dqs_fallbacks = 0;
   if (options.float_kernels && !pose && compiled_clip != nullptr) {
-    kinematics::Pose rotations;
+    kinematics::RotationBlocksF rotations;
     SampleCompiled(&out, &rotations);
     RunFloat(rotations, float_rig, &out);
     return true;
@@ -109,8 +109,13 @@ bool EvaluateFrameJob::Run() const {
     out.root_translation = animation::SampleRootTranslation(*clip, time);
   }
   if (options.float_kernels) {
-    kinematics::Pose rotations = kinematics::PoseFromEulerAngles(out.xzx);
-    rotations.root_translation = out.root_translation;
+    std::vector<Float4> angles;
+    for (const Vec3& a : out.xzx) {
+      angles.push_back(Float4{static_cast<float>(a.x()), static_cast<float>(a.y()),
+                              static_cast<float>(a.z()), 0});
+    }
+    kinematics::RotationBlocksF rotations;
+    kinematics::EulerAnglesToRotationsF(angles, &rotations);
     RunFloat(rotations, float_rig, &out);
     return true;
   }

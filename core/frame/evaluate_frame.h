@@ -10,7 +10,7 @@
 #include "core/animation/compiled_clip.h"
 #include "core/animation/track.h"
 #include "core/frame/frame.h"
-#include "core/kinematics/pose.h"
+#include "core/kinematics/forward_kinematics_f.h"
 #include "core/rig/rig.h"
 
 namespace marionette::frame {
@@ -47,11 +47,13 @@ struct EvaluateFrameJob {
   bool Run() const;
 
  private:
-  // compiled_clip at `time` into out->xzx and out->root_translation, its local rotations into
-  // *rotations.
-  void SampleCompiled(Frame* out, kinematics::Pose* rotations) const;
-  // The float kernels' FK and skinning of the local rotations into *out.
-  void RunFloat(const kinematics::Pose& local, const FloatRig* prepared, Frame* out) const;
+  // compiled_clip at `time` into out->xzx and out->root_translation, the local rotations into
+  // *rotations (quaternion tracks' straight from their quaternion).
+  void SampleCompiled(Frame* out, kinematics::RotationBlocksF* rotations) const;
+  // The float kernels' FK (from the local rotations and out->root_translation) and skinning into
+  // *out.
+  void RunFloat(const kinematics::RotationBlocksF& rotations, const FloatRig* prepared,
+                Frame* out) const;
 };
 
 // `rig` with `clip` at `t` seconds (asserts the inputs are valid).

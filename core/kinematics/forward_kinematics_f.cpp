@@ -133,10 +133,11 @@ void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const Matrix3Block>
 void RotationsF(const Pose& pose, RotationBlocksF* rotations) {
   const int n = static_cast<int>(pose.rotations.size());
   rotations->assign(static_cast<size_t>((n + kLanes - 1) / kLanes), IdentityBlock());
-  for (int i = 0; i < n; ++i) {
-    SetLane(pose.rotations[static_cast<size_t>(i)], i % kLanes,
-            &(*rotations)[static_cast<size_t>(i / kLanes)]);
-  }
+  for (int i = 0; i < n; ++i) SetRotationF(i, pose.rotations[static_cast<size_t>(i)], rotations);
+}
+
+void SetRotationF(int bone, const Mat3& r, RotationBlocksF* rotations) {
+  SetLane(r, bone % kLanes, &(*rotations)[static_cast<size_t>(bone / kLanes)]);
 }
 
 }  // namespace marionette::kinematics

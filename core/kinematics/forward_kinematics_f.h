@@ -65,4 +65,7 @@ void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const Matrix3Block>
 // the identity).
 void RotationsF(const Pose& pose, RotationBlocksF* rotations);
 
+// Bone `bone`'s lane of *rotations (which has its block) set to r.
+void SetRotationF(int bone, const Mat3& r, RotationBlocksF* rotations);
+
 }  // namespace marionette::kinematics

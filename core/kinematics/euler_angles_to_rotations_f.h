@@ -1,0 +1,28 @@
+// Twist-bend-twist angles to rotations in single precision, 8 bones at once: the float kernel
+// beside EulerAnglesToRotation (euler_angles_to_transform.h), R = Rx(θ3) · Rz(θ2) · Rx(θ1) for
+// xzx = (θ1, θ2, θ3) degrees, written into the blocks the float FK takes
+// (forward_kinematics_f.h, RotationBlocksF: lane l of block b is bone 8 b + l).
+//
+// Sines and cosines: each angle reduced exactly (Sterbenz) to r ∈ [−45°, 45°] by the nearest
+// multiple q of 90°, then polynomials in r (radians) on [−π/4, π/4] (truncation below 2e-9) and
+// the quadrant q mod 4. Angles of any size (keys are never wrapped) up to about 3e8 degrees.
+//
+// Precision: every entry within 1e-6 of EulerAnglesToRotation of the same (float) angles
+// (measured 8.9e-8 over ±720°; the sines and cosines 9.1e-8).
+#pragma once
+
+#include <span>
+
+#include "core/base/affine_f.h"
+#include "core/kinematics/forward_kinematics_f.h"
+
+namespace marionette::kinematics {
+
+// sin and cos of 8 angles in degrees, lane by lane.
+void SinCosDegrees(const Float8& degrees, Float8* sine, Float8* cosine);
+
+// Input: xzx_degrees, #bones (θ1, θ2, θ3, ·) in degrees (lane 3 ignored).
+// Output: *rotations resized to ceil(#bones / 8) blocks; lanes past the last bone the identity.
+void EulerAnglesToRotationsF(std::span<const Float4> xzx_degrees, RotationBlocksF* rotations);
+
+}  // namespace marionette::kinematics
