@@ -10,6 +10,8 @@
 #include <ctime>
 #include <filesystem>
 
+#include "app/render/scene_frame_bytes.h"
+#include "app/ui/draw_data_bytes.h"
 #include "app/ui/graph_editor_widget.h"
 #include "app/ui/key_queue.h"
 #include "app/ui/menu_bar.h"
@@ -67,6 +69,11 @@ Result<std::unique_ptr<EditorApp>> EditorApp::Create(GLFWwindow* window,
   app->viewport_ = std::move(viewport).value();
   app->editor_ = std::make_unique<edit::Editor>(std::move(document));
   app->recent_ = RecentFiles::Load();
+  // An exposed window shows none of the last presented frame: the next frame is drawn in full.
+  glfwSetWindowUserPointer(window, app.get());
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {
+    static_cast<EditorApp*>(glfwGetWindowUserPointer(w))->frame_change_.Invalidate();
+  });
   io::RemoveStaleTemporaries(app->editor_->document().path());  // a save killed midway
   app->StartAutosave();
   return app;
@@ -171,17 +178,42 @@ bool EditorApp::Frame(double elapsed_seconds) {
     viewport_->FrameSelection(*editor_);
     frame_on_first_draw_ = false;
   }
-  viewport_->Render(*editor_, view_, framebuffer.scale, framebuffer.height);
-  PresentPlatformFrame(window_, framebuffer);
+  const render::SceneFrame scene =
+      viewport_->Scene(*editor_, view_, framebuffer.scale, framebuffer.height);
+  // Nothing changed on screen (nothing plays, nothing moves): nothing is drawn.
+  const bool drawn = frame_change_.Differs(FrameBytes(scene, framebuffer));
+  if (drawn) {
+    viewport_->Draw(scene);
+    PresentPlatformFrame(window_, framebuffer);
+  }
   RunAutosave();
   SetWindowTitle(
       window_,
       "Marionette - " + BaseName(editor_->document().path()) + (editor_->dirty() ? " *" : ""),
       &title_);
-  const double frame_ms = 1000 * (glfwGetTime() - start);
-  smoothed_frame_ms_ =
-      smoothed_frame_ms_ == 0 ? frame_ms : 0.9 * smoothed_frame_ms_ + 0.1 * frame_ms;
+  // The status bar's frame time follows frames drawn while playing or dragging (a time that
+  // changed on every frame would itself change every frame, and an idle editor would never rest).
+  if (drawn && (editor_->timeline().playing() || editor_->dragging())) {
+    const double frame_ms = 1000 * (glfwGetTime() - start);
+    smoothed_frame_ms_ =
+        smoothed_frame_ms_ == 0 ? frame_ms : 0.9 * smoothed_frame_ms_ + 0.1 * frame_ms;
+  }
+  ++(drawn ? frames_drawn_ : frames_skipped_);
   return !quit_;
+}
+
+std::string EditorApp::FrameBytes(const render::SceneFrame& scene,
+                                  const FramebufferSize& framebuffer) const {
+  std::string bytes;
+  render::AppendSceneFrameBytes(scene, &bytes);
+  AppendDrawDataBytes(*ImGui::GetDrawData(), &bytes);
+  // Another viewport has another mesh; a new revision may have new weights or a new rig.
+  for (const uint64_t v :
+       {viewport_->id(), editor_->document().revision(), static_cast<uint64_t>(framebuffer.width),
+        static_cast<uint64_t>(framebuffer.height)}) {
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  return bytes;
 }
 
 void EditorApp::DrawPanels() {

@@ -17,6 +17,8 @@
 #include "app/ui/app_action.h"
 #include "app/ui/file_browser.h"
 #include "app/ui/file_flow.h"
+#include "app/ui/frame_change.h"
+#include "app/ui/platform_frame.h"
 #include "app/ui/recent_files.h"
 #include "app/ui/recovery_prompt.h"
 #include "app/ui/status_bar.h"
@@ -50,6 +52,10 @@ class EditorApp : private FileFlowHost {
   const std::map<std::string, ImVec2>& recovery_buttons() const { return recovery_buttons_; }
   const ViewOptions& view() const { return view_; }
   const BreakdownTool& breakdown() const { return breakdown_; }
+  // Frames drawn and presented, and frames skipped because they would have drawn what was on
+  // screen (FrameChange), since the start.
+  long frames_drawn() const { return frames_drawn_; }
+  long frames_skipped() const { return frames_skipped_; }
 
  private:
   EditorApp() : flow_(this) {}
@@ -77,6 +83,9 @@ class EditorApp : private FileFlowHost {
   void DrawShortcutsWindow();
   void DrawAboutWindow();
   void RunBreakdown();
+  // What this frame draws, as bytes for frame_change_: the scene, the UI's draw data, the
+  // viewport, the document's revision and the framebuffer's size.
+  std::string FrameBytes(const render::SceneFrame& scene, const FramebufferSize& framebuffer) const;
 
   // FileFlowHost: what the file flow does to the document and the window.
   bool Dirty() const override { return editor_->dirty(); }
@@ -106,6 +115,8 @@ class EditorApp : private FileFlowHost {
   bool quit_ = false;
   bool frame_on_first_draw_ = true;
   double smoothed_frame_ms_ = 0;
+  FrameChange frame_change_;  // skips frames that would draw what is on screen
+  long frames_drawn_ = 0, frames_skipped_ = 0;
   std::string title_;
 };
 

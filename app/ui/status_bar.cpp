@@ -45,7 +45,11 @@ void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double 
                    const AutosaveNote& autosave, float y, float width, float height) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
   BeginPanelWindow("##status", ImVec2(0, y), ImVec2(width, height), ImGuiWindowFlags_NoDecoration);
-  ImGui::Text("frame %.1f ms", frame_ms);
+  if (frame_ms > 0) {
+    ImGui::Text("frame %.1f ms", frame_ms);
+  } else {
+    ImGui::TextDisabled("frame -- ms");  // nothing played or dragged yet
+  }
   ImGui::SameLine(0, 24);
   DrawIk(editor, viewport);
   ImGui::SameLine(0, 24);

@@ -16,7 +16,8 @@ struct AutosaveNote {
   bool failed = false;
 };
 
-// Draws it at window pixels (0, y), `width` by `height`; `frame_ms` is the smoothed frame time.
+// Draws it at window pixels (0, y), `width` by `height`; `frame_ms` is the smoothed frame time
+// while playing or dragging (0: none yet).
 void DrawStatusBar(const edit::Editor& editor, const Viewport& viewport, double frame_ms,
                    const AutosaveNote& autosave, float y, float width, float height);
 

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "app/render/bone_drawings.h"
@@ -41,6 +42,8 @@ Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
   if (!renderer.ok()) return renderer.error();
   viewport->renderer_ = std::move(renderer).value();
   viewport->camera_.SetAngles(20, 10);
+  static std::atomic<uint64_t> made{0};
+  viewport->id_ = ++made;
   return viewport;
 }
 
@@ -180,8 +183,8 @@ void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shi
   tool_ = Tool::kBone;
 }
 
-void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
-                      double framebuffer_scale, int framebuffer_height) {
+render::SceneFrame Viewport::Scene(const edit::Editor& editor, const ViewOptions& options,
+                                   double framebuffer_scale, int framebuffer_height) {
   const rig::Rig& rig = editor.document().rig();
   const frame::Frame posed = editor.CurrentFrame();
   render::SceneFrame frame;
@@ -217,7 +220,11 @@ void Viewport::Render(const edit::Editor& editor, const ViewOptions& options,
   }
   if (options.onion_skin) frame.ghosts = Ghosts(document, editor.timeline().playhead());
   rotate_.AddDrawings(editor, RotateArea(), tool_ == Tool::kNone, &frame);
-  renderer_->Draw(frame);
+  return frame;
+}
+
+void Viewport::Draw(const render::SceneFrame& scene) {
+  renderer_->Draw(scene);
   // A tile-based software rasteriser (Mesa llvmpipe) starts on the 3D view now, on its own
   // threads, while this thread lays out the UI's draw calls; on a GPU a flush costs next to
   // nothing.

@@ -13,6 +13,7 @@
 //   wheel                               zoom       Esc or right click during a drag          cancel
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -57,10 +58,14 @@ class Viewport {
   void HandleInput(edit::Editor& editor, double pos_x, double pos_y, double width, double height);
   // Where the viewport is (window pixels), every frame, even while a modal takes the input.
   void Place(double pos_x, double pos_y, double width, double height);
-  // Draws the scene into the area of the default framebuffer; `framebuffer_scale` is framebuffer
-  // pixels per window pixel.
-  void Render(const edit::Editor& editor, const ViewOptions& options, double framebuffer_scale,
-              int framebuffer_height);
+  // The scene to draw into the area of the default framebuffer this frame; `framebuffer_scale`
+  // is framebuffer pixels per window pixel.
+  render::SceneFrame Scene(const edit::Editor& editor, const ViewOptions& options,
+                           double framebuffer_scale, int framebuffer_height);
+  // Draws a scene made by Scene().
+  void Draw(const render::SceneFrame& scene);
+  // Different for every viewport made (a new one uploads another mesh).
+  uint64_t id() const { return id_; }
 
   // Looks at the selected bones (all of the character when none is selected).
   void FrameSelection(const edit::Editor& editor);
@@ -104,6 +109,7 @@ class Viewport {
 
   view::OrbitCamera camera_;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  uint64_t id_ = 0;
   double x_ = 0, y_ = 0, width_ = 1, height_ = 1;  // the area, window pixels
   Tool tool_ = Tool::kNone;
   double last_x_ = 0, last_y_ = 0;  // the mouse last frame, viewport pixels

@@ -66,6 +66,23 @@ TEST_F(EditorEndToEnd, ScrubbingTheRulerChangesWhatIsDrawn) {
   EXPECT_GT(changed, 2000);
 }
 
+// Left alone, the editor draws nothing (its frames would draw what is on screen); a change
+// (Alt+K, the skinning method) draws again. The report is rewritten only when a member changes,
+// so an unchanged frames_drawn over 2 s is the idle check.
+TEST_F(EditorEndToEnd, AnIdleEditorDrawsNothingUntilSomethingChanges) {
+  Sleep(1000);  // the start's settle frames
+  const long before = Report()["frames_drawn"].get<long>();
+  EXPECT_GT(before, 0);
+  Xdo("mousemove 640 300");  // over the 3D view: nothing on screen changes
+  Sleep(2000);
+  const long idle = Report()["frames_drawn"].get<long>();
+  std::printf("frames drawn at start %ld, after 2 s idle %ld\n", before, idle);
+  EXPECT_LE(idle - before, 2);
+  Xdo("key alt+k");
+  ASSERT_TRUE(WaitFor([](const json& r) { return r["skinning"] == "dqs"; })) << Report().dump();
+  EXPECT_GT(Report()["frames_drawn"].get<long>(), idle);
+}
+
 // View ▸ Skinning by its shortcut: with the arm raised (frame 34 of the wave) DQS draws the
 // shoulder differently; Alt+K again gives back the LBS image. A view setting: not an edit.
 TEST_F(EditorEndToEnd, AltKSwitchesTheSkinToDualQuaternionsAndBack) {
