@@ -9,18 +9,23 @@
 namespace marionette::skinning {
 namespace {
 
-// Σ_k w[k] transforms[ids[k]] over `slots` influences (Slots > 0: known at compile
+// The transform `offset` bytes into the table (PackedSkin::offsets).
+EIGEN_ALWAYS_INLINE const AffineF& At(const AffineF* table, int32_t offset) {
+  return *reinterpret_cast<const AffineF*>(reinterpret_cast<const char*>(table) + offset);
+}
+
+// Σ_k w[k] At(transforms, offsets[k]) over `slots` influences (Slots > 0: known at compile
 // time, so the loop unrolls), as two sums (even and odd k) added at the end: a single chain of
 // multiply-adds would wait on each one's latency, and a dense rig has 18 or more influences.
 template <int Slots>
-EIGEN_ALWAYS_INLINE void Blend(const AffineF* transforms, const int32_t* ids, const float* w,
+EIGEN_ALWAYS_INLINE void Blend(const AffineF* transforms, const int32_t* offsets, const float* w,
                                int slots, Float8* lo, Float8* hi) {
   const int n = Slots > 0 ? Slots : slots;
-  Float8 lo0 = w[0] * transforms[ids[0]].lo, hi0 = w[0] * transforms[ids[0]].hi;
+  Float8 lo0 = w[0] * At(transforms, offsets[0]).lo, hi0 = w[0] * At(transforms, offsets[0]).hi;
   if (Slots > 0 && Slots <= 4) {  // short: one chain, and the block's other lanes overlap it
     for (int k = 1; k < n; ++k) {
-      lo0 += w[k] * transforms[ids[k]].lo;
-      hi0 += w[k] * transforms[ids[k]].hi;
+      lo0 += w[k] * At(transforms, offsets[k]).lo;
+      hi0 += w[k] * At(transforms, offsets[k]).hi;
     }
     *lo = lo0;
     *hi = hi0;
@@ -29,14 +34,14 @@ EIGEN_ALWAYS_INLINE void Blend(const AffineF* transforms, const int32_t* ids, co
   Float8 lo1{}, hi1{};
   int k = 1;
   for (; k + 1 < n; k += 2) {
-    lo0 += w[k] * transforms[ids[k]].lo;
-    hi0 += w[k] * transforms[ids[k]].hi;
-    lo1 += w[k + 1] * transforms[ids[k + 1]].lo;
-    hi1 += w[k + 1] * transforms[ids[k + 1]].hi;
+    lo0 += w[k] * At(transforms, offsets[k]).lo;
+    hi0 += w[k] * At(transforms, offsets[k]).hi;
+    lo1 += w[k + 1] * At(transforms, offsets[k + 1]).lo;
+    hi1 += w[k + 1] * At(transforms, offsets[k + 1]).hi;
   }
   if (k < n) {
-    lo0 += w[k] * transforms[ids[k]].lo;
-    hi0 += w[k] * transforms[ids[k]].hi;
+    lo0 += w[k] * At(transforms, offsets[k]).lo;
+    hi0 += w[k] * At(transforms, offsets[k]).hi;
   }
   *lo = lo0 + lo1;
   *hi = hi0 + hi1;
@@ -50,7 +55,7 @@ void SkinBlock(const PackedSkin& skin, const AffineF* transforms, int block, flo
   const BlockView b = ViewOf(skin, block);
   Float8 lo[kSkinBlock], hi[kSkinBlock];
   for (int l = 0; l < kSkinBlock; ++l) {  // every lane: past the mesh, padding blends to 0
-    Blend<Slots>(transforms, b.bones + l * b.slots, b.weights + l * b.slots, b.slots, &lo[l],
+    Blend<Slots>(transforms, b.offsets + l * b.slots, b.weights + l * b.slots, b.slots, &lo[l],
                  &hi[l]);
   }
   BlockMatrices m(lo, hi);

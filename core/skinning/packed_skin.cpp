@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "core/base/affine_f.h"
+
 namespace marionette::skinning {
 namespace {
 
@@ -62,6 +64,9 @@ PackedSkin PackSkin(const MatX3d& rest_positions, const MatX3d& rest_normals,
     s.slots.push_back(slots);
     s.first.push_back(static_cast<int32_t>(s.bones.size()));
   }
+  s.offsets.reserve(s.bones.size());
+  for (const int32_t bone : s.bones)
+    s.offsets.push_back(bone * static_cast<int32_t>(sizeof(AffineF)));
   return s;
 }
 

@@ -33,6 +33,9 @@ struct PackedSkin {
   std::vector<int32_t> first;    // #blocks + 1 offsets into bones and weights
   std::vector<int32_t> slots;    // #blocks
   std::vector<int32_t> bones;
+  // bones[k] × sizeof(AffineF): where slot k's transform starts in a table of AffineF, in bytes
+  // (the LBS kernel's addresses without a multiply per influence).
+  std::vector<int32_t> offsets;
   std::vector<float> weights;
   std::vector<float> rest_weight;  // #blocks × kSkinBlock: 1 for a vertex without influences
 

@@ -16,18 +16,23 @@ namespace marionette::skinning {
 static_assert(kSkinBlock == 8, "a block is one 8-lane vector per coordinate");
 
 struct BlockView {
-  int begin = 0;                   // first vertex
-  int count = 0;                   // vertices, ≤ kSkinBlock
-  int slots = 0;                   // per vertex
-  const int32_t* bones = nullptr;  // count × slots
-  const float* weights = nullptr;  // count × slots
+  int begin = 0;                     // first vertex
+  int count = 0;                     // vertices, ≤ kSkinBlock
+  int slots = 0;                     // per vertex
+  const int32_t* bones = nullptr;    // count × slots
+  const int32_t* offsets = nullptr;  // count × slots, PackedSkin::offsets
+  const float* weights = nullptr;    // count × slots
 };
 
 inline BlockView ViewOf(const PackedSkin& skin, int block) {
   const size_t b = static_cast<size_t>(block);
   const int begin = block * kSkinBlock;
-  return BlockView{begin, std::min(kSkinBlock, skin.vertex_count - begin), skin.slots[b],
-                   skin.bones.data() + skin.first[b], skin.weights.data() + skin.first[b]};
+  return BlockView{begin,
+                   std::min(kSkinBlock, skin.vertex_count - begin),
+                   skin.slots[b],
+                   skin.bones.data() + skin.first[b],
+                   skin.offsets.data() + skin.first[b],
+                   skin.weights.data() + skin.first[b]};
 }
 
 // x, y and z of a block's vertices (lane l = vertex begin + l): PackedSkin::positions or normals.

@@ -32,6 +32,10 @@ TEST(PackedSkin, BlocksHoldTheMostInfluencesOfTheirVerticesAndPadTheOthers) {
             (std::vector<int32_t>{2, 3, 0}));
   EXPECT_EQ(std::vector<float>(s.weights.begin() + 6, s.weights.begin() + 9),
             (std::vector<float>{0.5f, 0.5f, 0.0f}));
+  // Each slot's byte offset into a table of AffineF (64 bytes each).
+  ASSERT_EQ(s.offsets.size(), s.bones.size());
+  EXPECT_EQ(std::vector<int32_t>(s.offsets.begin() + 6, s.offsets.begin() + 9),
+            (std::vector<int32_t>{128, 192, 0}));
   EXPECT_EQ(s.rest_weight[0], 1.0f);  // vertex 0: 0 influences
   EXPECT_EQ(s.rest_weight[4], 1.0f);
   EXPECT_EQ(s.rest_weight[8], 1.0f);
