@@ -5,6 +5,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/gltf_input.h"
 #include "app/cli/option_groups.h"
+#include "app/cli/range_times.h"
 #include "core/base/error_location.h"
 #include "core/edit/open_rig_file.h"
 #include "core/frame/eval_document.h"
@@ -72,7 +73,7 @@ int WriteDocument(const io::EvalDocument& document, const EvalOptions& options) 
 void CheckEvalOptions(const EvalOptions& options) {
   Check(options.input.empty() && options.anim_file.empty(), "missing INPUT");
   Check(!options.pose_file.empty() && !options.times.empty(),
-        "use either --pose or --time, not both");
+        "use either --pose or --time/--range, not both");
   Check(!options.pose_file.empty() && !options.anim_file.empty(),
         "use either --pose or --anim, not both");
   const bool gltf = io::IsGltfPath(options.input);
@@ -156,6 +157,20 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
            true);
   AddTimes(verb, &options->times,
            "sample the animation at T seconds (repeatable); none = the rest pose");
+  verb->add_option_function<std::string>(
+          "--range",
+          [options](const std::string& value) {
+            Result<std::vector<double>> times = RangeTimes(value);
+            Check(!times.ok(),
+                  "--range " + value + ": " + (times.ok() ? "" : times.error().message));
+            options->times.insert(options->times.end(), times->begin(), times->end());
+          },
+          "sample at START, START + STEP, ... up to END seconds (repeatable; in order\n"
+          "with --time); split over the threads by sample")
+      ->type_name("START:END:STEP")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->expected(1)
+      ->trigger_on_parse();
   AddAnim(verb, &options->anim_file,
           "a keyframe file whose keys are the animation instead of INPUT's own (matched\n"
           "by bone name); without INPUT, the rig is the one FILE names");

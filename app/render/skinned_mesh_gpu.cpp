@@ -162,6 +162,8 @@ void SkinnedMeshGpu::SetBoneTransforms(const AffineList& transforms) {
     }
     PackDualQuaternion(transforms[b], &dual_quaternions[b * 8]);
   }
+  if (rows == uploaded_rows_ && dual_quaternions == uploaded_dual_quaternions_) return;
+  ++bone_uploads_;
   glBindBuffer(GL_TEXTURE_BUFFER, texture_buffers_[kBoneTexture]);
   glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(rows.size() * sizeof(float)),
                   rows.data());
@@ -170,6 +172,8 @@ void SkinnedMeshGpu::SetBoneTransforms(const AffineList& transforms) {
                   static_cast<GLsizeiptr>(dual_quaternions.size() * sizeof(float)),
                   dual_quaternions.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  uploaded_rows_ = std::move(rows);
+  uploaded_dual_quaternions_ = std::move(dual_quaternions);
 }
 
 std::string SkinnedMeshGpu::ProgramDefines(skinning::SkinningMethod method) {

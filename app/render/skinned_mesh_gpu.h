@@ -7,6 +7,7 @@
 #include <glad/gl.h>
 
 #include <string>
+#include <vector>
 
 #include "core/base/math_types.h"
 #include "core/geometry/closed_surface_facing.h"
@@ -29,8 +30,11 @@ class SkinnedMeshGpu {
   SkinnedMeshGpu& operator=(const SkinnedMeshGpu&) = delete;
 
   // The bone matrices T_i (rest -> posed space), #bones of them, as float rows in the buffer,
-  // and their unit dual quaternions (zeros for a T_i that is not rigid).
+  // and their unit dual quaternions (zeros for a T_i that is not rigid). The buffers are written
+  // only when these differ from what they hold (the wireframe pass draws the pose just drawn).
   void SetBoneTransforms(const AffineList& transforms);
+  // How many times SetBoneTransforms wrote the buffers.
+  int bone_uploads() const { return bone_uploads_; }
 
   // The defines a program of shaders/skin.vert is built with (BuildProgram) to skin by `method`.
   static std::string ProgramDefines(skinning::SkinningMethod method);
@@ -70,6 +74,8 @@ class SkinnedMeshGpu {
   bool fixed_influences_ = true;
   geometry::SurfaceFacing facing_ = geometry::SurfaceFacing::kUnknown;
   bool mirrored_ = false;  // some bone transform of the last SetBoneTransforms has det < 0
+  std::vector<float> uploaded_rows_, uploaded_dual_quaternions_;  // what the buffers hold
+  int bone_uploads_ = 0;
   GLuint vertex_array_ = 0;
   enum Texture { kBoneTexture = 0, kInfluenceTexture = 1, kDualQuaternionTexture = 2 };
   GLuint float_buffer_ = 0;  // per vertex: position, normal, weights0, weights1 (14 floats)

@@ -28,10 +28,14 @@ std::vector<io::EvalMesh> RigFrameSource::Meshes() const {
 
 const FloatRig* RigFrameSource::PreparedFloatRig(const FrameOptions& options) const {
   if (!options.float_kernels) return nullptr;
-  std::call_once(float_once_, [this] {
-    float_rig_ = std::make_unique<FloatRig>(MakeFloatRig(rig_));
+  // Packed with the skin only when the first call skins (`eval --no-vertices` never does).
+  std::call_once(float_once_, [this, &options] {
+    float_rig_ = std::make_unique<FloatRig>(MakeFloatRig(rig_, options.skin));
+    float_rig_skinned_ = options.skin;
     compiled_clip_ = std::make_unique<animation::CompiledClip>(clip_, rig_.skeleton.size());
   });
+  // A later call that skins a rig prepared without its skin: the job prepares its own.
+  if (options.skin && !float_rig_skinned_) return nullptr;
   return float_rig_.get();
 }
 
@@ -40,8 +44,8 @@ Frame RigFrameSource::Rest(const FrameOptions& options) const {
 }
 
 Frame RigFrameSource::At(double t, const FrameOptions& options) const {
-  const FloatRig* prepared = PreparedFloatRig(options);
-  if (prepared == nullptr) return EvaluateFrame(rig_, clip_, t, options);
+  if (!options.float_kernels) return EvaluateFrame(rig_, clip_, t, options);
+  const FloatRig* prepared = PreparedFloatRig(options);  // null: the job prepares its own
   // Each thread samples its own run of times in order (eval splits by sample): cursors per
   // thread (a cursor left by another source only costs a search).
   thread_local animation::ClipCursors cursors;

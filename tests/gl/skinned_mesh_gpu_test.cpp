@@ -43,6 +43,21 @@ TEST_F(SkinnedMeshGpuTest, ClosedSurfaceCullsBackFacesUnlessABoneMirrors) {
   EXPECT_TRUE(gpu.culls_back_faces());
 }
 
+// The same pose again (the wireframe pass over the shaded mesh) writes nothing; another pose
+// writes the buffers (SkinShaderTest.* checks what the GPU skins after each write).
+TEST_F(SkinnedMeshGpuTest, TheSamePoseIsUploadedOnce) {
+  SkinnedMeshGpu gpu(Tetrahedron(4), OneBone(), 1);
+  Affine moved = Affine::Identity();
+  moved.translation() << 1, 2, 3;
+  gpu.SetBoneTransforms({moved});
+  const int uploads = gpu.bone_uploads();  // the constructor uploads the rest pose
+  gpu.SetBoneTransforms({moved});
+  EXPECT_EQ(gpu.bone_uploads(), uploads);
+  moved.translation().x() = 4;
+  gpu.SetBoneTransforms({moved});
+  EXPECT_EQ(gpu.bone_uploads(), uploads + 1);
+}
+
 TEST_F(SkinnedMeshGpuTest, OpenSurfaceDrawsBothSides) {
   SkinnedMeshGpu gpu(Tetrahedron(3), OneBone(), 1);
   EXPECT_FALSE(gpu.culls_back_faces());

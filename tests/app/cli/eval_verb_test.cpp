@@ -228,6 +228,35 @@ TEST(EvalVerb, EveryRigFollowsThePlainWeightedSum) {
   }
 }
 
+// --range 0:2:0.5 samples 0, 0.5, 1, 1.5 and 2 s, in order with --time: each sample is the one
+// --time gives for the same time, to the bit; a bad range is bad input with the reason.
+TEST(EvalVerb, RangeSamplesLikeTheTimesItStandsFor) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const std::string rig = testing::SharedDataPath("seed-rigs/robot-arm.json");
+  const std::string dir = testing::MakeTempDir("eval-range");
+  ASSERT_EQ(testing::RunMarionette("eval '" + rig + "' --time 3 --range 0:2:0.5 -o '" + dir +
+                                   "/range.json'")
+                .exit_code,
+            0);
+  ASSERT_EQ(testing::RunMarionette("eval '" + rig +
+                                   "' --time 3 --time 0 --time 0.5 --time 1 --time 1.5 --time 2 "
+                                   "-o '" +
+                                   dir + "/times.json'")
+                .exit_code,
+            0);
+  const json range = ReadJson(dir + "/range.json"), times = ReadJson(dir + "/times.json");
+  ASSERT_EQ(range["samples"].size(), 6u);
+  const std::vector<double> expected = {3, 0, 0.5, 1, 1.5, 2};
+  for (size_t s = 0; s < expected.size(); ++s) {
+    EXPECT_EQ(range["samples"][s]["time"].get<double>(), expected[s]);
+    EXPECT_EQ(range["samples"][s], times["samples"][s]) << s;
+  }
+  const testing::CommandResult bad =
+      testing::RunMarionette("eval '" + rig + "' --range 0:1:0 -o -");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--range 0:1:0: STEP must be positive"), std::string::npos) << bad.err;
+}
+
 TEST(EvalVerb, ExitCodesAndMessages) {
   testing::CommandResult run = testing::RunMarionette("eval");
   EXPECT_EQ(run.exit_code, 2);
