@@ -194,8 +194,9 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
                     return value == "json" || value == "npz" || value == "raw";
                   });
   AddParsedOption(verb, "--precision", "double|float",
-                  "double (default: the reference) or float: FK and skinning by the fast\n"
-                  "float kernels, within 1e-6 of the extent of the double result (docs/CLI.md)",
+                  "double (default: the reference) or float: sampling, FK and skinning by\n"
+                  "the fast float kernels, within 1e-6 of the extent of the double result\n"
+                  "(docs/CLI.md)",
                   "not double or float", [options](const std::string& value) {
                     options->float_kernels = value == "float";
                     return value == "double" || value == "float";

@@ -1,6 +1,5 @@
 #include "app/cli/range_times.h"
 
-#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -37,9 +36,10 @@ Result<std::vector<double>> RangeTimes(const std::string& text) {
     return Error{"more than " + std::to_string(kMaxRangeSamples) + " samples"};
   }
   std::vector<double> times;
-  for (long k = 0; k <= static_cast<long>(intervals); ++k) {
-    times.push_back(std::min(end, start + static_cast<double>(k) * step));
-  }
+  const long last = static_cast<long>(intervals);
+  for (long k = 0; k <= last; ++k) times.push_back(start + static_cast<double>(k) * step);
+  // END on the grid (within 1e-9 of STEP, either side of it after rounding) is END exactly.
+  if (std::abs(times.back() - end) <= 1e-9 * step) times.back() = end;
   return times;
 }
 

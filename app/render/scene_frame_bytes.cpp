@@ -1,17 +1,62 @@
 #include "app/render/scene_frame_bytes.h"
 
 #include <type_traits>
+#include <vector>
 
 namespace marionette::render {
 namespace {
 
 // A field that is not listed below draws without being compared: a frame that changes only it
-// would be skipped. Adding a field to SceneFrame (or to the structs it holds) changes its size;
-// list the field in AppendSceneFrameBytes, then update the size here.
-static_assert(sizeof(SceneFrame) == 576, "a SceneFrame field is not in AppendSceneFrameBytes");
-static_assert(sizeof(SceneCamera) == 320 && sizeof(BoneDrawing) == 192 &&
-                  sizeof(PointDrawing) == 48 && sizeof(StripDrawing) == 64 && sizeof(Ghost) == 48,
-              "a field of a SceneFrame part is not in AppendSceneFrameBytes");
+// would be skipped. These mirrors hold the fields AppendSceneFrameBytes writes, in order; a
+// field added to SceneFrame or a part of it changes that struct's size, and the build stops here
+// until the field is written and mirrored. (Sizes differ between targets, as Eigen's alignment
+// does; the mirrors follow them.)
+struct CameraFields {
+  Eigen::Matrix4d view, projection;
+  Vec3 eye;
+};
+struct BoneFields {
+  Affine frame;
+  double length;
+  Color color;
+};
+struct PointFields {
+  Vec3 position;
+  double size;
+  Color color;
+};
+struct StripFields {
+  std::vector<Vec3> points;
+  bool closed;
+  double width;
+  Color color;
+};
+struct GhostFields {
+  AffineList transforms;
+  Color color;
+};
+struct FrameFields {
+  SceneCamera camera;
+  int x, y, width, height;
+  AffineList transforms;
+  bool grid, grid_image, mesh, wireframe;
+  int heat_bone;
+  skinning::SkinningMethod skinning;
+  Color mesh_color;
+  std::vector<Ghost> ghosts;
+  std::vector<BoneDrawing> bones;
+  std::vector<PointDrawing> handles;
+  std::vector<Vec3> trail;
+  std::vector<StripDrawing> gizmo;
+  Color trail_color, background;
+};
+static_assert(sizeof(SceneFrame) == sizeof(FrameFields) &&
+                  sizeof(SceneCamera) == sizeof(CameraFields) &&
+                  sizeof(BoneDrawing) == sizeof(BoneFields) &&
+                  sizeof(PointDrawing) == sizeof(PointFields) &&
+                  sizeof(StripDrawing) == sizeof(StripFields) &&
+                  sizeof(Ghost) == sizeof(GhostFields),
+              "a field of SceneFrame or of a part of it is not in AppendSceneFrameBytes");
 
 template <typename T>
 void Put(const T& value, std::string* bytes) {

@@ -79,6 +79,12 @@ Result<std::unique_ptr<EditorApp>> EditorApp::Create(GLFWwindow* window,
   return app;
 }
 
+EditorApp::~EditorApp() {
+  if (window_ == nullptr) return;
+  glfwSetWindowRefreshCallback(window_, nullptr);
+  glfwSetWindowUserPointer(window_, nullptr);
+}
+
 void EditorApp::StartAutosave() {
   const std::string state = io::StateFolder();
   io::Settings settings;

@@ -36,6 +36,10 @@ class EditorApp : private FileFlowHost {
   // cannot be built.
   static Result<std::unique_ptr<EditorApp>> Create(GLFWwindow* window,
                                                    std::unique_ptr<edit::Document> document);
+  // Detaches from the window's callbacks (the window may outlive the app).
+  ~EditorApp() override;
+  EditorApp(const EditorApp&) = delete;
+  EditorApp& operator=(const EditorApp&) = delete;
 
   // One frame (events already polled): builds the UI, runs the tools, draws, presents. Returns
   // false once the application has decided to exit.

@@ -35,8 +35,9 @@ constexpr int kInitialHeight = 800;  // screen pixels
 constexpr const char* kGlslVersion = "#version 330 core";
 // While nothing plays or drags, the loop waits for input between frames. For kSettleFrames
 // frames after input it waits at most a 60 Hz frame (Dear ImGui settles hover, focus and layout
-// over a frame or two); then up to kIdleWaitSeconds, so an idle editor draws 4 frames a second
-// instead of 60 (autosave, the status bar's messages and the report file follow at that rate).
+// over a frame or two); then up to kIdleWaitSeconds, so an idle editor lays out 4 frames a second
+// instead of 60 (autosave, the status bar's messages and the report file follow at that rate),
+// and draws none of them unless something on screen changed (EditorApp, FrameChange).
 constexpr double kSettleWaitSeconds = 1.0 / 60.0;
 constexpr double kIdleWaitSeconds = 0.25;
 constexpr int kSettleFrames = 3;

@@ -19,6 +19,8 @@ std::vector<PanelArea>& Panels() {
 
 }  // namespace
 
+void BeginPanelFrame() { Panels().clear(); }
+
 bool BeginPanelWindow(const char* name, const ImVec2& pos, const ImVec2& size,
                       ImGuiWindowFlags extra_flags) {
   ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
@@ -41,7 +43,6 @@ void ClearPanelBackgrounds(int framebuffer_height, float scale) {
     glClear(GL_COLOR_BUFFER_BIT);
   }
   glDisable(GL_SCISSOR_TEST);
-  Panels().clear();
 }
 
 }  // namespace marionette::app

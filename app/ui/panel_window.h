@@ -20,9 +20,13 @@ inline constexpr ImGuiWindowFlags kPanelWindowFlags =
 bool BeginPanelWindow(const char* name, const ImVec2& pos, const ImVec2& size,
                       ImGuiWindowFlags extra_flags = 0);
 
-// Clears the area of every panel begun since the last call to the style's window colour (made
-// opaque), in the bound framebuffer of `framebuffer_height` pixels with `scale` framebuffer
-// pixels per screen pixel; then forgets them. Call after the 3D view, before the UI's draw data.
+// Forgets the panels of the last frame (a frame that is not drawn never clears them). Call at
+// the start of every frame, before the first BeginPanelWindow.
+void BeginPanelFrame();
+
+// Clears the area of every panel begun this frame to the style's window colour (made opaque), in
+// the bound framebuffer of `framebuffer_height` pixels with `scale` framebuffer pixels per screen
+// pixel. Call after the 3D view, before the UI's draw data.
 void ClearPanelBackgrounds(int framebuffer_height, float scale);
 
 }  // namespace marionette::app

@@ -34,6 +34,7 @@ void SampleFontAtlasNearest() {
 
 void BeginPlatformFrame() {
   BeginKeyFrame();
+  BeginPanelFrame();
   ImGui_ImplOpenGL3_NewFrame();
   SampleFontAtlasNearest();
   ImGui_ImplGlfw_NewFrame();

@@ -35,6 +35,10 @@ class CompiledClip {
   Float4 Sample(int bone, double t, uint32_t* cursor) const {
     return tracks_[static_cast<size_t>(bone)].Sample(t, cursor);
   }
+  // The same, the angles less their whole turns (in *turns; CompiledTrack::Sample).
+  Float4 Sample(int bone, double t, uint32_t* cursor, Float4* turns) const {
+    return tracks_[static_cast<size_t>(bone)].Sample(t, cursor, turns);
+  }
   // The root translation at t (rest-space units), as SampleRootTranslation gives it.
   Vec3 RootTranslation(double t) const;
 

@@ -14,8 +14,6 @@ Float4 ToFloat4(double x, double y, double z, double w) {
                 static_cast<float>(w)};
 }
 
-Float4 AnglesOf(const Vec3& xzx) { return ToFloat4(xzx.x(), xzx.y(), xzx.z(), 0); }
-
 Float4 QuaternionOf(const Quat& q) { return ToFloat4(q.x(), q.y(), q.z(), q.w()); }
 
 // A key's rotation (x, y, z, w) as a unit quaternion.
@@ -58,6 +56,16 @@ float SinOnQuarter(float x) {
                                                  x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
 }
 
+// The whole turns of the angles of v (lanes 0–2): 360° × the nearest integer to each / 360°;
+// lane 3 zero. An angle less its turns lies within ±180°, where float resolves it to 1e-5°.
+Vec4 Turns(const Vec4& v) {
+  Vec4 turns = Vec4::Zero();
+  for (int c = 0; c < 3; ++c) turns[c] = 360.0 * std::nearbyint(v[c] / 360.0);
+  return turns;
+}
+
+Float4 ToFloat4(const Vec4& v) { return ToFloat4(v[0], v[1], v[2], v[3]); }
+
 Float4 Normalised(const Float4& q) {
   const float n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   return n2 > 0 ? q * (1.0f / std::sqrt(n2)) : Float4{0, 0, 0, 1};
@@ -69,19 +77,29 @@ CompiledTrack::CompiledTrack(const Track& track) : quaternion_(track.quaternion)
   const std::vector<Key>& keys = track.keys;
   if (keys.empty()) return;
   for (const Key& key : keys) times_.push_back(key.time);
-  const auto value = [&](double t) {
-    return quaternion_ ? QuaternionOf(SampleTrackRotation(track, t))
-                       : AnglesOf(SampleTrack(track, t));
+  const auto value = [&](double t) -> Vec4 {
+    if (quaternion_) {
+      const Quat q = SampleTrackRotation(track, t);
+      return Vec4(q.x(), q.y(), q.z(), q.w());
+    }
+    const Vec3 x = SampleTrack(track, t);
+    return Vec4(x.x(), x.y(), x.z(), 0);
   };
-  first_ = value(keys.front().time);
-  last_ = value(keys.back().time);
+  // An angle value and its turns, in float: (v − turns, turns).
+  const auto reduced = [&](const Vec4& v, Float4* turns) {
+    const Vec4 n = quaternion_ ? Vec4::Zero() : Turns(v);
+    *turns = ToFloat4(n);
+    return ToFloat4(Vec4(v - n));
+  };
+  first_ = reduced(value(keys.front().time), &first_turns_);
+  last_ = reduced(value(keys.back().time), &last_turns_);
   for (size_t k = 0; k + 1 < keys.size(); ++k) {
     Segment s;
     const double t0 = keys[k].time, t1 = keys[k + 1].time;
     s.inverse_duration = 1.0 / (t1 - t0);
     const Interpolation how = keys[k].interpolation;
     if (how == Interpolation::kStep) {
-      s.rows[0] = value(t0);
+      s.rows[0] = reduced(value(t0), &s.turns);
     } else if (quaternion_ && how != Interpolation::kCubicSpline) {
       s.kind = Kind::kSlerp;
       const Quat a = UnitRotation(keys[k]);
@@ -108,10 +126,13 @@ CompiledTrack::CompiledTrack(const Track& track) : quaternion_(track.quaternion)
           v[i] = (2 * u3 - 3 * u2 + 1) * a.rotation + (u3 - 2 * u2 + u) * dt * a.out_tangent +
                  (-2 * u3 + 3 * u2) * b.rotation + (u3 - u2) * dt * b.in_tangent;
         } else {
-          const Vec3 x = SampleTrack(track, t);
-          v[i] = Vec4(x.x(), x.y(), x.z(), 0);
+          v[i] = value(t);
         }
       }
+      // The segment's angles less the turns of its start (the fit is linear: only A moves).
+      const Vec4 turns = quaternion_ ? Vec4::Zero() : Turns(v[0]);
+      for (Vec4& x : v) x -= turns;
+      s.turns = ToFloat4(turns);
       FitCubic(v, s.rows);
     }
     segments_.push_back(s);
@@ -127,7 +148,9 @@ uint32_t CompiledTrack::Find(double t, uint32_t cursor) const {
   return static_cast<uint32_t>(after - times_.begin()) - 1;
 }
 
-Float4 CompiledTrack::Evaluate(const Segment& s, uint32_t k, double u, double t) const {
+Float4 CompiledTrack::Evaluate(const Segment& s, uint32_t k, double u, double t,
+                               Float4* turns) const {
+  *turns = s.turns;
   const float x = static_cast<float>(u);
   switch (s.kind) {
     case Kind::kCubic:
@@ -146,17 +169,33 @@ Float4 CompiledTrack::Evaluate(const Segment& s, uint32_t k, double u, double t)
       break;
   }
   size_t hint = k;  // the segment is known: the reference finds it in O(1)
-  return AnglesOf(SampleTrack(reference_, t, &hint));
+  const Vec3 angles = SampleTrack(reference_, t, &hint);
+  const Vec4 v(angles.x(), angles.y(), angles.z(), 0), n = Turns(v);
+  *turns = ToFloat4(n);
+  return ToFloat4(Vec4(v - n));
 }
 
-Float4 CompiledTrack::Sample(double t, uint32_t* cursor) const {
+Float4 CompiledTrack::Sample(double t, uint32_t* cursor, Float4* turns) const {
+  *turns = Float4{};
   if (times_.empty()) return quaternion_ ? Float4{0, 0, 0, 1} : Float4{};
-  if (!(t > times_.front())) return first_;  // also catches NaN t
-  if (t >= times_.back()) return last_;
+  if (!(t > times_.front())) {  // also catches NaN t
+    *turns = first_turns_;
+    return first_;
+  }
+  if (t >= times_.back()) {
+    *turns = last_turns_;
+    return last_;
+  }
   const uint32_t k = Find(t, *cursor);
   *cursor = k;
   const Segment& s = segments_[k];
-  return Evaluate(s, k, (t - times_[k]) * s.inverse_duration, t);
+  return Evaluate(s, k, (t - times_[k]) * s.inverse_duration, t, turns);
+}
+
+Float4 CompiledTrack::Sample(double t, uint32_t* cursor) const {
+  Float4 turns;
+  const Float4 v = Sample(t, cursor, &turns);
+  return v + turns;
 }
 
 }  // namespace marionette::animation

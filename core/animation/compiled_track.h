@@ -43,23 +43,29 @@ class CompiledTrack {
   // (x, y, z, w). A track without keys gives 0 (angles) or the identity. *cursor: the segment of
   // the previous sample (0 at first); it is updated.
   Float4 Sample(double t, uint32_t* cursor) const;
+  // The same split for rotations: returns the angles less their whole turns (multiples of 360°
+  // per channel, written to *turns; within ±180° at a segment's start), which float holds to
+  // 1e-5° however far the keys wind; the angle is the sum. Quaternion tracks: *turns is 0.
+  Float4 Sample(double t, uint32_t* cursor, Float4* turns) const;
 
  private:
   enum class Kind : uint8_t { kCubic, kSlerp, kQuaternionCubic, kReference };
   struct Segment {
     double inverse_duration = 0;
     Float4 rows[4] = {};  // kCubic, kQuaternionCubic: A B C D; kSlerp: q0, q1, (θ, 1/sin θ)
+    Float4 turns = {};    // angle segments: the whole turns taken out of A (or the step value)
     Kind kind = Kind::kCubic;
   };
 
   uint32_t Find(double t, uint32_t cursor) const;
-  Float4 Evaluate(const Segment& s, uint32_t k, double u, double t) const;
+  Float4 Evaluate(const Segment& s, uint32_t k, double u, double t, Float4* turns) const;
 
   bool quaternion_ = false;
   std::vector<double> times_;      // #keys
   std::vector<Segment> segments_;  // #keys − 1
-  Float4 first_{}, last_{};        // the end keys' values
-  Track reference_;                // kept only when a segment is kReference
+  Float4 first_{}, last_{};        // the end keys' values, less their turns
+  Float4 first_turns_{}, last_turns_{};
+  Track reference_;  // kept only when a segment is kReference
 };
 
 }  // namespace marionette::animation

@@ -48,22 +48,26 @@ void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::RotationBlocksF* r
     c = cursors != nullptr ? cursors : &own;
     c->assign(static_cast<size_t>(n), 0);
   }
-  std::vector<Float4> samples(static_cast<size_t>(n)), angles(static_cast<size_t>(n));
+  // Rotations from the angles less their whole turns (float resolves those to 1e-5°, whatever
+  // the keys' winding); the angles written are their sum, in double.
+  std::vector<Float4> samples(static_cast<size_t>(n)), turns(static_cast<size_t>(n)),
+      angles(static_cast<size_t>(n));
   for (int b = 0; b < n; ++b) {
-    samples[static_cast<size_t>(b)] = compiled_clip->Sample(b, time, &(*c)[static_cast<size_t>(b)]);
-    if (!compiled_clip->quaternion(b))
-      angles[static_cast<size_t>(b)] = samples[static_cast<size_t>(b)];
+    const size_t i = static_cast<size_t>(b);
+    samples[i] = compiled_clip->Sample(b, time, &(*c)[i], &turns[i]);
+    if (!compiled_clip->quaternion(b)) angles[i] = samples[i];
   }
   kinematics::EulerAnglesToRotationsF(angles, rotations);  // quaternion bones: 0°, set below
   out->xzx.resize(static_cast<size_t>(n));
   for (int b = 0; b < n; ++b) {
-    const Float4& s = samples[static_cast<size_t>(b)];
+    const size_t i = static_cast<size_t>(b);
+    const Float4 &s = samples[i], &w = turns[i];
     if (compiled_clip->quaternion(b)) {  // the angles as SampleTrack gives them
       const Mat3 r = Quat(s[3], s[0], s[1], s[2]).normalized().toRotationMatrix();
       kinematics::SetRotationF(b, r, rotations);
-      out->xzx[static_cast<size_t>(b)] = kinematics::RotationToEulerAngles(r);
+      out->xzx[i] = kinematics::RotationToEulerAngles(r);
     } else {
-      out->xzx[static_cast<size_t>(b)] = Vec3(s[0], s[1], s[2]);
+      out->xzx[i] = Vec3(s[0], s[1], s[2]) + Vec3(w[0], w[1], w[2]);
     }
   }
   out->root_translation = compiled_clip->RootTranslation(time);
@@ -109,10 +113,13 @@ bool EvaluateFrameJob::Run() const {
     out.root_translation = animation::SampleRootTranslation(*clip, time);
   }
   if (options.float_kernels) {
+    // Each angle less its whole turns, in double, before float (which would round an angle of
+    // thousands of degrees to 1e-4°).
     std::vector<Float4> angles;
     for (const Vec3& a : out.xzx) {
-      angles.push_back(Float4{static_cast<float>(a.x()), static_cast<float>(a.y()),
-                              static_cast<float>(a.z()), 0});
+      angles.push_back(Float4{static_cast<float>(std::remainder(a.x(), 360.0)),
+                              static_cast<float>(std::remainder(a.y(), 360.0)),
+                              static_cast<float>(std::remainder(a.z(), 360.0)), 0});
     }
     kinematics::RotationBlocksF rotations;
     kinematics::EulerAnglesToRotationsF(angles, &rotations);

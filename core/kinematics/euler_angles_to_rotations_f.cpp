@@ -29,16 +29,21 @@ void SinCosDegrees(const Float8& degrees, Float8* sine, Float8* cosine) {
   // q = the nearest integer to degrees / 90 (adding and removing 1.5 · 2^23 rounds to nearest).
   const Float8 magic = Splat(12582912.0f);
   const Float8 q = (degrees * Splat(1.0f / 90) + magic) - magic;
-  const Float8 r = degrees - q * Splat(90);  // exact: |r| ≤ 45 beside |90 q| ≥ 90 (Sterbenz)
+  // r = degrees − 90 q exactly, with or without a fused multiply-add: 64 q is exact (a power of
+  // two), and so is 26 q for |q| < 2^24 / 26; both subtractions take numbers within a factor of
+  // two of each other (Sterbenz). So r is exact for |degrees| below about 5.8e7°.
+  const Float8 r = (degrees - q * Splat(64)) - q * Splat(26);
   const Float8 x = r * Splat(static_cast<float>(std::numbers::pi / 180)), x2 = x * x;
-  // Taylor polynomials to x⁹ and x⁸ on |x| ≤ π/4.
+  // Taylor polynomials to x⁹ and x¹⁰ on |x| ≤ π/4 (truncation below 2e-9 and 2e-10).
   const Float8 s =
       x * (Splat(1) +
            x2 * (Splat(-1.0f / 6) + x2 * (Splat(1.0f / 120) +
                                           x2 * (Splat(-1.0f / 5040) + x2 * Splat(1.0f / 362880)))));
   const Float8 c =
-      Splat(1) + x2 * (Splat(-0.5f) + x2 * (Splat(1.0f / 24) +
-                                            x2 * (Splat(-1.0f / 720) + x2 * Splat(1.0f / 40320))));
+      Splat(1) +
+      x2 * (Splat(-0.5f) + x2 * (Splat(1.0f / 24) +
+                                 x2 * (Splat(-1.0f / 720) +
+                                       x2 * (Splat(1.0f / 40320) + x2 * Splat(-1.0f / 3628800)))));
   // Quadrant q mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
   const Int8 n = __builtin_convertvector(q, Int8);
   const Int8 odd = (n & 1) != 0;

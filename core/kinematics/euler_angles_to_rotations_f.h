@@ -3,12 +3,14 @@
 // xzx = (θ1, θ2, θ3) degrees, written into the blocks the float FK takes
 // (forward_kinematics_f.h, RotationBlocksF: lane l of block b is bone 8 b + l).
 //
-// Sines and cosines: each angle reduced exactly (Sterbenz) to r ∈ [−45°, 45°] by the nearest
-// multiple q of 90°, then polynomials in r (radians) on [−π/4, π/4] (truncation below 2e-9) and
-// the quadrant q mod 4. Angles of any size (keys are never wrapped) up to about 3e8 degrees.
+// Sines and cosines: each angle reduced exactly (two Sterbenz subtractions) to r ∈ [−45°, 45°] by
+// the nearest multiple q of 90°, then polynomials in r (radians) on [−π/4, π/4] (truncation below
+// 2e-9) and the quadrant q mod 4. Exact reduction for angles up to about 5.8e7°; callers take the
+// whole turns out of angles in double first (a float angle of thousands of degrees has lost its
+// fraction: 1.2e-4° at 2048°).
 //
 // Precision: every entry within 1e-6 of EulerAnglesToRotation of the same (float) angles
-// (measured 8.9e-8 over ±720°; the sines and cosines 9.1e-8).
+// (measured 6.2e-8 over ±720°; the sines and cosines 8.1e-8, up to 5e7°).
 #pragma once
 
 #include <span>

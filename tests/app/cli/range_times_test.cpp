@@ -18,13 +18,16 @@ std::string Why(const std::string& text) {
 }
 
 // Quarters of a second from 0 to 1 (both ends); a step that does not reach END stops before it;
-// 0.1 × 3 (0.30000000000000004 in double) ends exactly at END; START = END is one sample.
+// END on the grid ends the range exactly, whichever way k × STEP rounds; START = END is one
+// sample.
 TEST(RangeTimes, StepsFromStartToEnd) {
   EXPECT_EQ(Times("0:1:0.25"), (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));
   const std::vector<double> thirds = Times("0:1:0.3");
   ASSERT_EQ(thirds.size(), 4u);
   EXPECT_DOUBLE_EQ(thirds[3], 0.9);
-  EXPECT_EQ(Times("0:0.3:0.1").back(), 0.3);
+  EXPECT_EQ(Times("0:0.3:0.1").back(), 0.3);  // 3 × 0.1 overshoots 0.3 in double
+  EXPECT_EQ(Times("0:0.9:0.3").back(), 0.9);  // 3 × 0.3 falls short of 0.9
+  EXPECT_EQ(Times("0.1:1.0:0.3").back(), 1.0);
   EXPECT_EQ(Times("-1:-1:5"), (std::vector<double>{-1}));
   EXPECT_EQ(Times("0:10:0.001").size(), 10001u);
 }

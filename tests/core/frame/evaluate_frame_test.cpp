@@ -184,6 +184,37 @@ TEST(EvaluateFrame, TheCompiledClipIsWithinTheContractOfTheDoubleFrame) {
   }
 }
 
+// Keys wound many turns (a spinning root: thousands of degrees, never wrapped): the float path
+// takes the whole turns out in double before rounding to float, so the transforms stay within
+// the float contract, from a compiled clip and from a given pose; the angles written are within
+// the compiled tracks' contract (1e-6 × (1° + the largest |key angle|)).
+TEST(EvaluateFrame, AnglesOfManyTurnsStayWithinTheContract) {
+  const rig::Rig rig = testing::MakeDenseRig(6, 40, 50, 2);
+  animation::Clip clip;
+  for (int b = 0; b < rig.skeleton.size(); ++b) {
+    clip.tracks.push_back({.bone = b,
+                           .keys = {{.time = 0, .xzx = Vec3(5000.3 + b, -7200.7, 3601.1)},
+                                    {.time = 1, .xzx = Vec3(5470.9, -6830.2 - 90 * b, 3960.4)},
+                                    {.time = 2, .xzx = Vec3(5020.1, -7150.6, 4299.8 + b)}}});
+  }
+  const FloatRig prepared = MakeFloatRig(rig);
+  const animation::CompiledClip compiled(clip, rig.skeleton.size());
+  animation::ClipCursors cursors;
+  const FrameOptions options{.skin = true, .float_kernels = true};
+  for (double t : {0.0, 0.37, 1.0, 1.61, 2.0}) {
+    const Frame d = EvaluateFrame(rig, clip, t, {.skin = true});
+    const Frame f = EvaluateFrame(rig, clip, compiled, &cursors, t, options, &prepared);
+    const Frame p = EvaluatePose(rig, d.xzx, Vec3::Zero(), options, &prepared);
+    EXPECT_LE(RelativeTransformError(rig, d, f), 1e-6) << t;
+    EXPECT_LE(RelativeTransformError(rig, d, p), 1e-6) << t;
+    double angle_error = 0;
+    for (size_t b = 0; b < d.xzx.size(); ++b) {
+      angle_error = std::max(angle_error, (f.xzx[b] - d.xzx[b]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(angle_error, 1e-6 * (1 + 7200.7)) << t;
+  }
+}
+
 // Quaternion tracks (Fox's clip, imported from glTF) go from their sampled quaternion straight
 // to the rotation: at 201 times in playback order, transforms and vertices within the float
 // contract of the double frame (which samples angles through RotationToEulerAngles and back).

@@ -29,12 +29,13 @@ TEST(SinCosDegrees, QuadrantsAreExactAndThirtyDegreesIsAHalf) {
   EXPECT_NEAR(c[7], std::sqrt(3.0) / 2, 6e-8);
 }
 
-// 80,000 random angles over ±720° and 8,000 over ±1e5°: within 1e-6 of the double sine and
-// cosine of the same float angle (quadrant boundaries included, where r is ±45°).
+// 80,000 random angles over ±720°, and 8,000 each over ±1e5° and ±5e7° (where 90 q needs two
+// exact products): within 1e-6 of the double sine and cosine of the same float angle (quadrant
+// boundaries included, where r is ±45°).
 TEST(SinCosDegrees, IsWithinTheContractOfTheDoubleFunctions) {
   std::mt19937 rng(3);
   double worst = 0;
-  for (const double range : {720.0, 1e5}) {
+  for (const double range : {720.0, 1e5, 5e7}) {
     std::uniform_real_distribution<float> u(static_cast<float>(-range), static_cast<float>(range));
     for (int i = 0; i < (range < 1000 ? 10000 : 1000); ++i) {
       Float8 d;
