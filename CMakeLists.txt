@@ -16,6 +16,23 @@ option(MARIONETTE_BUILD_APP "Build the marionette executable (needs GLFW, ImGui,
 option(MARIONETTE_BUILD_TESTS "Build the tests" ON)
 option(MARIONETTE_BUILD_BENCH "Build the benchmarks" ON)
 option(MARIONETTE_FUZZ "Build the libFuzzer harnesses of the file readers (clang only)" OFF)
+option(MARIONETTE_PCH "Precompile Eigen's (and the tests' GoogleTest) headers per target" ON)
+
+# Eigen's headers take about 1.7 s of each translation unit's 4.4 (and with GoogleTest 2.4 s of a
+# test's 4.1): precompiled once per target, a clean build takes about a third less time.
+set(MARIONETTE_PCH_HEADERS <Eigen/Core> <Eigen/Geometry>)
+function(marionette_precompile target)
+  if(MARIONETTE_PCH)
+    target_precompile_headers(${target} PRIVATE ${MARIONETTE_PCH_HEADERS} ${ARGN})
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      # With the headers precompiled, GCC 12 at -O3 reports false -Wstringop-overflow, -overread and
+      # -Warray-bounds inside std::string's own memcpy wherever a string literal is pushed into a
+      # vector (GCC bugs 105651, 106199; fixed in 13). clang's stage of .ci/run keeps both checks.
+      target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread
+        -Wno-array-bounds)
+    endif()
+  endif()
+endfunction()
 
 set(MARIONETTE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

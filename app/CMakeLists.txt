@@ -10,6 +10,7 @@ target_include_directories(marionette_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_app_lib PUBLIC marionette_core marionette_gui_deps marionette_shaders
   CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(marionette_app_lib PRIVATE ${MARIONETTE_WARNINGS})
+marionette_precompile(marionette_app_lib)
 target_compile_definitions(marionette_app_lib PRIVATE
   MARIONETTE_DEFAULT_CHARACTER="${MARIONETTE_DEFAULT_CHARACTER}")
 

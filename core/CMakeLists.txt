@@ -6,6 +6,7 @@ target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_core PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 target_compile_options(marionette_core PRIVATE ${MARIONETTE_WARNINGS})
+marionette_precompile(marionette_core)
 # No code reads errno after a math function; without the errno path sqrt vectorises (the float
 # kernels renormalise 8 normals at once). Results are the same IEEE operations.
 target_compile_options(marionette_core PRIVATE -fno-math-errno)

@@ -26,6 +26,7 @@ if(MARIONETTE_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
   list(APPEND MARIONETTE_TEST_OPTIMISATION $<$<CONFIG:Release>:-Wno-uninitialized>)
 endif()
 target_compile_options(marionette_core_tests PRIVATE ${MARIONETTE_WARNINGS} ${MARIONETTE_TEST_OPTIMISATION})
+marionette_precompile(marionette_core_tests <gtest/gtest.h>)
 target_compile_definitions(marionette_core_tests PRIVATE
   MARIONETTE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -57,6 +58,7 @@ if(MARIONETTE_BUILD_APP)
       GTest::gtest_main nlohmann_json::nlohmann_json)
     target_compile_options(marionette_app_tests PRIVATE ${MARIONETTE_WARNINGS}
       ${MARIONETTE_TEST_OPTIMISATION})
+    marionette_precompile(marionette_app_tests <gtest/gtest.h>)
     target_compile_definitions(marionette_app_tests PRIVATE
       MARIONETTE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
       MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
