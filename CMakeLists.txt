@@ -19,7 +19,8 @@ option(MARIONETTE_FUZZ "Build the libFuzzer harnesses of the file readers (clang
 option(MARIONETTE_PCH "Precompile Eigen's (and the tests' GoogleTest) headers per target" ON)
 
 # Eigen's headers take about 1.7 s of each translation unit's 4.4 (and with GoogleTest 2.4 s of a
-# test's 4.1): precompiled once per target, a clean build takes about a third less time.
+# test's 4.1): precompiled once per target, the first stage of .ci/run (clean build and tests)
+# went from 1036 s to 597 s.
 set(MARIONETTE_PCH_HEADERS <Eigen/Core> <Eigen/Geometry>)
 function(marionette_precompile target)
   if(MARIONETTE_PCH)

@@ -217,6 +217,14 @@ void PlayCompiled(const std::vector<animation::CompiledTrack>& compiled, int fra
   }
 }
 
+// Every track of `clip` at t by the hinted double SampleTrack (*hints: one per track) into *xzx.
+void SampleHinted(const animation::Clip& clip, double t, std::vector<size_t>* hints,
+                  std::vector<Vec3>* xzx) {
+  for (size_t b = 0; b < clip.tracks.size(); ++b) {
+    (*xzx)[b] = animation::SampleTrack(clip.tracks[b], t, &(*hints)[b]);
+  }
+}
+
 // Paired (bench/paired_timing.h): one playback of the clip, frame by frame, with the hinted
 // double SampleTrack against CompiledTrack with a cursor per track (compiled once, outside the
 // loop, as the editor compiles a clip after an edit). Angle tracks give angles on both sides.
@@ -231,9 +239,7 @@ void BM_PairedPlayback(benchmark::State& state, Curve curve) {
       [&] {
         std::vector<size_t> hints(kBones, 0);
         for (int f = 0; f < frames; ++f) {
-          for (size_t b = 0; b < kBones; ++b) {
-            xzx[b] = animation::SampleTrack(clip.tracks[b], f * kFrame, &hints[b]);
-          }
+          SampleHinted(clip, f * kFrame, &hints, &xzx);
           benchmark::DoNotOptimize(xzx.data());
         }
       },
@@ -339,9 +345,7 @@ void BM_PairedPosedPlayback(benchmark::State& state) {
       [&] {
         std::vector<size_t> hints(kBones, 0);
         for (int f = 0; f < frames; ++f) {
-          for (size_t b = 0; b < kBones; ++b) {
-            xzx[b] = animation::SampleTrack(clip.tracks[b], f * kFrame, &hints[b]);
-          }
+          SampleHinted(clip, f * kFrame, &hints, &xzx);
           kinematics::ForwardKinematics(skeleton, kinematics::PoseFromEulerAngles(xzx),
                                         &transforms);
           benchmark::DoNotOptimize(transforms.data());

@@ -204,7 +204,7 @@ bool EditorApp::Frame(double elapsed_seconds) {
     smoothed_frame_ms_ =
         smoothed_frame_ms_ == 0 ? frame_ms : 0.9 * smoothed_frame_ms_ + 0.1 * frame_ms;
   }
-  ++(drawn ? frames_drawn_ : frames_skipped_);
+  if (drawn) ++frames_drawn_;
   return !quit_;
 }
 

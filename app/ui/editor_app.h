@@ -56,10 +56,9 @@ class EditorApp : private FileFlowHost {
   const std::map<std::string, ImVec2>& recovery_buttons() const { return recovery_buttons_; }
   const ViewOptions& view() const { return view_; }
   const BreakdownTool& breakdown() const { return breakdown_; }
-  // Frames drawn and presented, and frames skipped because they would have drawn what was on
-  // screen (FrameChange), since the start.
+  // Frames drawn and presented since the start (a frame that would draw what is on screen is
+  // not: FrameChange).
   long frames_drawn() const { return frames_drawn_; }
-  long frames_skipped() const { return frames_skipped_; }
 
  private:
   EditorApp() : flow_(this) {}
@@ -120,7 +119,7 @@ class EditorApp : private FileFlowHost {
   bool frame_on_first_draw_ = true;
   double smoothed_frame_ms_ = 0;
   FrameChange frame_change_;  // skips frames that would draw what is on screen
-  long frames_drawn_ = 0, frames_skipped_ = 0;
+  long frames_drawn_ = 0;
   std::string title_;
 };
 

@@ -1,6 +1,7 @@
 #include "core/animation/compiled_track.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "core/animation/key_handles.h"
@@ -148,9 +149,7 @@ uint32_t CompiledTrack::Find(double t, uint32_t cursor) const {
   return static_cast<uint32_t>(after - times_.begin()) - 1;
 }
 
-Float4 CompiledTrack::Evaluate(const Segment& s, uint32_t k, double u, double t,
-                               Float4* turns) const {
-  *turns = s.turns;
+Float4 CompiledTrack::Evaluate(const Segment& s, double u) const {
   const float x = static_cast<float>(u);
   switch (s.kind) {
     case Kind::kCubic:
@@ -168,11 +167,25 @@ Float4 CompiledTrack::Evaluate(const Segment& s, uint32_t k, double u, double t,
     case Kind::kReference:
       break;
   }
+  assert(false && "a reference segment is sampled by Reference()");
+  return Float4{};
+}
+
+Vec4 CompiledTrack::Reference(uint32_t k, double t) const {
   size_t hint = k;  // the segment is known: the reference finds it in O(1)
   const Vec3 angles = SampleTrack(reference_, t, &hint);
-  const Vec4 v(angles.x(), angles.y(), angles.z(), 0), n = Turns(v);
-  *turns = ToFloat4(n);
-  return ToFloat4(Vec4(v - n));
+  return Vec4(angles.x(), angles.y(), angles.z(), 0);
+}
+
+Float4 CompiledTrack::Sample(double t, uint32_t* cursor) const {
+  if (times_.empty()) return quaternion_ ? Float4{0, 0, 0, 1} : Float4{};
+  if (!(t > times_.front())) return first_ + first_turns_;  // also catches NaN t
+  if (t >= times_.back()) return last_ + last_turns_;
+  const uint32_t k = Find(t, *cursor);
+  *cursor = k;
+  const Segment& s = segments_[k];
+  if (s.kind == Kind::kReference) return ToFloat4(Reference(k, t));
+  return Evaluate(s, (t - times_[k]) * s.inverse_duration) + s.turns;
 }
 
 Float4 CompiledTrack::Sample(double t, uint32_t* cursor, Float4* turns) const {
@@ -189,13 +202,13 @@ Float4 CompiledTrack::Sample(double t, uint32_t* cursor, Float4* turns) const {
   const uint32_t k = Find(t, *cursor);
   *cursor = k;
   const Segment& s = segments_[k];
-  return Evaluate(s, k, (t - times_[k]) * s.inverse_duration, t, turns);
-}
-
-Float4 CompiledTrack::Sample(double t, uint32_t* cursor) const {
-  Float4 turns;
-  const Float4 v = Sample(t, cursor, &turns);
-  return v + turns;
+  if (s.kind == Kind::kReference) {
+    const Vec4 v = Reference(k, t), n = Turns(v);
+    *turns = ToFloat4(n);
+    return ToFloat4(Vec4(v - n));
+  }
+  *turns = s.turns;
+  return Evaluate(s, (t - times_[k]) * s.inverse_duration);
 }
 
 }  // namespace marionette::animation

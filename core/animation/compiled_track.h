@@ -58,7 +58,10 @@ class CompiledTrack {
   };
 
   uint32_t Find(double t, uint32_t cursor) const;
-  Float4 Evaluate(const Segment& s, uint32_t k, double u, double t, Float4* turns) const;
+  // Segment s (not kReference) at u ∈ [0, 1]: angles less s.turns, or the quaternion.
+  Float4 Evaluate(const Segment& s, double u) const;
+  // The reference sampler's angles in segment k at t (a kReference segment), in double.
+  Vec4 Reference(uint32_t k, double t) const;
 
   bool quaternion_ = false;
   std::vector<double> times_;      // #keys

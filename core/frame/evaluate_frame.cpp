@@ -43,18 +43,15 @@ void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::RotationBlocksF* r
   const int n = rig->skeleton.size();
   assert(compiled_clip->bone_count() == n && "compiled for another skeleton");
   animation::ClipCursors own;
-  animation::ClipCursors* c = cursors;
-  if (c == nullptr || static_cast<int>(c->size()) != n) {
-    c = cursors != nullptr ? cursors : &own;
-    c->assign(static_cast<size_t>(n), 0);
-  }
+  animation::ClipCursors& c = cursors != nullptr ? *cursors : own;
+  if (static_cast<int>(c.size()) != n) c.assign(static_cast<size_t>(n), 0);
   // Rotations from the angles less their whole turns (float resolves those to 1e-5°, whatever
   // the keys' winding); the angles written are their sum, in double.
   std::vector<Float4> samples(static_cast<size_t>(n)), turns(static_cast<size_t>(n)),
       angles(static_cast<size_t>(n));
   for (int b = 0; b < n; ++b) {
     const size_t i = static_cast<size_t>(b);
-    samples[i] = compiled_clip->Sample(b, time, &(*c)[i], &turns[i]);
+    samples[i] = compiled_clip->Sample(b, time, &c[i], &turns[i]);
     if (!compiled_clip->quaternion(b)) angles[i] = samples[i];
   }
   kinematics::EulerAnglesToRotationsF(angles, rotations);  // quaternion bones: 0°, set below

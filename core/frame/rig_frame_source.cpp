@@ -31,11 +31,10 @@ const FloatRig* RigFrameSource::PreparedFloatRig(const FrameOptions& options) co
   // Packed with the skin only when the first call skins (`eval --no-vertices` never does).
   std::call_once(float_once_, [this, &options] {
     float_rig_ = std::make_unique<FloatRig>(MakeFloatRig(rig_, options.skin));
-    float_rig_skinned_ = options.skin;
     compiled_clip_ = std::make_unique<animation::CompiledClip>(clip_, rig_.skeleton.size());
   });
   // A later call that skins a rig prepared without its skin: the job prepares its own.
-  if (options.skin && !float_rig_skinned_) return nullptr;
+  if (options.skin && float_rig_->skin.vertex_count != rig_.mesh.vertex_count()) return nullptr;
   return float_rig_.get();
 }
 

@@ -42,7 +42,6 @@ class RigFrameSource final : public FrameSource {
   std::vector<Vec3> rest_pose_;
   mutable std::once_flag float_once_;
   mutable std::unique_ptr<FloatRig> float_rig_;
-  mutable bool float_rig_skinned_ = false;  // float_rig_ has the skin packed
   mutable std::unique_ptr<animation::CompiledClip> compiled_clip_;
 };
 

@@ -20,15 +20,15 @@ const std::vector<GhostPose>& OnionSkin::Ghosts(const edit::Document& document, 
   ghosts_.clear();
   // Sampling and forward kinematics by the float kernels (compiled_clip.h,
   // forward_kinematics_f.h): the ghosts' transforms go to the GPU in float anyway.
-  const frame::FloatRig skeleton = frame::MakeFloatRig(document.rig(), /*with_skin=*/false);
   const animation::Clip& clip = document.state().clip;
   if (compiled_revision_ != document.revision()) {
+    skeleton_ = frame::MakeFloatRig(document.rig(), /*with_skin=*/false);
     compiled_ = animation::CompiledClip(clip, document.bone_count());
     compiled_revision_ = document.revision();
   }
   for (const double t : times) {
     ghosts_.push_back({t, frame::EvaluateFrame(document.rig(), clip, compiled_, nullptr, t,
-                                               {.float_kernels = true}, &skeleton)
+                                               {.float_kernels = true}, &skeleton_)
                               .transforms});
   }
   revision_ = document.revision();

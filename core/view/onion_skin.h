@@ -10,6 +10,7 @@
 #include "core/animation/track.h"
 #include "core/base/math_types.h"
 #include "core/edit/document.h"
+#include "core/frame/float_rig.h"
 
 namespace marionette::view {
 
@@ -28,8 +29,9 @@ class OnionSkin {
 
  private:
   std::optional<uint64_t> revision_;  // nothing: not computed yet
-  // The clip compiled at compiled_revision_ (the ghosts' times change during playback, the clip
-  // only with an edit).
+  // The float skeleton and the clip compiled at compiled_revision_ (the ghosts' times change
+  // during playback, the document only with an edit).
+  frame::FloatRig skeleton_;
   animation::CompiledClip compiled_;
   std::optional<uint64_t> compiled_revision_;
   std::vector<double> times_;
