@@ -103,14 +103,12 @@ struct BlockMatrices {
     }
   }
   // The linear part applied to the lanes of v, plus the translation when `point`.
-  Lanes3 Apply(const Lanes3& v, bool point) const {
-    Lanes3 r;
-    Float8* out[3] = {&r.x, &r.y, &r.z};
-    for (int i = 0; i < 3; ++i) {
+  EIGEN_ALWAYS_INLINE Lanes3 Apply(const Lanes3& v, bool point) const {
+    const auto row = [&](int i) {
       const Float8 linear = m[0][i] * v.x + m[1][i] * v.y + m[2][i] * v.z;
-      *out[i] = point ? linear + m[3][i] : linear;
-    }
-    return r;
+      return point ? linear + m[3][i] : linear;
+    };
+    return Lanes3{row(0), row(1), row(2)};
   }
 };
 
@@ -131,13 +129,19 @@ inline void StoreRows(const Lanes3& v, int count, float* out) {
   const Float8 a0 = __builtin_shufflevector(v.x, v.y, 0, 8, 0, 1, 9, 0, 2, 10);
   const Float8 a1 = __builtin_shufflevector(v.x, v.y, 0, 3, 11, 0, 4, 12, 0, 5);
   const Float8 a2 = __builtin_shufflevector(v.x, v.y, 13, 0, 6, 14, 0, 7, 15, 0);
-  const Float8 rows[3] = {__builtin_shufflevector(a0, v.z, 0, 1, 8, 3, 4, 9, 6, 7),
-                          __builtin_shufflevector(a1, v.z, 10, 1, 2, 11, 4, 5, 12, 7),
-                          __builtin_shufflevector(a2, v.z, 0, 13, 2, 3, 14, 5, 6, 15)};
-  if (count == kSkinBlock) {
-    std::memcpy(out, rows, sizeof(rows));  // a constant size: inlined as three stores
-  } else {
-    std::memcpy(out, rows, sizeof(float) * 3 * static_cast<size_t>(count));
+  const Float8 r0 = __builtin_shufflevector(a0, v.z, 0, 1, 8, 3, 4, 9, 6, 7);
+  const Float8 r1 = __builtin_shufflevector(a1, v.z, 10, 1, 2, 11, 4, 5, 12, 7);
+  const Float8 r2 = __builtin_shufflevector(a2, v.z, 0, 13, 2, 3, 14, 5, 6, 15);
+  if (count == kSkinBlock) {  // three vector stores
+    std::memcpy(out, &r0, sizeof(Float8));
+    std::memcpy(out + kSkinBlock, &r1, sizeof(Float8));
+    std::memcpy(out + 2 * kSkinBlock, &r2, sizeof(Float8));
+    return;
+  }
+  for (int l = 0; l < count; ++l) {  // lane by lane: no library call to clobber the registers
+    out[3 * l] = v.x[l];
+    out[3 * l + 1] = v.y[l];
+    out[3 * l + 2] = v.z[l];
   }
 }
 

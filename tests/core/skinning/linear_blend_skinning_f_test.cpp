@@ -85,7 +85,7 @@ TEST(LinearBlendSkinningF, TheBlockRangeWritesOnlyItsVertices) {
 TEST(LinearBlendSkinningF, MatchesTheDoubleKernelWithinItsContract) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(-1, 1);
-  const int count = 1000, bone_count = 30;
+  const int count = 1003, bone_count = 30;  // a short last block
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(count, bone_count);
   for (int v = 0; v < count; ++v) {
     for (int k = 0; k < v % 10; ++k) dense(v, (v * 7 + k * 3) % bone_count) = unit(rng) + 0.3;
