@@ -177,12 +177,16 @@ Vec4 CompiledTrack::Reference(uint32_t k, double t) const {
   return Vec4(angles.x(), angles.y(), angles.z(), 0);
 }
 
-Float4 CompiledTrack::Sample(double t, uint32_t* cursor) const {
+Float4 CompiledTrack::SampleAnywhere(double t, uint32_t* cursor) const {
   if (times_.empty()) return quaternion_ ? Float4{0, 0, 0, 1} : Float4{};
   if (!(t > times_.front())) return first_ + first_turns_;  // also catches NaN t
   if (t >= times_.back()) return last_ + last_turns_;
   const uint32_t k = Find(t, *cursor);
   *cursor = k;
+  return SampleSegment(k, t);
+}
+
+Float4 CompiledTrack::SampleSegment(uint32_t k, double t) const {
   const Segment& s = segments_[k];
   if (s.kind == Kind::kReference) return ToFloat4(Reference(k, t));
   return Evaluate(s, (t - times_[k]) * s.inverse_duration) + s.turns;

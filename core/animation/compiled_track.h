@@ -57,6 +57,9 @@ class CompiledTrack {
     Kind kind = Kind::kCubic;
   };
 
+  // Sample() in segment k (t inside it), and anywhere else.
+  Float4 SampleSegment(uint32_t k, double t) const;
+  Float4 SampleAnywhere(double t, uint32_t* cursor) const;
   uint32_t Find(double t, uint32_t cursor) const;
   // Segment s (not kReference) at u ∈ [0, 1]: angles less s.turns, or the quaternion.
   Float4 Evaluate(const Segment& s, double u) const;
@@ -70,5 +73,16 @@ class CompiledTrack {
   Float4 first_turns_{}, last_turns_{};
   Track reference_;  // kept only when a segment is kReference
 };
+
+// Inline for playback: t in the cursor's segment goes straight to SampleSegment (no end checks,
+// no search), other times to SampleAnywhere. The arithmetic stays out of line, so every caller
+// gets the same bits whatever its translation unit's floating-point contraction.
+inline Float4 CompiledTrack::Sample(double t, uint32_t* cursor) const {
+  const uint32_t k = *cursor;
+  if (k + 1 < times_.size() && times_[k] <= t && t < times_[k + 1]) {  // false for a NaN t
+    return SampleSegment(k, t);
+  }
+  return SampleAnywhere(t, cursor);
+}
 
 }  // namespace marionette::animation
