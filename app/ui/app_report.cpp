@@ -109,6 +109,7 @@ void WriteMembers(EditorApp& app, io::JsonWriter* json) {
   json->Key("skinning").String(skinning::SkinningMethodName(editor.skinning));
   json->Key("modal").String(app.OpenModal()).Key("playhead").Number(editor.timeline().playhead());
   json->Key("frames_drawn").Int(app.frames_drawn());
+  json->Key("frames_partial").Int(app.frames_partial());
   json->Key("frame_number").Int(editor.timeline().CurrentFrame(document.state().range));
   const Mat3 axes = app.viewport().camera().Orientation();  // columns: right, up, back (world)
   json->Key("camera").BeginObject().Key("right").Vec3(axes.col(0)).Key("up").Vec3(axes.col(1));

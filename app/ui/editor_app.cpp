@@ -72,8 +72,12 @@ Result<std::unique_ptr<EditorApp>> EditorApp::Create(GLFWwindow* window,
   // An exposed window shows none of the last presented frame: the next frame is drawn in full.
   glfwSetWindowUserPointer(window, app.get());
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {
-    static_cast<EditorApp*>(glfwGetWindowUserPointer(w))->frame_change_.Invalidate();
+    EditorApp* exposed = static_cast<EditorApp*>(glfwGetWindowUserPointer(w));
+    exposed->frame_change_.Invalidate();
+    exposed->redraw_.Invalidate();
   });
+  app->redraw_ = PartialRedraw(
+      PartialRedraw::SuitsRenderer(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
   io::RemoveStaleTemporaries(app->editor_->document().path());  // a save killed midway
   app->StartAutosave();
   return app;
@@ -187,10 +191,13 @@ bool EditorApp::Frame(double elapsed_seconds) {
   const render::SceneFrame scene =
       viewport_->Scene(*editor_, view_, framebuffer.scale, framebuffer.height);
   // Nothing changed on screen (nothing plays, nothing moves): nothing is drawn.
-  const bool drawn = frame_change_.Differs(FrameBytes(scene, framebuffer));
+  std::string scene_bytes = SceneBytes(scene, framebuffer);
+  std::string bytes = scene_bytes;
+  AppendDrawDataBytes(*ImGui::GetDrawData(), &bytes);
+  const bool drawn = frame_change_.Differs(std::move(bytes));
   if (drawn) {
-    viewport_->Draw(scene);
-    PresentPlatformFrame(window_, framebuffer);
+    Present(scene, framebuffer, scene_bytes != presented_scene_);
+    presented_scene_ = std::move(scene_bytes);
   }
   RunAutosave();
   SetWindowTitle(
@@ -208,11 +215,10 @@ bool EditorApp::Frame(double elapsed_seconds) {
   return !quit_;
 }
 
-std::string EditorApp::FrameBytes(const render::SceneFrame& scene,
+std::string EditorApp::SceneBytes(const render::SceneFrame& scene,
                                   const FramebufferSize& framebuffer) const {
   std::string bytes;
   render::AppendSceneFrameBytes(scene, &bytes);
-  AppendDrawDataBytes(*ImGui::GetDrawData(), &bytes);
   // Another viewport has another mesh; a new revision may have new weights or a new rig.
   for (const uint64_t v :
        {viewport_->id(), editor_->document().revision(), static_cast<uint64_t>(framebuffer.width),
@@ -220,6 +226,27 @@ std::string EditorApp::FrameBytes(const render::SceneFrame& scene,
     bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
   return bytes;
+}
+
+void EditorApp::Present(const render::SceneFrame& scene, const FramebufferSize& framebuffer,
+                        bool scene_changed) {
+  if (framebuffer.width != presented_width_ || framebuffer.height != presented_height_) {
+    redraw_.Invalidate();  // a new back buffer keeps nothing
+    presented_width_ = framebuffer.width;
+    presented_height_ = framebuffer.height;
+  }
+  // The 3D view's area in display coordinates (the scene's is in framebuffer pixels, y up).
+  const float scale = static_cast<float>(framebuffer.scale);
+  const DamageRect view{std::floor(scene.x / scale),
+                        std::floor((framebuffer.height - scene.y - scene.height) / scale),
+                        std::ceil((scene.x + scene.width) / scale),
+                        std::ceil((framebuffer.height - scene.y) / scale)};
+  const PartialRedraw::Plan plan = redraw_.Begin(*ImGui::GetDrawData(), scene_changed, view);
+  if (plan.nothing()) return;  // the screen already shows it
+  if (plan.whole || plan.view) viewport_->Draw(scene);
+  DrawPlatformUi(framebuffer, plan.whole ? nullptr : &plan.ui);
+  redraw_.Stamp();
+  SwapPlatformBuffers(window_);
 }
 
 void EditorApp::DrawPanels() {

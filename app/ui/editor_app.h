@@ -18,6 +18,7 @@
 #include "app/ui/file_browser.h"
 #include "app/ui/file_flow.h"
 #include "app/ui/frame_change.h"
+#include "app/ui/partial_redraw.h"
 #include "app/ui/platform_frame.h"
 #include "app/ui/recent_files.h"
 #include "app/ui/recovery_prompt.h"
@@ -59,6 +60,8 @@ class EditorApp : private FileFlowHost {
   // Frames drawn and presented since the start (a frame that would draw what is on screen is
   // not: FrameChange).
   long frames_drawn() const { return frames_drawn_; }
+  // Frames drawn only in part (partial_redraw.h).
+  long frames_partial() const { return redraw_.partial_frames(); }
 
  private:
   EditorApp() : flow_(this) {}
@@ -86,9 +89,12 @@ class EditorApp : private FileFlowHost {
   void DrawShortcutsWindow();
   void DrawAboutWindow();
   void RunBreakdown();
-  // What this frame draws, as bytes for frame_change_: the scene, the UI's draw data, the
-  // viewport, the document's revision and the framebuffer's size.
-  std::string FrameBytes(const render::SceneFrame& scene, const FramebufferSize& framebuffer) const;
+  // What this frame's 3D view draws, as bytes: the scene, the viewport, the document's revision
+  // and the framebuffer's size (with the UI's draw data, frame_change_'s bytes).
+  std::string SceneBytes(const render::SceneFrame& scene, const FramebufferSize& framebuffer) const;
+  // Draws the frame (what redraw_ plans of it) and swaps the buffers.
+  void Present(const render::SceneFrame& scene, const FramebufferSize& framebuffer,
+               bool scene_changed);
 
   // FileFlowHost: what the file flow does to the document and the window.
   bool Dirty() const override { return editor_->dirty(); }
@@ -118,7 +124,10 @@ class EditorApp : private FileFlowHost {
   bool quit_ = false;
   bool frame_on_first_draw_ = true;
   double smoothed_frame_ms_ = 0;
-  FrameChange frame_change_;  // skips frames that would draw what is on screen
+  FrameChange frame_change_;     // skips frames that would draw what is on screen
+  PartialRedraw redraw_{false};  // redraws only what changed, on a software rasteriser
+  std::string presented_scene_;  // SceneBytes of the presented frame
+  int presented_width_ = 0, presented_height_ = 0;  // its framebuffer
   long frames_drawn_ = 0;
   std::string title_;
 };

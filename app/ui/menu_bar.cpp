@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/ui/panel_window.h"
 #include "core/base/printable_text.h"
 
 namespace marionette::app {
@@ -166,6 +167,10 @@ MenuChoice DrawMenuBar(edit::Editor* editor, ViewOptions* view, const RecentFile
                        const std::vector<edit::RecoveryEntry>& recoveries) {
   MenuChoice choice;
   if (!ImGui::BeginMainMenuBar()) return choice;
+  // Its border's anti-aliased edge blends with what lies under the bar: a cleared background,
+  // as under the panels, so every frame draws the same pixels there.
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  NotePanelArea(pos, ImVec2(pos.x + size.x, pos.y + size.y));
   FileMenu(recent, recoveries, &choice);
   EditMenu(editor, &choice);
   KeyMenu(editor, view, &choice);

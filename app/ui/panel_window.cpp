@@ -2,6 +2,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -21,23 +22,30 @@ std::vector<PanelArea>& Panels() {
 
 void BeginPanelFrame() { Panels().clear(); }
 
+void NotePanelArea(const ImVec2& min, const ImVec2& max) { Panels().push_back({min, max}); }
+
 bool BeginPanelWindow(const char* name, const ImVec2& pos, const ImVec2& size,
                       ImGuiWindowFlags extra_flags) {
   ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
   ImGui::SetNextWindowSize(size, ImGuiCond_Always);
-  Panels().push_back({pos, ImVec2(pos.x + size.x, pos.y + size.y)});
+  NotePanelArea(pos, ImVec2(pos.x + size.x, pos.y + size.y));
   return ImGui::Begin(name, nullptr, kPanelWindowFlags | extra_flags);
 }
 
-void ClearPanelBackgrounds(int framebuffer_height, float scale) {
+void ClearPanelBackgrounds(int framebuffer_height, float scale, const ImVec4* within) {
   const ImVec4 color = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
   glClearColor(color.x, color.y, color.z, 1.0F);
   glEnable(GL_SCISSOR_TEST);
   for (const PanelArea& area : Panels()) {
-    const int x0 = static_cast<int>(std::floor(area.min.x * scale));
-    const int x1 = static_cast<int>(std::ceil(area.max.x * scale));
-    const int y0 = static_cast<int>(std::floor(area.min.y * scale));
-    const int y1 = static_cast<int>(std::ceil(area.max.y * scale));
+    ImVec2 min = area.min, max = area.max;
+    if (within != nullptr) {
+      min = ImVec2(std::max(min.x, within->x), std::max(min.y, within->y));
+      max = ImVec2(std::min(max.x, within->z), std::min(max.y, within->w));
+    }
+    const int x0 = static_cast<int>(std::floor(min.x * scale));
+    const int x1 = static_cast<int>(std::ceil(max.x * scale));
+    const int y0 = static_cast<int>(std::floor(min.y * scale));
+    const int y1 = static_cast<int>(std::ceil(max.y * scale));
     if (x1 <= x0 || y1 <= y0) continue;
     glScissor(x0, framebuffer_height - y1, x1 - x0, y1 - y0);
     glClear(GL_COLOR_BUFFER_BIT);

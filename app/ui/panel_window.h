@@ -20,13 +20,18 @@ inline constexpr ImGuiWindowFlags kPanelWindowFlags =
 bool BeginPanelWindow(const char* name, const ImVec2& pos, const ImVec2& size,
                       ImGuiWindowFlags extra_flags = 0);
 
+// Notes an area that ClearPanelBackgrounds clears with the panels, for a window of Dear ImGui's
+// own drawing (the main menu bar) whose edges are blended over what lies beneath.
+void NotePanelArea(const ImVec2& min, const ImVec2& max);
+
 // Forgets the panels of the last frame (a frame that is not drawn never clears them). Call at
 // the start of every frame, before the first BeginPanelWindow.
 void BeginPanelFrame();
 
 // Clears the area of every panel begun this frame to the style's window colour (made opaque), in
 // the bound framebuffer of `framebuffer_height` pixels with `scale` framebuffer pixels per screen
-// pixel. Call after the 3D view, before the UI's draw data.
-void ClearPanelBackgrounds(int framebuffer_height, float scale);
+// pixel; only within the rectangle `within` (screen pixels: x0, y0, x1, y1) when given. Call after
+// the 3D view, before the UI's draw data.
+void ClearPanelBackgrounds(int framebuffer_height, float scale, const ImVec4* within = nullptr);
 
 }  // namespace marionette::app

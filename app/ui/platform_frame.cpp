@@ -5,6 +5,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cstdint>
 
 #include "app/ui/key_queue.h"
@@ -50,11 +51,38 @@ FramebufferSize EndPlatformLayout(GLFWwindow* window) {
   return size;
 }
 
-void PresentPlatformFrame(GLFWwindow* window, const FramebufferSize& framebuffer) {
-  ClearPanelBackgrounds(framebuffer.height, static_cast<float>(framebuffer.scale));
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  glfwSwapBuffers(window);
+void DrawPlatformUi(const FramebufferSize& framebuffer, const std::vector<DamageRect>* within) {
+  ImDrawData* data = ImGui::GetDrawData();
+  const float scale = static_cast<float>(framebuffer.scale);
+  if (within == nullptr) {
+    ClearPanelBackgrounds(framebuffer.height, scale);
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+    return;
+  }
+  std::vector<ImVec4> clips;  // every command's own clip rectangle, restored after each pass
+  for (int n = 0; n < data->CmdListsCount; ++n) {
+    for (const ImDrawCmd& cmd : data->CmdLists[n]->CmdBuffer) clips.push_back(cmd.ClipRect);
+  }
+  for (const DamageRect& r : *within) {
+    const ImVec4 rect(r.x0, r.y0, r.x1, r.y1);
+    ClearPanelBackgrounds(framebuffer.height, scale, &rect);
+    size_t i = 0;
+    for (int n = 0; n < data->CmdListsCount; ++n) {
+      for (ImDrawCmd& cmd : data->CmdLists[n]->CmdBuffer) {
+        const ImVec4& c = clips[i++];
+        cmd.ClipRect = ImVec4(std::max(c.x, rect.x), std::max(c.y, rect.y), std::min(c.z, rect.z),
+                              std::min(c.w, rect.w));
+      }
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+  }
+  size_t i = 0;
+  for (int n = 0; n < data->CmdListsCount; ++n) {
+    for (ImDrawCmd& cmd : data->CmdLists[n]->CmdBuffer) cmd.ClipRect = clips[i++];
+  }
 }
+
+void SwapPlatformBuffers(GLFWwindow* window) { glfwSwapBuffers(window); }
 
 void SetWindowTitle(GLFWwindow* window, const std::string& title, std::string* shown) {
   if (title == *shown) return;

@@ -5,6 +5,9 @@
 #include <GLFW/glfw3.h>
 
 #include <string>
+#include <vector>
+
+#include "app/ui/ui_damage.h"
 
 namespace marionette::app {
 
@@ -17,9 +20,12 @@ struct FramebufferSize {
 void BeginPlatformFrame();
 // Ends the UI layout (ImGui::Render); the framebuffer's size for drawing the 3D view.
 FramebufferSize EndPlatformLayout(GLFWwindow* window);
-// Draws the UI over the 3D view (in the framebuffer EndPlatformLayout measured) and swaps the
-// buffers.
-void PresentPlatformFrame(GLFWwindow* window, const FramebufferSize& framebuffer);
+// Draws the UI over the 3D view (in the framebuffer EndPlatformLayout measured): all of it, or only
+// within the rectangles *within (display coordinates; partial_redraw.h), each a pass of the whole
+// draw data with every clip rectangle cut to it.
+void DrawPlatformUi(const FramebufferSize& framebuffer,
+                    const std::vector<DamageRect>* within = nullptr);
+void SwapPlatformBuffers(GLFWwindow* window);
 
 // Sets the window's title when it differs from *shown (which then holds it).
 void SetWindowTitle(GLFWwindow* window, const std::string& title, std::string* shown);

@@ -83,6 +83,73 @@ TEST_F(EditorEndToEnd, AnIdleEditorDrawsNothingUntilSomethingChanges) {
   EXPECT_GT(Report()["frames_drawn"].get<long>(), idle);
 }
 
+// On llvmpipe the editor redraws only what changed (app/ui/partial_redraw.h). After scrubbing, an
+// IK drag, a selection, menus, the graph editor, the rotate tool, the view toggles and playback,
+// drawn almost all in part, the screen is the frame drawn whole: exposing the window (unmap, map)
+// draws it whole, and not one pixel differs (the bottom row, which holds the partial redraws'
+// stamp in its low bits, left out).
+TEST_F(EditorEndToEnd, APartialRedrawGivesThePixelsOfAWholeOne) {
+  const json report = Report();
+  const json& ruler = report["ruler"];
+  const double frame0 = ruler["frame0_x"].get<double>(), step = ruler["pixels_per_frame"];
+  const auto at = [](double x, double y) {
+    Xdo("mousemove " + std::to_string(static_cast<int>(x)) + " " +
+        std::to_string(static_cast<int>(y)));
+  };
+  at(frame0 + 10 * step, ruler["y"].get<double>());
+  Xdo("click 1");
+  Sleep(300);
+  const json hand = Handle(report, "hand.L");
+  Drag(hand["x"], hand["y"], hand["x"].get<double>() + 36, hand["y"].get<double>() - 70);
+  for (const char* keys : {"alt+o", "alt+t", "Right", "Right", "alt+z", "alt+w"}) {
+    Xdo(std::string("key ") + keys);
+    Sleep(300);
+  }
+  at(90, 170);  // a bone's row in the outliner
+  Xdo("click 1");
+  Sleep(300);
+  at(25, 10);  // File
+  Xdo("click 1");
+  Sleep(300);
+  at(40, 60);
+  Sleep(300);
+  Xdo("key Escape");
+  Sleep(300);
+  Xdo("key ctrl+Tab");  // the graph editor and back
+  Sleep(400);
+  Xdo("key ctrl+Tab");
+  Sleep(400);
+  at(600, 300);
+  Xdo("key r");  // rotate, moved, cancelled
+  Sleep(200);
+  at(650, 330);
+  Sleep(300);
+  Xdo("key Escape");
+  Sleep(300);
+  Xdo("key space");  // play, pause
+  Sleep(800);
+  Xdo("key space");
+  at(640, 450);
+  Sleep(600);
+  const json after = Report();
+  std::printf("frames drawn %ld, in part %ld\n", after["frames_drawn"].get<long>(),
+              after["frames_partial"].get<long>());
+  EXPECT_GT(after["frames_partial"].get<long>(), after["frames_drawn"].get<long>() / 2);
+  const std::string partial = dir_ + "/partial.png", whole = dir_ + "/whole.png";
+  ASSERT_EQ(std::system(("import -window root '" + partial + "'").c_str()), 0);
+  const long drawn = after["frames_drawn"];
+  Xdo("windowunmap --sync " + window_);
+  Sleep(300);
+  Xdo("windowmap --sync " + window_);
+  ASSERT_TRUE(WaitFor([&](const json& r) { return r["frames_drawn"].get<long>() > drawn; }));
+  Sleep(300);
+  EXPECT_EQ(Report()["frames_partial"], after["frames_partial"]);  // the exposed frame: whole
+  ASSERT_EQ(std::system(("import -window root '" + whole + "'").c_str()), 0);
+  const std::string differing =
+      Output("compare -metric AE -crop 1280x799+0+0 '" + partial + "' '" + whole + "' null: 2>&1");
+  EXPECT_EQ(std::atof(differing.c_str()), 0) << differing;
+}
+
 // View ▸ Skinning by its shortcut: with the arm raised (frame 34 of the wave) DQS draws the
 // shoulder differently; Alt+K again gives back the LBS image. A view setting: not an edit.
 TEST_F(EditorEndToEnd, AltKSwitchesTheSkinToDualQuaternionsAndBack) {

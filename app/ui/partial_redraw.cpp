@@ -1,0 +1,83 @@
+#include "app/ui/partial_redraw.h"
+
+#include <glad/gl.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+
+namespace marionette::app {
+namespace {
+
+constexpr int kStampPixels = 4;  // framebuffer pixels (0, 0) to (3, 0)
+
+void ReadStampPixels(uint8_t* rgba) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, kStampPixels, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+}
+
+bool Intersect(const DamageRect& a, const DamageRect& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+}  // namespace
+
+bool PartialRedraw::SuitsRenderer(const char* renderer) {
+  const char* forced = std::getenv("MARIONETTE_FULL_REDRAW");
+  if (forced != nullptr && std::string_view(forced) == "1") return false;
+  if (renderer == nullptr) return false;
+  const std::string_view name(renderer);
+  return name.find("llvmpipe") != std::string_view::npos ||
+         name.find("softpipe") != std::string_view::npos ||
+         name.find("swrast") != std::string_view::npos;
+}
+
+bool PartialRedraw::StampHolds() const {
+  Pixels now{};
+  ReadStampPixels(now.data());
+  return now == stamp_;
+}
+
+PartialRedraw::Plan PartialRedraw::Begin(const ImDrawData& data, bool scene_changed,
+                                         const DamageRect& view) {
+  DrawnUi ui = SnapshotDrawData(data);
+  Plan plan;
+  if (enabled_ && have_last_ && StampHolds()) {
+    if (std::optional<std::vector<DamageRect>> damage = UiDamage(last_ui_, ui)) {
+      plan.whole = false;
+      plan.view = scene_changed;
+      for (const DamageRect& r : *damage) plan.view = plan.view || Intersect(r, view);
+      plan.ui = std::move(*damage);
+      // The UI over the view is drawn again over the view's fresh pixels.
+      if (plan.view) plan.ui.push_back(view);
+      ++partial_frames_;
+    }
+  }
+  last_ui_ = std::move(ui);
+  have_last_ = enabled_;
+  return plan;
+}
+
+void PartialRedraw::Stamp() {
+  if (!enabled_) return;
+  ReadStampPixels(stamp_.data());
+  ++counter_;
+  glDisable(GL_DITHER);
+  glEnable(GL_SCISSOR_TEST);
+  for (int p = 0; p < kStampPixels; ++p) {
+    uint8_t* rgba = stamp_.data() + 4 * p;
+    for (int c = 0; c < 3; ++c) {  // two bits of the counter per colour channel
+      const uint32_t bits = (counter_ >> (2 * (3 * p + c))) & 3u;
+      rgba[c] = static_cast<uint8_t>((rgba[c] & ~3u) | bits);
+    }
+    glScissor(p, 0, 1, 1);
+    glClearColor(rgba[0] / 255.0F, rgba[1] / 255.0F, rgba[2] / 255.0F, rgba[3] / 255.0F);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DITHER);
+}
+
+}  // namespace marionette::app

@@ -1,0 +1,68 @@
+// PartialRedraw: on a software rasteriser (Mesa llvmpipe), a frame redraws only what changed since
+// the last presented frame and keeps the rest of its pixels, which stay in the back buffer after
+// the swap: the 3D view when its scene changed (or when UI over it changed), and the rectangles
+// where the UI's draw data differs (ui_damage.h), the UI drawn again within them over freshly
+// cleared panel backgrounds. The result is the frame drawn whole, pixel for pixel
+// (EditorEndToEnd.APartialRedrawGivesThePixelsOfAWholeOne).
+//
+// OpenGL does not promise that the back buffer keeps the presented frame (GLX has no buffer age
+// here), so the frame checks: just before each swap, Stamp() sets the two low bits of each colour
+// channel of four pixels in the bottom-left corner to a frame counter (invisible: at most 3/255 of
+// a channel), and remembers the four pixels; the next frame is partial only if the back buffer
+// still holds exactly those four. A driver that flips buffers, a resize and an exposed window
+// all fail it, and the frame is drawn whole.
+#pragma once
+
+#include <imgui.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "app/ui/ui_damage.h"
+
+namespace marionette::app {
+
+class PartialRedraw {
+ public:
+  // What a frame that differs from the presented one draws.
+  struct Plan {
+    bool whole = true;           // everything, as without partial redraws
+    bool view = true;            // the 3D view (all of it)
+    std::vector<DamageRect> ui;  // !whole: the UI is drawn within these (display coordinates)
+    bool nothing() const { return !whole && !view && ui.empty(); }
+  };
+
+  // enabled: the renderer keeps nothing of a frame it is not asked to draw anyway (software);
+  // off, every plan is whole.
+  explicit PartialRedraw(bool enabled) : enabled_(enabled) {}
+
+  // Whether partial redraws suit `renderer` (GL_RENDERER): a software rasteriser, unless the
+  // environment sets MARIONETTE_FULL_REDRAW=1.
+  static bool SuitsRenderer(const char* renderer);
+
+  // The plan for this frame, whose UI is `data`; scene_changed: the 3D view's scene differs from
+  // the presented one; view: the 3D view's area (display coordinates). Reads the back buffer's
+  // stamp, so call it before anything of the frame is drawn, with the window's framebuffer bound.
+  Plan Begin(const ImDrawData& data, bool scene_changed, const DamageRect& view);
+  // Marks the frame in the back buffer (see above); call after drawing, just before the swap.
+  void Stamp();
+  // The window was exposed or resized: the next frame is drawn whole.
+  void Invalidate() { have_last_ = false; }
+
+  bool enabled() const { return enabled_; }
+  long partial_frames() const { return partial_frames_; }
+
+ private:
+  using Pixels = std::array<uint8_t, 16>;  // four RGBA pixels
+  bool StampHolds() const;
+
+  bool enabled_;
+  bool have_last_ = false;  // last_ui_ and the stamp describe the back buffer
+  DrawnUi last_ui_;
+  Pixels stamp_{};
+  uint32_t counter_ = 0;
+  long partial_frames_ = 0;
+};
+
+}  // namespace marionette::app
