@@ -61,4 +61,14 @@ void ColoredGeometry::Draw() const {
   glBindVertexArray(0);
 }
 
+Eigen::AlignedBox3d ColoredGeometry::Bounds() const {
+  Eigen::AlignedBox3d box;
+  for (const std::vector<Vertex>* list : {&lines_, &triangles_}) {
+    for (const Vertex& v : *list) {
+      box.extend(Eigen::Vector3d(v.position[0], v.position[1], v.position[2]));
+    }
+  }
+  return box;
+}
+
 }  // namespace marionette::render

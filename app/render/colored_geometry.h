@@ -4,6 +4,7 @@
 
 #include <glad/gl.h>
 
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "core/base/math_types.h"
@@ -23,6 +24,8 @@ class ColoredGeometry {
   void AddLine(const Vec3& a, const Vec3& b, const Color& color);
   void AddTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Color& color);
   bool empty() const { return lines_.empty() && triangles_.empty(); }
+  // The box of every vertex added since Clear (posed space; empty when nothing was).
+  Eigen::AlignedBox3d Bounds() const;
 
   // Draws everything added since Clear with the bound lines program (u_view_projection set).
   void Draw() const;

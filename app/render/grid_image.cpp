@@ -37,7 +37,7 @@ void GridImage::Redraw(const GlProgram& lines, const ColoredGeometry& grid,
 
 void GridImage::Draw(const GlProgram& lines, const ColoredGeometry& grid,
                      const Eigen::Matrix4f& view_projection, const Color& background, GLuint target,
-                     int x, int y, int width, int height) {
+                     int x, int y, int width, int height, int sx, int sy, int sw, int sh) {
   const bool resized = width != width_ || height != height_;
   if (resized) Resize(width, height);
   if (resized || view_projection != view_projection_ || background != background_) {
@@ -48,10 +48,10 @@ void GridImage::Draw(const GlProgram& lines, const ColoredGeometry& grid,
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   glViewport(x, y, width, height);
-  glScissor(x, y, width, height);
+  glScissor(sx, sy, sw, sh);
   glEnable(GL_SCISSOR_TEST);
-  glBlitFramebuffer(0, 0, width, height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
+  glBlitFramebuffer(sx - x, sy - y, sx - x + sw, sy - y + sh, sx, sy, sx + sw, sy + sh,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 

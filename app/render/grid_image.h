@@ -24,11 +24,18 @@ class GridImage {
 
   // Fills the area at (x, y) (lower-left, pixels) of size width × height of the framebuffer
   // `target` with `background` and `grid` (drawn by `lines` under `view_projection`), redrawing
-  // the image only when one of these changed since the last call. Leaves `target` bound and the
-  // viewport on the area; the depth buffer is not touched.
+  // the image only when one of these changed since the last call; only the pixels of the
+  // rectangle (sx, sy, sw, sh) inside the area. Leaves `target` bound, the viewport on the area
+  // and the scissor test on the rectangle; the depth buffer is not touched.
   void Draw(const GlProgram& lines, const ColoredGeometry& grid,
             const Eigen::Matrix4f& view_projection, const Color& background, GLuint target, int x,
-            int y, int width, int height);
+            int y, int width, int height, int sx, int sy, int sw, int sh);
+  void Draw(const GlProgram& lines, const ColoredGeometry& grid,
+            const Eigen::Matrix4f& view_projection, const Color& background, GLuint target, int x,
+            int y, int width, int height) {
+    Draw(lines, grid, view_projection, background, target, x, y, width, height, x, y, width,
+         height);
+  }
 
   // How many times the image was drawn (tests and the benchmark's report).
   int redraws() const { return redraws_; }

@@ -3,6 +3,9 @@
 #include <array>
 #include <cmath>
 
+#include "core/base/affine_f.h"
+#include "core/skinning/dual_quaternion_skinning_f.h"
+#include "core/skinning/linear_blend_skinning_f.h"
 #include "core/skinning/shader_abi.h"
 
 namespace marionette::render {
@@ -70,6 +73,21 @@ void AddStrip(ColoredGeometry* g, const StripDrawing& strip, const Vec3& eye) {
   }
 }
 
+// The trail, the bones and the handles of `frame`.
+void AddOverlays(const SceneFrame& frame, ColoredGeometry* g) {
+  for (size_t i = 1; i < frame.trail.size(); ++i) {
+    g->AddLine(frame.trail[i - 1], frame.trail[i], frame.trail_color);
+  }
+  for (const BoneDrawing& bone : frame.bones) AddBone(g, bone, frame.camera.eye);
+  for (const PointDrawing& handle : frame.handles) {
+    AddDiamond(g, handle.position, handle.size, handle.color, frame.camera.eye);
+  }
+}
+
+void AddGizmo(const SceneFrame& frame, ColoredGeometry* g) {
+  for (const StripDrawing& strip : frame.gizmo) AddStrip(g, strip, frame.camera.eye);
+}
+
 }  // namespace
 
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const rig::Rig& rig) {
@@ -87,10 +105,12 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const rig::Rig& rig
   renderer->bone_count_ = rig.skeleton.size();
   if (rig.has_mesh()) {
     renderer->mesh_ = std::make_unique<SkinnedMeshGpu>(rig.mesh, rig.weights, rig.skeleton.size());
+    renderer->skin_ = skinning::PackSkin(rig.mesh.vertices, MatX3d(0, 3), rig.weights);
   }
   renderer->grid_ = std::make_unique<ColoredGeometry>();
   renderer->grid_image_ = std::make_unique<GridImage>();
   renderer->overlay_ = std::make_unique<ColoredGeometry>();
+  renderer->bounds_ = std::make_unique<ColoredGeometry>();
   renderer->BuildGrid();
   return renderer;
 }
@@ -106,17 +126,20 @@ void SceneRenderer::BuildGrid() {
   }
 }
 
-void SceneRenderer::Draw(const SceneFrame& frame) {
+void SceneRenderer::Draw(const SceneFrame& frame, const PixelRect* within) {
+  const PixelRect area{frame.x, frame.y, frame.width, frame.height};
+  const PixelRect drawn = within != nullptr ? Intersection(*within, area) : area;
+  if (drawn.empty()) return;
   if (frame.grid && frame.grid_image) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     grid_image_->Draw(lines_, *grid_, ToFloat(frame.camera.projection * frame.camera.view),
                       frame.background, static_cast<GLuint>(target), frame.x, frame.y, frame.width,
-                      frame.height);
+                      frame.height, drawn.x, drawn.y, drawn.width, drawn.height);
     glClear(GL_DEPTH_BUFFER_BIT);
   } else {
     glViewport(frame.x, frame.y, frame.width, frame.height);
-    glScissor(frame.x, frame.y, frame.width, frame.height);
+    glScissor(drawn.x, drawn.y, drawn.width, drawn.height);
     glEnable(GL_SCISSOR_TEST);  // clears stay inside the frame's area
     glClearColor(frame.background[0], frame.background[1], frame.background[2], 1.0F);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -176,13 +199,7 @@ void SceneRenderer::DrawSurface(const SceneFrame& frame, const AffineList& trans
 
 void SceneRenderer::DrawOverlays(const SceneFrame& frame) {
   overlay_->Clear();
-  for (size_t i = 1; i < frame.trail.size(); ++i) {
-    overlay_->AddLine(frame.trail[i - 1], frame.trail[i], frame.trail_color);
-  }
-  for (const BoneDrawing& bone : frame.bones) AddBone(overlay_.get(), bone, frame.camera.eye);
-  for (const PointDrawing& handle : frame.handles) {
-    AddDiamond(overlay_.get(), handle.position, handle.size, handle.color, frame.camera.eye);
-  }
+  AddOverlays(frame, overlay_.get());
   glUseProgram(lines_.id());
   SetViewProjection(lines_, frame.camera);
   if (!overlay_->empty()) {
@@ -191,9 +208,39 @@ void SceneRenderer::DrawOverlays(const SceneFrame& frame) {
   }
   if (frame.gizmo.empty()) return;
   overlay_->Clear();
-  for (const StripDrawing& strip : frame.gizmo) AddStrip(overlay_.get(), strip, frame.camera.eye);
+  AddGizmo(frame, overlay_.get());
   glClear(GL_DEPTH_BUFFER_BIT);  // and the gizmo through all of them
   overlay_->Draw();
+}
+
+Eigen::AlignedBox3d SceneRenderer::MeshBox(const AffineList& transforms,
+                                           skinning::SkinningMethod method) {
+  ToAffineF(transforms, &transforms_f_);
+  if (method == skinning::SkinningMethod::kDualQuaternion) {
+    skinning::DualQuaternionSkinningF(skin_, transforms_f_, &skinned_, nullptr);
+  } else {
+    skinning::LinearBlendSkinningF(skin_, transforms_f_, &skinned_, nullptr);
+  }
+  Eigen::AlignedBox3d box;
+  if (skinned_.rows() == 0) return box;
+  box.extend(skinned_.colwise().minCoeff().transpose().cast<double>());
+  box.extend(skinned_.colwise().maxCoeff().transpose().cast<double>());
+  return box;
+}
+
+std::optional<PixelRect> SceneRenderer::DrawnRect(const SceneFrame& frame) {
+  Eigen::AlignedBox3d box;
+  if (frame.mesh && mesh_ != nullptr) {
+    const AffineList rest(static_cast<size_t>(bone_count_), Affine::Identity());
+    box.extend(MeshBox(frame.transforms.empty() ? rest : frame.transforms, frame.skinning));
+    for (const Ghost& ghost : frame.ghosts) box.extend(MeshBox(ghost.transforms, frame.skinning));
+  }
+  bounds_->Clear();
+  AddOverlays(frame, bounds_.get());
+  AddGizmo(frame, bounds_.get());
+  box.extend(bounds_->Bounds());
+  return ProjectBox(box, frame.camera.projection * frame.camera.view,
+                    PixelRect{frame.x, frame.y, frame.width, frame.height}, 2);
 }
 
 }  // namespace marionette::render

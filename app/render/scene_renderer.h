@@ -6,14 +6,18 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/render/colored_geometry.h"
 #include "app/render/gl_program.h"
 #include "app/render/grid_image.h"
+#include "app/render/screen_rect.h"
 #include "app/render/skinned_mesh_gpu.h"
+#include "core/base/affine_f.h"
 #include "core/base/result.h"
 #include "core/rig/rig.h"
+#include "core/skinning/packed_skin.h"
 
 namespace marionette::render {
 
@@ -78,8 +82,14 @@ class SceneRenderer {
   // Builds the programs and uploads the rig's mesh (a rig without a mesh draws no surface).
   static Result<std::unique_ptr<SceneRenderer>> Create(const rig::Rig& rig);
 
-  // Clears the frame's area of the bound framebuffer and draws `frame` into it.
-  void Draw(const SceneFrame& frame);
+  // Clears the frame's area of the bound framebuffer and draws `frame` into it; only the pixels of
+  // *within (inside the area) when given, the rest left as they are.
+  void Draw(const SceneFrame& frame, const PixelRect* within = nullptr);
+  // The pixels of the frame's area that everything `frame` draws but the background and the grid
+  // can cover (the mesh skinned on the CPU by the float kernel of the frame's method, its ghosts,
+  // the bones, handles, trail and gizmo), grown by two pixels; nullopt when some of it reaches
+  // behind the eye. What a partial redraw redraws when only those moved.
+  std::optional<PixelRect> DrawnRect(const SceneFrame& frame);
   // How many times the grid's image was drawn (SceneFrame::grid_image).
   int grid_redraws() const { return grid_image_->redraws(); }
 
@@ -88,6 +98,8 @@ class SceneRenderer {
   void DrawSurface(const SceneFrame& frame, const AffineList& transforms, const Color& color,
                    int heat_bone);
   void DrawOverlays(const SceneFrame& frame);
+  // The box (posed space) of the mesh under `transforms` (#bones), skinned by `method`.
+  Eigen::AlignedBox3d MeshBox(const AffineList& transforms, skinning::SkinningMethod method);
   void BuildGrid();
 
   int bone_count_ = 0;
@@ -97,6 +109,10 @@ class SceneRenderer {
   std::unique_ptr<ColoredGeometry> grid_;
   std::unique_ptr<GridImage> grid_image_;
   std::unique_ptr<ColoredGeometry> overlay_;
+  std::unique_ptr<ColoredGeometry> bounds_;  // DrawnRect's overlays, never drawn
+  skinning::PackedSkin skin_;                // the mesh's positions and weights, for MeshBox
+  AffineFList transforms_f_;                 // MeshBox's scratch
+  MatX3f skinned_;
 };
 
 }  // namespace marionette::render

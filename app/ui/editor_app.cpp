@@ -58,6 +58,25 @@ Layout ComputeLayout(bool graph_editor) {
   return layout;
 }
 
+// Framebuffer pixels (y up) as display coordinates (window pixels, y down), whole pixels
+// covering them; and back.
+DamageRect ToDisplay(const render::PixelRect& r, const FramebufferSize& framebuffer) {
+  if (r.empty()) return DamageRect{};
+  const float scale = static_cast<float>(framebuffer.scale);
+  return DamageRect{
+      std::floor(r.x / scale), std::floor((framebuffer.height - r.y - r.height) / scale),
+      std::ceil((r.x + r.width) / scale), std::ceil((framebuffer.height - r.y) / scale)};
+}
+
+render::PixelRect ToFramebuffer(const DamageRect& r, const FramebufferSize& framebuffer) {
+  const double scale = framebuffer.scale;
+  const int x0 = static_cast<int>(std::floor(r.x0 * scale));
+  const int x1 = static_cast<int>(std::ceil(r.x1 * scale));
+  const int top = static_cast<int>(std::floor(r.y0 * scale));
+  const int bottom = static_cast<int>(std::ceil(r.y1 * scale));
+  return render::PixelRect{x0, framebuffer.height - bottom, x1 - x0, bottom - top};
+}
+
 }  // namespace
 
 Result<std::unique_ptr<EditorApp>> EditorApp::Create(GLFWwindow* window,
@@ -228,6 +247,35 @@ std::string EditorApp::SceneBytes(const render::SceneFrame& scene,
   return bytes;
 }
 
+std::optional<DamageRect> EditorApp::ViewDamage(const render::SceneFrame& scene,
+                                                const FramebufferSize& framebuffer,
+                                                bool scene_changed) {
+  if (!redraw_.enabled()) return std::nullopt;
+  std::string key;  // what lies under the drawn things: the camera, the area, the grid
+  const auto put = [&key](const auto& value) {
+    key.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  put(scene.camera.view);
+  put(scene.camera.projection);
+  for (const int v : {scene.x, scene.y, scene.width, scene.height, framebuffer.width,
+                      framebuffer.height, scene.grid ? 1 : 0, scene.grid_image ? 1 : 0}) {
+    put(v);
+  }
+  put(scene.background);
+  put(viewport_->id());
+  const std::optional<render::PixelRect> drawn =
+      scene_changed ? viewport_->DrawnRect(scene) : presented_drawn_;
+  std::optional<DamageRect> damage;  // nullopt: all of the view
+  if (!scene_changed) {
+    damage = DamageRect{};
+  } else if (key == presented_view_key_ && drawn && presented_drawn_) {
+    damage = ToDisplay(render::Union(*drawn, *presented_drawn_), framebuffer);
+  }
+  presented_view_key_ = std::move(key);
+  presented_drawn_ = drawn;
+  return damage;
+}
+
 void EditorApp::Present(const render::SceneFrame& scene, const FramebufferSize& framebuffer,
                         bool scene_changed) {
   if (framebuffer.width != presented_width_ || framebuffer.height != presented_height_) {
@@ -235,15 +283,17 @@ void EditorApp::Present(const render::SceneFrame& scene, const FramebufferSize& 
     presented_width_ = framebuffer.width;
     presented_height_ = framebuffer.height;
   }
-  // The 3D view's area in display coordinates (the scene's is in framebuffer pixels, y up).
-  const float scale = static_cast<float>(framebuffer.scale);
-  const DamageRect view{std::floor(scene.x / scale),
-                        std::floor((framebuffer.height - scene.y - scene.height) / scale),
-                        std::ceil((scene.x + scene.width) / scale),
-                        std::ceil((framebuffer.height - scene.y) / scale)};
-  const PartialRedraw::Plan plan = redraw_.Begin(*ImGui::GetDrawData(), scene_changed, view);
+  const render::PixelRect area{scene.x, scene.y, scene.width, scene.height};
+  const PartialRedraw::Plan plan =
+      redraw_.Begin(*ImGui::GetDrawData(), ViewDamage(scene, framebuffer, scene_changed),
+                    ToDisplay(area, framebuffer));
   if (plan.nothing()) return;  // the screen already shows it
-  if (plan.whole || plan.view) viewport_->Draw(scene);
+  if (plan.whole) {
+    viewport_->Draw(scene);
+  } else if (plan.view) {
+    const render::PixelRect within = ToFramebuffer(plan.view_rect, framebuffer);
+    viewport_->Draw(scene, &within);
+  }
   DrawPlatformUi(framebuffer, plan.whole ? nullptr : &plan.ui);
   redraw_.Stamp();
   SwapPlatformBuffers(window_);

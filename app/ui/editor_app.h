@@ -92,6 +92,12 @@ class EditorApp : private FileFlowHost {
   // What this frame's 3D view draws, as bytes: the scene, the viewport, the document's revision
   // and the framebuffer's size (with the UI's draw data, frame_change_'s bytes).
   std::string SceneBytes(const render::SceneFrame& scene, const FramebufferSize& framebuffer) const;
+  // The part of the 3D view whose pixels this frame's scene changes (display coordinates; empty
+  // when the scene is the presented one; nullopt: all of it): where the presented and this frame's
+  // drawn things lie (Viewport::DrawnRect), when what lies under them (camera, area, grid) is the
+  // same. Remembers this frame's as the presented one.
+  std::optional<DamageRect> ViewDamage(const render::SceneFrame& scene,
+                                       const FramebufferSize& framebuffer, bool scene_changed);
   // Draws the frame (what redraw_ plans of it) and swaps the buffers.
   void Present(const render::SceneFrame& scene, const FramebufferSize& framebuffer,
                bool scene_changed);
@@ -124,10 +130,12 @@ class EditorApp : private FileFlowHost {
   bool quit_ = false;
   bool frame_on_first_draw_ = true;
   double smoothed_frame_ms_ = 0;
-  FrameChange frame_change_;     // skips frames that would draw what is on screen
-  PartialRedraw redraw_{false};  // redraws only what changed, on a software rasteriser
-  std::string presented_scene_;  // SceneBytes of the presented frame
-  int presented_width_ = 0, presented_height_ = 0;  // its framebuffer
+  FrameChange frame_change_;        // skips frames that would draw what is on screen
+  PartialRedraw redraw_{false};     // redraws only what changed, on a software rasteriser
+  std::string presented_scene_;     // SceneBytes of the presented frame
+  std::string presented_view_key_;  // ViewDamage's: what lay under its drawn things
+  std::optional<render::PixelRect> presented_drawn_;  // where its drawn things lay
+  int presented_width_ = 0, presented_height_ = 0;    // its framebuffer
   long frames_drawn_ = 0;
   std::string title_;
 };

@@ -2,6 +2,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
@@ -18,8 +19,17 @@ void ReadStampPixels(uint8_t* rgba) {
   glReadPixels(0, 0, kStampPixels, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
 }
 
-bool Intersect(const DamageRect& a, const DamageRect& b) {
-  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+DamageRect Intersection(const DamageRect& a, const DamageRect& b) {
+  const DamageRect r{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
+                     std::min(a.y1, b.y1)};
+  return r.empty() ? DamageRect{} : r;
+}
+
+DamageRect Union(const DamageRect& a, const DamageRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return DamageRect{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
+                    std::max(a.y1, b.y1)};
 }
 
 }  // namespace
@@ -40,18 +50,21 @@ bool PartialRedraw::StampHolds() const {
   return now == stamp_;
 }
 
-PartialRedraw::Plan PartialRedraw::Begin(const ImDrawData& data, bool scene_changed,
+PartialRedraw::Plan PartialRedraw::Begin(const ImDrawData& data,
+                                         const std::optional<DamageRect>& view_damage,
                                          const DamageRect& view) {
   DrawnUi ui = SnapshotDrawData(data);
   Plan plan;
   if (enabled_ && have_last_ && StampHolds()) {
     if (std::optional<std::vector<DamageRect>> damage = UiDamage(last_ui_, ui)) {
       plan.whole = false;
-      plan.view = scene_changed;
-      for (const DamageRect& r : *damage) plan.view = plan.view || Intersect(r, view);
+      DamageRect redrawn = Intersection(view_damage.value_or(view), view);
+      for (const DamageRect& r : *damage) redrawn = Union(redrawn, Intersection(r, view));
+      plan.view = !redrawn.empty();
+      plan.view_rect = redrawn;
       plan.ui = std::move(*damage);
-      // The UI over the view is drawn again over the view's fresh pixels.
-      if (plan.view) plan.ui.push_back(view);
+      // The UI over the redrawn part of the view is drawn again over its fresh pixels.
+      if (plan.view) plan.ui.push_back(redrawn);
       ++partial_frames_;
     }
   }

@@ -1,8 +1,9 @@
 // PartialRedraw: on a software rasteriser (Mesa llvmpipe), a frame redraws only what changed since
 // the last presented frame and keeps the rest of its pixels, which stay in the back buffer after
-// the swap: the 3D view when its scene changed (or when UI over it changed), and the rectangles
-// where the UI's draw data differs (ui_damage.h), the UI drawn again within them over freshly
-// cleared panel backgrounds. The result is the frame drawn whole, pixel for pixel
+// the swap: the 3D view when its scene changed (within the rectangle its moving things cover,
+// SceneRenderer::DrawnRect, when camera and grid stayed) or when UI over it changed, and the
+// rectangles where the UI's draw data differs (ui_damage.h), the UI drawn again within them over
+// freshly cleared panel backgrounds. The result is the frame drawn whole, pixel for pixel
 // (EditorEndToEnd.APartialRedrawGivesThePixelsOfAWholeOne).
 //
 // OpenGL does not promise that the back buffer keeps the presented frame (GLX has no buffer age
@@ -17,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "app/ui/ui_damage.h"
@@ -28,7 +30,8 @@ class PartialRedraw {
   // What a frame that differs from the presented one draws.
   struct Plan {
     bool whole = true;           // everything, as without partial redraws
-    bool view = true;            // the 3D view (all of it)
+    bool view = true;            // the 3D view, within view_rect when !whole
+    DamageRect view_rect;        // display coordinates
     std::vector<DamageRect> ui;  // !whole: the UI is drawn within these (display coordinates)
     bool nothing() const { return !whole && !view && ui.empty(); }
   };
@@ -41,10 +44,13 @@ class PartialRedraw {
   // environment sets MARIONETTE_FULL_REDRAW=1.
   static bool SuitsRenderer(const char* renderer);
 
-  // The plan for this frame, whose UI is `data`; scene_changed: the 3D view's scene differs from
-  // the presented one; view: the 3D view's area (display coordinates). Reads the back buffer's
-  // stamp, so call it before anything of the frame is drawn, with the window's framebuffer bound.
-  Plan Begin(const ImDrawData& data, bool scene_changed, const DamageRect& view);
+  // The plan for this frame, whose UI is `data`; view: the 3D view's area; view_damage: the part
+  // of it whose pixels the scene changed (empty when the scene is the presented one; nullopt: all
+  // of it), both in display coordinates. The part of the view under changed UI is redrawn too,
+  // and the UI over a redrawn part. Reads the back buffer's stamp, so call it before anything of
+  // the frame is drawn, with the window's framebuffer bound.
+  Plan Begin(const ImDrawData& data, const std::optional<DamageRect>& view_damage,
+             const DamageRect& view);
   // Marks the frame in the back buffer (see above); call after drawing, just before the swap.
   void Stamp();
   // The window was exposed or resized: the next frame is drawn whole.

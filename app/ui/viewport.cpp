@@ -223,8 +223,8 @@ render::SceneFrame Viewport::Scene(const edit::Editor& editor, const ViewOptions
   return frame;
 }
 
-void Viewport::Draw(const render::SceneFrame& scene) {
-  renderer_->Draw(scene);
+void Viewport::Draw(const render::SceneFrame& scene, const render::PixelRect* within) {
+  renderer_->Draw(scene, within);
   // A tile-based software rasteriser (Mesa llvmpipe) starts on the 3D view now, on its own
   // threads, while this thread lays out the UI's draw calls; on a GPU a flush costs next to
   // nothing.

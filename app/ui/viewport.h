@@ -62,8 +62,13 @@ class Viewport {
   // is framebuffer pixels per window pixel.
   render::SceneFrame Scene(const edit::Editor& editor, const ViewOptions& options,
                            double framebuffer_scale, int framebuffer_height);
-  // Draws a scene made by Scene().
-  void Draw(const render::SceneFrame& scene);
+  // Draws a scene made by Scene(); only the pixels of *within when given (SceneRenderer::Draw).
+  void Draw(const render::SceneFrame& scene, const render::PixelRect* within = nullptr);
+  // The pixels that the scene's mesh, ghosts, bones, handles, trail and gizmo can cover
+  // (SceneRenderer::DrawnRect).
+  std::optional<render::PixelRect> DrawnRect(const render::SceneFrame& scene) {
+    return renderer_->DrawnRect(scene);
+  }
   // Different for every viewport made (a new one uploads another mesh).
   uint64_t id() const { return id_; }
 

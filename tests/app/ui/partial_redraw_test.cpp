@@ -26,7 +26,7 @@ TEST(PartialRedraw, SuitsSoftwareRenderersUnlessTheEnvironmentSaysOtherwise) {
 TEST(PartialRedraw, AFrameWithoutAnEarlierOneIsWhole) {
   ImDrawData empty;
   PartialRedraw off(false);
-  const PartialRedraw::Plan plan = off.Begin(empty, false, DamageRect{0, 0, 10, 10});
+  const PartialRedraw::Plan plan = off.Begin(empty, DamageRect{}, DamageRect{0, 0, 10, 10});
   EXPECT_TRUE(plan.whole);
   EXPECT_TRUE(plan.view);
   EXPECT_EQ(off.partial_frames(), 0);
