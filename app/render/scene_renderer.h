@@ -90,6 +90,10 @@ class SceneRenderer {
   // the bones, handles, trail and gizmo), grown by two pixels; nullopt when some of it reaches
   // behind the eye. What a partial redraw redraws when only those moved.
   std::optional<PixelRect> DrawnRect(const SceneFrame& frame);
+  // The mesh's draws in flushed parts of `triangles` (SkinnedMeshGpu::set_flush_interval).
+  void set_flush_interval(int triangles) {
+    if (mesh_ != nullptr) mesh_->set_flush_interval(triangles);
+  }
   // How many times the grid's image was drawn (SceneFrame::grid_image).
   int grid_redraws() const { return grid_image_->redraws(); }
 

@@ -209,7 +209,13 @@ void SkinnedMeshGpu::DrawTriangles() const {
     glFrontFace(facing_ == geometry::SurfaceFacing::kCounterClockwise ? GL_CCW : GL_CW);
     glCullFace(GL_BACK);
   }
-  glDrawElements(GL_TRIANGLES, triangle_count_ * 3, GL_UNSIGNED_INT, nullptr);
+  const int part = flush_interval_ > 0 ? flush_interval_ : triangle_count_;
+  for (int first = 0; first < triangle_count_; first += part) {
+    if (first > 0) glFlush();
+    const int count = std::min(part, triangle_count_ - first);
+    const uintptr_t offset = static_cast<uintptr_t>(first) * 3 * sizeof(GLuint);  // bytes
+    glDrawElements(GL_TRIANGLES, count * 3, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
+  }
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);
 }

@@ -54,6 +54,10 @@ class SkinnedMeshGpu {
   // mesh is a closed surface (geometry::ClosedSurfaceFacing), where they can never show, and no
   // bone transform mirrors (a negative determinant turns its triangles' winding over).
   void DrawTriangles() const;
+  // Draws the triangles in parts of `triangles` each, flushed one by one (0: one draw call). A
+  // software rasteriser (Mesa llvmpipe) then rasterises each part on its threads while this thread
+  // shades the next part's vertices, instead of after all of them (docs/PERFORMANCE.md).
+  void set_flush_interval(int triangles) { flush_interval_ = triangles; }
   bool culls_back_faces() const {
     return facing_ != geometry::SurfaceFacing::kUnknown && !mirrored_;
   }
@@ -70,6 +74,7 @@ class SkinnedMeshGpu {
 
   int vertex_count_ = 0;
   int triangle_count_ = 0;
+  int flush_interval_ = 0;  // triangles per flushed part; 0: one draw
   int bone_count_ = 0;
   bool fixed_influences_ = true;
   geometry::SurfaceFacing facing_ = geometry::SurfaceFacing::kUnknown;

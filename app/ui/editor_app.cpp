@@ -58,25 +58,6 @@ Layout ComputeLayout(bool graph_editor) {
   return layout;
 }
 
-// Framebuffer pixels (y up) as display coordinates (window pixels, y down), whole pixels
-// covering them; and back.
-DamageRect ToDisplay(const render::PixelRect& r, const FramebufferSize& framebuffer) {
-  if (r.empty()) return DamageRect{};
-  const float scale = static_cast<float>(framebuffer.scale);
-  return DamageRect{
-      std::floor(r.x / scale), std::floor((framebuffer.height - r.y - r.height) / scale),
-      std::ceil((r.x + r.width) / scale), std::ceil((framebuffer.height - r.y) / scale)};
-}
-
-render::PixelRect ToFramebuffer(const DamageRect& r, const FramebufferSize& framebuffer) {
-  const double scale = framebuffer.scale;
-  const int x0 = static_cast<int>(std::floor(r.x0 * scale));
-  const int x1 = static_cast<int>(std::ceil(r.x1 * scale));
-  const int top = static_cast<int>(std::floor(r.y0 * scale));
-  const int bottom = static_cast<int>(std::ceil(r.y1 * scale));
-  return render::PixelRect{x0, framebuffer.height - bottom, x1 - x0, bottom - top};
-}
-
 }  // namespace
 
 Result<std::unique_ptr<EditorApp>> EditorApp::Create(GLFWwindow* window,
@@ -269,7 +250,8 @@ std::optional<DamageRect> EditorApp::ViewDamage(const render::SceneFrame& scene,
   if (!scene_changed) {
     damage = DamageRect{};
   } else if (key == presented_view_key_ && drawn && presented_drawn_) {
-    damage = ToDisplay(render::Union(*drawn, *presented_drawn_), framebuffer);
+    damage =
+        ToDisplay(render::Union(*drawn, *presented_drawn_), framebuffer.scale, framebuffer.height);
   }
   presented_view_key_ = std::move(key);
   presented_drawn_ = drawn;
@@ -286,12 +268,13 @@ void EditorApp::Present(const render::SceneFrame& scene, const FramebufferSize& 
   const render::PixelRect area{scene.x, scene.y, scene.width, scene.height};
   const PartialRedraw::Plan plan =
       redraw_.Begin(*ImGui::GetDrawData(), ViewDamage(scene, framebuffer, scene_changed),
-                    ToDisplay(area, framebuffer));
+                    ToDisplay(area, framebuffer.scale, framebuffer.height));
   if (plan.nothing()) return;  // the screen already shows it
   if (plan.whole) {
     viewport_->Draw(scene);
   } else if (plan.view) {
-    const render::PixelRect within = ToFramebuffer(plan.view_rect, framebuffer);
+    const render::PixelRect within =
+        ToFramebuffer(plan.view_rect, framebuffer.scale, framebuffer.height);
     viewport_->Draw(scene, &within);
   }
   DrawPlatformUi(framebuffer, plan.whole ? nullptr : &plan.ui);

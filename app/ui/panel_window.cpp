@@ -2,7 +2,6 @@
 
 #include <glad/gl.h>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -32,22 +31,19 @@ bool BeginPanelWindow(const char* name, const ImVec2& pos, const ImVec2& size,
   return ImGui::Begin(name, nullptr, kPanelWindowFlags | extra_flags);
 }
 
-void ClearPanelBackgrounds(int framebuffer_height, float scale, const ImVec4* within) {
+void ClearPanelBackgrounds(int framebuffer_height, float scale, const render::PixelRect* within) {
   const ImVec4 color = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
   glClearColor(color.x, color.y, color.z, 1.0F);
   glEnable(GL_SCISSOR_TEST);
   for (const PanelArea& area : Panels()) {
-    ImVec2 min = area.min, max = area.max;
-    if (within != nullptr) {
-      min = ImVec2(std::max(min.x, within->x), std::max(min.y, within->y));
-      max = ImVec2(std::min(max.x, within->z), std::min(max.y, within->w));
-    }
-    const int x0 = static_cast<int>(std::floor(min.x * scale));
-    const int x1 = static_cast<int>(std::ceil(max.x * scale));
-    const int y0 = static_cast<int>(std::floor(min.y * scale));
-    const int y1 = static_cast<int>(std::ceil(max.y * scale));
-    if (x1 <= x0 || y1 <= y0) continue;
-    glScissor(x0, framebuffer_height - y1, x1 - x0, y1 - y0);
+    const int x0 = static_cast<int>(std::floor(area.min.x * scale));
+    const int x1 = static_cast<int>(std::ceil(area.max.x * scale));
+    const int y0 = static_cast<int>(std::floor(area.min.y * scale));
+    const int y1 = static_cast<int>(std::ceil(area.max.y * scale));
+    render::PixelRect r{x0, framebuffer_height - y1, x1 - x0, y1 - y0};
+    if (within != nullptr) r = render::Intersection(r, *within);
+    if (r.empty()) continue;
+    glScissor(r.x, r.y, r.width, r.height);
     glClear(GL_COLOR_BUFFER_BIT);
   }
   glDisable(GL_SCISSOR_TEST);

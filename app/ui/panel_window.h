@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include "app/render/screen_rect.h"
+
 namespace marionette::app {
 
 inline constexpr ImGuiWindowFlags kPanelWindowFlags =
@@ -30,8 +32,9 @@ void BeginPanelFrame();
 
 // Clears the area of every panel begun this frame to the style's window colour (made opaque), in
 // the bound framebuffer of `framebuffer_height` pixels with `scale` framebuffer pixels per screen
-// pixel; only within the rectangle `within` (screen pixels: x0, y0, x1, y1) when given. Call after
-// the 3D view, before the UI's draw data.
-void ClearPanelBackgrounds(int framebuffer_height, float scale, const ImVec4* within = nullptr);
+// pixel; only within `within` (framebuffer pixels) when given. Call after the 3D view, before the
+// UI's draw data.
+void ClearPanelBackgrounds(int framebuffer_height, float scale,
+                           const render::PixelRect* within = nullptr);
 
 }  // namespace marionette::app

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <string_view>
 
+#include "app/render/software_renderer.h"
+
 namespace marionette::app {
 namespace {
 
@@ -19,29 +21,22 @@ void ReadStampPixels(uint8_t* rgba) {
   glReadPixels(0, 0, kStampPixels, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
 }
 
-DamageRect Intersection(const DamageRect& a, const DamageRect& b) {
-  const DamageRect r{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
-                     std::min(a.y1, b.y1)};
-  return r.empty() ? DamageRect{} : r;
-}
-
-DamageRect Union(const DamageRect& a, const DamageRect& b) {
-  if (a.empty()) return b;
-  if (b.empty()) return a;
-  return DamageRect{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
-                    std::max(a.y1, b.y1)};
-}
-
 }  // namespace
+
+std::vector<DamageRect> UiPasses(const std::vector<DamageRect>& damage,
+                                 const DamageRect& view_redrawn) {
+  std::vector<DamageRect> passes;
+  if (!view_redrawn.empty()) passes.push_back(view_redrawn);
+  for (const DamageRect& r : damage) {
+    for (const DamageRect& piece : Subtract(r, view_redrawn)) passes.push_back(piece);
+  }
+  return passes;
+}
 
 bool PartialRedraw::SuitsRenderer(const char* renderer) {
   const char* forced = std::getenv("MARIONETTE_FULL_REDRAW");
   if (forced != nullptr && std::string_view(forced) == "1") return false;
-  if (renderer == nullptr) return false;
-  const std::string_view name(renderer);
-  return name.find("llvmpipe") != std::string_view::npos ||
-         name.find("softpipe") != std::string_view::npos ||
-         name.find("swrast") != std::string_view::npos;
+  return render::IsSoftwareRenderer(renderer);
 }
 
 bool PartialRedraw::StampHolds() const {
@@ -53,23 +48,22 @@ bool PartialRedraw::StampHolds() const {
 PartialRedraw::Plan PartialRedraw::Begin(const ImDrawData& data,
                                          const std::optional<DamageRect>& view_damage,
                                          const DamageRect& view) {
-  DrawnUi ui = SnapshotDrawData(data);
   Plan plan;
-  if (enabled_ && have_last_ && StampHolds()) {
+  if (!enabled_) return plan;
+  DrawnUi ui = SnapshotDrawData(data);
+  if (have_last_ && StampHolds()) {
     if (std::optional<std::vector<DamageRect>> damage = UiDamage(last_ui_, ui)) {
       plan.whole = false;
       DamageRect redrawn = Intersection(view_damage.value_or(view), view);
       for (const DamageRect& r : *damage) redrawn = Union(redrawn, Intersection(r, view));
       plan.view = !redrawn.empty();
       plan.view_rect = redrawn;
-      plan.ui = std::move(*damage);
-      // The UI over the redrawn part of the view is drawn again over its fresh pixels.
-      if (plan.view) plan.ui.push_back(redrawn);
+      plan.ui = UiPasses(*damage, redrawn);
       ++partial_frames_;
     }
   }
   last_ui_ = std::move(ui);
-  have_last_ = enabled_;
+  have_last_ = true;
   return plan;
 }
 

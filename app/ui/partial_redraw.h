@@ -10,8 +10,9 @@
 // here), so the frame checks: just before each swap, Stamp() sets the two low bits of each colour
 // channel of four pixels in the bottom-left corner to a frame counter (invisible: at most 3/255 of
 // a channel), and remembers the four pixels; the next frame is partial only if the back buffer
-// still holds exactly those four. A driver that flips buffers, a resize and an exposed window
-// all fail it, and the frame is drawn whole.
+// still holds exactly those four. A driver that flips buffers fails it, and the frame is drawn
+// whole (such a driver pays for a snapshot of the UI and two one-pixel reads a frame for
+// nothing); the frame after a resize or an exposure is drawn whole too (Invalidate).
 #pragma once
 
 #include <imgui.h>
@@ -25,6 +26,14 @@
 
 namespace marionette::app {
 
+// The passes that draw the UI of a partial frame (display coordinates): view_redrawn (the part of
+// the 3D view redrawn, which holds every damaged rectangle's part of the view) and the parts of
+// the damaged rectangles outside it. Over the 3D view no two passes meet: the UI there is
+// translucent over the 3D pixels, and a second pass would blend it twice. Elsewhere passes may
+// overlap: each clears the panels' backgrounds under it first.
+std::vector<DamageRect> UiPasses(const std::vector<DamageRect>& damage,
+                                 const DamageRect& view_redrawn);
+
 class PartialRedraw {
  public:
   // What a frame that differs from the presented one draws.
@@ -32,7 +41,7 @@ class PartialRedraw {
     bool whole = true;           // everything, as without partial redraws
     bool view = true;            // the 3D view, within view_rect when !whole
     DamageRect view_rect;        // display coordinates
-    std::vector<DamageRect> ui;  // !whole: the UI is drawn within these (display coordinates)
+    std::vector<DamageRect> ui;  // !whole: the UI's passes (UiPasses, display coordinates)
     bool nothing() const { return !whole && !view && ui.empty(); }
   };
 

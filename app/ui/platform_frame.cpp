@@ -59,19 +59,20 @@ void DrawPlatformUi(const FramebufferSize& framebuffer, const std::vector<Damage
     ImGui_ImplOpenGL3_RenderDrawData(data);
     return;
   }
-  std::vector<ImVec4> clips;  // every command's own clip rectangle, restored after each pass
+  // The backend's framebuffer height, which its scissor boxes count from.
+  const int height = static_cast<int>(data->DisplaySize.y * data->FramebufferScale.y);
+  std::vector<ImVec4> clips;  // every command's own clip rectangle, restored after the passes
   for (int n = 0; n < data->CmdListsCount; ++n) {
     for (const ImDrawCmd& cmd : data->CmdLists[n]->CmdBuffer) clips.push_back(cmd.ClipRect);
   }
-  for (const DamageRect& r : *within) {
-    const ImVec4 rect(r.x0, r.y0, r.x1, r.y1);
-    ClearPanelBackgrounds(framebuffer.height, scale, &rect);
+  for (const DamageRect& pass : *within) {
+    const render::PixelRect pixels = ToFramebuffer(pass, framebuffer.scale, framebuffer.height);
+    ClearPanelBackgrounds(framebuffer.height, scale, &pixels);
     size_t i = 0;
     for (int n = 0; n < data->CmdListsCount; ++n) {
       for (ImDrawCmd& cmd : data->CmdLists[n]->CmdBuffer) {
-        const ImVec4& c = clips[i++];
-        cmd.ClipRect = ImVec4(std::max(c.x, rect.x), std::max(c.y, rect.y), std::min(c.z, rect.z),
-                              std::min(c.w, rect.w));
+        cmd.ClipRect =
+            CutClipRect(clips[i++], pixels, data->DisplayPos, data->FramebufferScale, height);
       }
     }
     ImGui_ImplOpenGL3_RenderDrawData(data);

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/ui/ui_damage.h"
+#include "app/ui/damage_rect.h"
 
 namespace marionette::app {
 

@@ -7,7 +7,8 @@
 namespace marionette::app {
 namespace {
 
-constexpr float kMergeGap = 8;  // rectangles closer than this (pixels) become one
+constexpr float kMergeGap = 8;   // rectangles closer than this (pixels) become one
+constexpr size_t kMaxKept = 64;  // rectangles kept apart while adding
 
 bool SameTriangle(const DrawnTriangle& a, const DrawnTriangle& b) {
   return std::memcmp(&a.clip, &b.clip, sizeof(a.clip)) == 0 && a.texture == b.texture &&
@@ -27,11 +28,6 @@ DamageRect Bounds(const DrawnTriangle& t) {
                     std::ceil(std::min(x1, t.clip.z)), std::ceil(std::min(y1, t.clip.w))};
 }
 
-DamageRect Union(const DamageRect& a, const DamageRect& b) {
-  return DamageRect{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
-                    std::max(a.y1, b.y1)};
-}
-
 bool Near(const DamageRect& a, const DamageRect& b) {
   return a.x0 <= b.x1 + kMergeGap && b.x0 <= a.x1 + kMergeGap && a.y0 <= b.y1 + kMergeGap &&
          b.y0 <= a.y1 + kMergeGap;
@@ -39,6 +35,8 @@ bool Near(const DamageRect& a, const DamageRect& b) {
 
 float Area(const DamageRect& r) { return (r.x1 - r.x0) * (r.y1 - r.y0); }
 
+// Adds r to *rects, merged into a rectangle near it if there is one. Past kMaxKept rectangles
+// (changes scattered everywhere) they become one, so that adding and merging stay cheap.
 void Add(const DamageRect& r, std::vector<DamageRect>* rects) {
   if (r.empty()) return;
   for (DamageRect& existing : *rects) {
@@ -48,6 +46,10 @@ void Add(const DamageRect& r, std::vector<DamageRect>* rects) {
     }
   }
   rects->push_back(r);
+  if (rects->size() <= kMaxKept) return;
+  DamageRect all;
+  for (const DamageRect& each : *rects) all = Union(all, each);
+  *rects = {all};
 }
 
 void AddRange(const std::vector<DrawnTriangle>& triangles, size_t begin, size_t end,

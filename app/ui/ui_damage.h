@@ -15,14 +15,9 @@
 #include <string>
 #include <vector>
 
-namespace marionette::app {
+#include "app/ui/damage_rect.h"
 
-// A rectangle in Dear ImGui's display coordinates (window pixels, y down): [x0, x1) × [y0, y1),
-// whole pixels.
-struct DamageRect {
-  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-};
+namespace marionette::app {
 
 // One triangle as the UI draws it.
 struct DrawnTriangle {

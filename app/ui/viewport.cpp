@@ -1,13 +1,16 @@
 #include "app/ui/viewport.h"
 
 #include <GLFW/glfw3.h>
+#include <glad/gl.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 
 #include "app/render/bone_drawings.h"
+#include "app/render/software_renderer.h"
 #include "app/tools/pick_tool.h"
 #include "app/ui/key_queue.h"
 #include "core/kinematics/transformed_tips.h"
@@ -17,6 +20,19 @@ namespace marionette::app {
 namespace {
 
 constexpr double kHandleSizePixels = 7;
+// The mesh's flushed parts on a software rasteriser (SkinnedMeshGpu::set_flush_interval): the
+// fastest of the sizes measured (docs/PERFORMANCE.md).
+constexpr int kSoftwareFlushTriangles = 6144;
+
+// The mesh's flushed part in triangles: kSoftwareFlushTriangles on a software rasteriser, else 0
+// (one draw); MARIONETTE_FLUSH_TRIANGLES=N sets it (0: one draw).
+int FlushTriangles() {
+  if (const char* set = std::getenv("MARIONETTE_FLUSH_TRIANGLES"))
+    return std::max(0, std::atoi(set));
+  const bool software =
+      render::IsSoftwareRenderer(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  return software ? kSoftwareFlushTriangles : 0;
+}
 const render::Color kFreeHandle{1.0F, 0.85F, 0.15F, 1.0F};
 const render::Color kPinnedHandle{0.95F, 0.25F, 0.2F, 1.0F};
 const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
@@ -24,6 +40,8 @@ const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
 // Dashes of 5 px every 10 px from a to b (window pixels).
 void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double length = (b - a).norm();
+  // t += 10 stops advancing past 2^53 (a far-off or non-finite end): nothing to dash.
+  if (!(length < 1e6)) return;
   auto at = [&](double t) {
     const Eigen::Vector2d p = a + (b - a) * (std::min(t, length) / length);
     return ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
@@ -41,6 +59,7 @@ Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
   Result<std::unique_ptr<render::SceneRenderer>> renderer = render::SceneRenderer::Create(rig);
   if (!renderer.ok()) return renderer.error();
   viewport->renderer_ = std::move(renderer).value();
+  viewport->renderer_->set_flush_interval(FlushTriangles());
   viewport->camera_.SetAngles(20, 10);
   static std::atomic<uint64_t> made{0};
   viewport->id_ = ++made;
@@ -162,7 +181,8 @@ void Viewport::DrawRotateHint(const edit::Editor& editor) const {
   // A dashed line from the joint to the mouse, as Blender draws it while rotating.
   const std::optional<Eigen::Vector3d> joint =
       camera_.WorldToScreen(rotate_.joint(), width_, height_);
-  if (!joint) return;
+  // No mouse (Dear ImGui sets it to -FLT_MAX when the window loses it): no line.
+  if (!joint || !ImGui::IsMousePosValid()) return;
   DrawDashedLine(draw, Eigen::Vector2d(x_ + joint->x(), y_ + joint->y()),
                  Eigen::Vector2d(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y));
 }

@@ -87,7 +87,9 @@ TEST_F(EditorEndToEnd, AnIdleEditorDrawsNothingUntilSomethingChanges) {
 // IK drag, a selection, menus, the graph editor, the rotate tool, the view toggles and playback,
 // drawn almost all in part, the screen is the frame drawn whole: exposing the window (unmap, map)
 // draws it whole, and not one pixel differs (the bottom row, which holds the partial redraws'
-// stamp in its low bits, left out).
+// stamp in its low bits, left out). So too with translucent UI over the 3D view, drawn in part:
+// the rotate tool's hint and dashed line while the mouse moves, and a modal's dimming as it fades
+// in.
 TEST_F(EditorEndToEnd, APartialRedrawGivesThePixelsOfAWholeOne) {
   const json report = Report();
   const json& ruler = report["ruler"];
@@ -95,6 +97,29 @@ TEST_F(EditorEndToEnd, APartialRedrawGivesThePixelsOfAWholeOne) {
   const auto at = [](double x, double y) {
     Xdo("mousemove " + std::to_string(static_cast<int>(x)) + " " +
         std::to_string(static_cast<int>(y)));
+  };
+  // Screenshots before and after an exposure; the number of pixels that differ in the top `rows`.
+  // steady: nothing draws after the exposed frame, which is then the last one, drawn whole.
+  int shot = 0;
+  const auto differing_after_exposure = [&](int rows, bool steady) {
+    const std::string partial = dir_ + "/partial" + std::to_string(shot) + ".png";
+    const std::string whole = dir_ + "/whole" + std::to_string(shot++) + ".png";
+    EXPECT_EQ(std::system(("import -window root '" + partial + "'").c_str()), 0);
+    const json before = Report();
+    const long drawn = before["frames_drawn"];
+    Xdo("windowunmap --sync " + window_);
+    Sleep(300);
+    Xdo("windowmap --sync " + window_);
+    Xdo("windowfocus --sync " + window_);
+    EXPECT_TRUE(WaitFor([&](const json& r) { return r["frames_drawn"].get<long>() > drawn; }));
+    Sleep(300);
+    if (steady) {  // the exposed frame was drawn whole
+      EXPECT_EQ(Report()["frames_partial"], before["frames_partial"]);
+    }
+    EXPECT_EQ(std::system(("import -window root '" + whole + "'").c_str()), 0);
+    const std::string differing = Output("compare -metric AE -crop 1280x" + std::to_string(rows) +
+                                         "+0+0 '" + partial + "' '" + whole + "' null: 2>&1");
+    return std::atof(differing.c_str());
   };
   at(frame0 + 10 * step, ruler["y"].get<double>());
   Xdo("click 1");
@@ -135,19 +160,23 @@ TEST_F(EditorEndToEnd, APartialRedrawGivesThePixelsOfAWholeOne) {
   std::printf("frames drawn %ld, in part %ld\n", after["frames_drawn"].get<long>(),
               after["frames_partial"].get<long>());
   EXPECT_GT(after["frames_partial"].get<long>(), after["frames_drawn"].get<long>() / 2);
-  const std::string partial = dir_ + "/partial.png", whole = dir_ + "/whole.png";
-  ASSERT_EQ(std::system(("import -window root '" + partial + "'").c_str()), 0);
-  const long drawn = after["frames_drawn"];
-  Xdo("windowunmap --sync " + window_);
+  EXPECT_EQ(differing_after_exposure(799, true), 0);
+  at(600, 300);  // the rotate tool's hint and line over the view, drawn in part as it moves
+  Xdo("key r");
+  for (int i = 1; i <= 6; ++i) {
+    Sleep(150);
+    at(600 + 12 * i, 300 + 7 * i);
+  }
+  Sleep(400);
+  // Rotating draws every frame (the status bar's frame time follows it): the status bar left out.
+  EXPECT_EQ(differing_after_exposure(770, false), 0) << "rotating";
+  Xdo("key Escape");
   Sleep(300);
-  Xdo("windowmap --sync " + window_);
-  ASSERT_TRUE(WaitFor([&](const json& r) { return r["frames_drawn"].get<long>() > drawn; }));
-  Sleep(300);
-  EXPECT_EQ(Report()["frames_partial"], after["frames_partial"]);  // the exposed frame: whole
-  ASSERT_EQ(std::system(("import -window root '" + whole + "'").c_str()), 0);
-  const std::string differing =
-      Output("compare -metric AE -crop 1280x799+0+0 '" + partial + "' '" + whole + "' null: 2>&1");
-  EXPECT_EQ(std::atof(differing.c_str()), 0) << differing;
+  Xdo("key ctrl+o");  // a modal dims everything as it opens
+  Sleep(1200);
+  EXPECT_EQ(Report()["modal"], "unsaved-changes");  // the drag above edited the document
+  EXPECT_EQ(differing_after_exposure(799, true), 0) << "a modal";
+  Xdo("key Escape");
 }
 
 // View ▸ Skinning by its shortcut: with the arm raised (frame 34 of the wave) DQS draws the

@@ -118,6 +118,31 @@ TEST_F(GridImageTest, GivesThePixelsOfTheLinesDrawnDirectlyAndLeavesTheRestAlone
   EXPECT_EQ(cached[corner], 41);                                     // 0.16 · 255, rounded
 }
 
+// A partial redraw copies a rectangle of the area only: inside it, the pixels of the whole copy;
+// outside it, what was there.
+TEST_F(GridImageTest, ARectangleOfTheAreaGetsThePixelsOfTheWholeCopyAndNothingElseChanges) {
+  const Eigen::Matrix4f camera = Camera(0.3F);
+  GridImage image;
+  Fill(kRed);
+  image.Draw(lines_, *grid_, camera, kBackground, framebuffer_, 16, 8, 64, 48);
+  glDisable(GL_SCISSOR_TEST);
+  const std::vector<uint8_t> whole = Read();
+  Fill(kRed);
+  image.Draw(lines_, *grid_, camera, kBackground, framebuffer_, 16, 8, 64, 48, 30, 20, 25, 17);
+  glDisable(GL_SCISSOR_TEST);
+  const std::vector<uint8_t> part = Read();
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const size_t p = (static_cast<size_t>(y) * kWidth + static_cast<size_t>(x)) * 4;
+      const bool inside = x >= 30 && x < 55 && y >= 20 && y < 37;
+      for (size_t c = 0; c < 3; ++c) {
+        const uint8_t expected = inside ? whole[p + c] : (c == 0 ? 255 : 0);
+        ASSERT_EQ(part[p + c], expected) << x << " " << y << " channel " << c;
+      }
+    }
+  }
+}
+
 TEST_F(GridImageTest, RedrawsOnlyWhenTheCameraTheSizeOrTheBackgroundChanges) {
   GridImage image;
   const auto draw = [&](const Eigen::Matrix4f& camera, const Color& background, int w) {

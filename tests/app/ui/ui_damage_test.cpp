@@ -123,5 +123,29 @@ TEST(UiDamage, ScatteredChangesMergeIntoAtMostMaxRectsCoveringThemAll) {
   }
 }
 
+// Changes scattered over the whole screen, far more than are kept apart while adding (2,000 here):
+// still at most max_rects rectangles, still covering every change.
+TEST(UiDamage, ThousandsOfScatteredChangesStayCoveredByAFewRectangles) {
+  DrawnList a, b;
+  a.owner = b.owner = "Sheet";
+  std::vector<ImVec4> quads;
+  for (int i = 0; i < 2000; ++i) {
+    quads.push_back(
+        ImVec4((i * 37) % 1270, (i * 53) % 790, (i * 37) % 1270 + 2, (i * 53) % 790 + 2));
+    AddQuad(quads.back().x, quads.back().y, quads.back().z, quads.back().w, 0xffffffff, &a);
+    AddQuad(quads.back().x, quads.back().y, quads.back().z, quads.back().w, 0xff000000, &b);
+  }
+  const auto damage = UiDamage({a}, {b});
+  ASSERT_TRUE(damage.has_value());
+  EXPECT_LE(damage->size(), 8u);
+  for (const ImVec4& q : quads) {
+    bool covered = false;
+    for (const DamageRect& r : *damage) {
+      covered |= r.x0 <= q.x && r.y0 <= q.y && q.z <= r.x1 && q.w <= r.y1;
+    }
+    ASSERT_TRUE(covered) << q.x << " " << q.y;
+  }
+}
+
 }  // namespace
 }  // namespace marionette::app
