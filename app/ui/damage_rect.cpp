@@ -62,9 +62,11 @@ render::PixelRect BackendScissor(const ImVec4& clip, const ImVec2& offset, const
 
 ImVec4 CutClipRect(const ImVec4& clip, const render::PixelRect& within, const ImVec2& offset,
                    const ImVec2& scale, int height) {
-  const render::PixelRect s =
-      render::Intersection(BackendScissor(clip, offset, scale, height), within);
-  if (s.empty() || s.x < 0 || s.y < 0) return ImVec4(0, 0, 0, 0);
+  // Cut to x, y ≥ 0 as well: the backend's truncation of a negative edge rounds it towards 0.
+  const render::PixelRect nonnegative{0, 0, 1 << 30, 1 << 30};
+  const render::PixelRect s = render::Intersection(
+      render::Intersection(BackendScissor(clip, offset, scale, height), within), nonnegative);
+  if (s.empty()) return ImVec4(0, 0, 0, 0);
   // Edges a quarter pixel inside the wanted ones, so the backend's truncations give them exactly.
   const float min_x = s.x + 0.25F, max_x = s.x + s.width + 0.75F;
   const float max_y = height - s.y - 0.25F, min_y = max_y - s.height - 0.5F;

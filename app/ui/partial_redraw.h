@@ -11,8 +11,8 @@
 // channel of four pixels in the bottom-left corner to a frame counter (invisible: at most 3/255 of
 // a channel), and remembers the four pixels; the next frame is partial only if the back buffer
 // still holds exactly those four. A driver that flips buffers fails it, and the frame is drawn
-// whole (such a driver pays for a snapshot of the UI and two one-pixel reads a frame for
-// nothing); the frame after a resize or an exposure is drawn whole too (Invalidate).
+// whole (such a driver pays for a snapshot of the UI and two reads of the four pixels a frame,
+// for nothing); the frame after a resize or an exposure is drawn whole too (Invalidate).
 #pragma once
 
 #include <imgui.h>

@@ -37,16 +37,42 @@ const render::Color kFreeHandle{1.0F, 0.85F, 0.15F, 1.0F};
 const render::Color kPinnedHandle{0.95F, 0.25F, 0.2F, 1.0F};
 const render::Color kDraggedHandle{1.0F, 1.0F, 1.0F, 1.0F};
 
-// Dashes of 5 px every 10 px from a to b (window pixels).
-void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+// The part [t0, t1] (pixels from a) of the segment from a to b, `length` long, inside `box`; false
+// when none is (Liang and Barsky's clipping).
+bool ClipToBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double length,
+               const Eigen::AlignedBox2d& box, double* t0, double* t1) {
+  *t0 = 0;
+  *t1 = length;
+  const Eigen::Vector2d d = (b - a) / length;  // unit direction
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0) {
+      if (a[axis] < box.min()[axis] || a[axis] > box.max()[axis]) return false;
+      continue;
+    }
+    double enter = (box.min()[axis] - a[axis]) / d[axis];
+    double leave = (box.max()[axis] - a[axis]) / d[axis];
+    if (enter > leave) std::swap(enter, leave);
+    *t0 = std::max(*t0, enter);
+    *t1 = std::min(*t1, leave);
+  }
+  return *t0 < *t1;
+}
+
+// Dashes of 5 px every 10 px from a to b (window pixels), only within `view` (the dashes stay where
+// they would be on the whole line).
+void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const Eigen::AlignedBox2d& view) {
   const double length = (b - a).norm();
   // t += 10 stops advancing past 2^53 (a far-off or non-finite end): nothing to dash.
-  if (!(length < 1e6)) return;
+  if (!(length > 0 && length < 1e9)) return;
+  double t0 = 0, t1 = 0;
+  if (!ClipToBox(a, b, length, view, &t0, &t1)) return;
   auto at = [&](double t) {
     const Eigen::Vector2d p = a + (b - a) * (std::min(t, length) / length);
     return ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
   };
-  for (double t = 0; t < length; t += 10) {  // light on dark: seen on the mesh and the background
+  // Light on dark: seen on the mesh and the background.
+  for (double t = 10 * std::floor(t0 / 10); t < t1; t += 10) {
     draw->AddLine(at(t), at(t + 5), IM_COL32(15, 15, 15, 200), 3.5F);
     draw->AddLine(at(t), at(t + 5), IM_COL32(235, 235, 235, 255), 1.5F);
   }
@@ -183,8 +209,10 @@ void Viewport::DrawRotateHint(const edit::Editor& editor) const {
       camera_.WorldToScreen(rotate_.joint(), width_, height_);
   // No mouse (Dear ImGui sets it to -FLT_MAX when the window loses it): no line.
   if (!joint || !ImGui::IsMousePosValid()) return;
-  DrawDashedLine(draw, Eigen::Vector2d(x_ + joint->x(), y_ + joint->y()),
-                 Eigen::Vector2d(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y));
+  DrawDashedLine(
+      draw, Eigen::Vector2d(x_ + joint->x(), y_ + joint->y()),
+      Eigen::Vector2d(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y),
+      Eigen::AlignedBox2d(Eigen::Vector2d(x_, y_), Eigen::Vector2d(x_ + width_, y_ + height_)));
 }
 
 void Viewport::BeginLeftPress(edit::Editor& editor, double x, double y, bool shift) {

@@ -46,6 +46,12 @@ TEST(DamageRect, ACutClipRectangleGivesTheBackendsBoxCutToThePass) {
       }
     }
   }
+  // A clip reaching past the framebuffer's corner (a modal's dimming: one pixel beyond every
+  // edge), cut to a pass at the corner: the pass's pixels, from row and column 0.
+  const ImVec4 dimming(-1, -1, 1281, 801);
+  const render::PixelRect corner{0, 0, 40, 30};
+  EXPECT_EQ(BackendScissor(CutClipRect(dimming, corner, offset, one, 800), offset, one, 800),
+            corner);
   // Apart: the backend skips the command.
   const ImVec4 none =
       CutClipRect(ImVec4(0, 0, 10, 10), render::PixelRect{100, 100, 5, 5}, offset, one, 800);
