@@ -100,44 +100,18 @@ TEST(UiDamage, AnotherSetOfWindowsIsTheWholeScreen) {
   EXPECT_FALSE(UiDamage(one, callback).has_value());
 }
 
-// Many scattered changes become at most max_rects rectangles that still cover every one.
-TEST(UiDamage, ScatteredChangesMergeIntoAtMostMaxRectsCoveringThemAll) {
-  std::vector<ImVec4> quads;
-  for (int i = 0; i < 20; ++i)
-    quads.push_back(ImVec4(60.0F * i, 37.0F * i, 60.0F * i + 4, 37.0F * i + 4));
+// The damage of `quads` (x0, y0, x1, y1) recoloured, in one list, with at most max_rects
+// rectangles: no more than that, and every quad inside one of them.
+void ExpectRecolouredQuadsCovered(const std::vector<ImVec4>& quads, int max_rects) {
   DrawnList a, b;
   a.owner = b.owner = "Sheet";
   for (const ImVec4& q : quads) {
     AddQuad(q.x, q.y, q.z, q.w, 0xffffffff, &a);
     AddQuad(q.x, q.y, q.z, q.w, 0xff000000, &b);
   }
-  const auto damage = UiDamage({a}, {b}, 4);
+  const auto damage = UiDamage({a}, {b}, max_rects);
   ASSERT_TRUE(damage.has_value());
-  EXPECT_LE(damage->size(), 4u);
-  for (const ImVec4& q : quads) {
-    bool covered = false;
-    for (const DamageRect& r : *damage) {
-      covered |= r.x0 <= q.x && r.y0 <= q.y && q.z <= r.x1 && q.w <= r.y1;
-    }
-    EXPECT_TRUE(covered) << q.x << " " << q.y;
-  }
-}
-
-// Changes scattered over the whole screen, far more than are kept apart while adding (2,000 here):
-// still at most max_rects rectangles, still covering every change.
-TEST(UiDamage, ThousandsOfScatteredChangesStayCoveredByAFewRectangles) {
-  DrawnList a, b;
-  a.owner = b.owner = "Sheet";
-  std::vector<ImVec4> quads;
-  for (int i = 0; i < 2000; ++i) {
-    quads.push_back(
-        ImVec4((i * 37) % 1270, (i * 53) % 790, (i * 37) % 1270 + 2, (i * 53) % 790 + 2));
-    AddQuad(quads.back().x, quads.back().y, quads.back().z, quads.back().w, 0xffffffff, &a);
-    AddQuad(quads.back().x, quads.back().y, quads.back().z, quads.back().w, 0xff000000, &b);
-  }
-  const auto damage = UiDamage({a}, {b});
-  ASSERT_TRUE(damage.has_value());
-  EXPECT_LE(damage->size(), 8u);
+  EXPECT_LE(damage->size(), static_cast<size_t>(max_rects));
   for (const ImVec4& q : quads) {
     bool covered = false;
     for (const DamageRect& r : *damage) {
@@ -145,6 +119,26 @@ TEST(UiDamage, ThousandsOfScatteredChangesStayCoveredByAFewRectangles) {
     }
     ASSERT_TRUE(covered) << q.x << " " << q.y;
   }
+}
+
+// Many scattered changes become at most max_rects rectangles that still cover every one.
+TEST(UiDamage, ScatteredChangesMergeIntoAtMostMaxRectsCoveringThemAll) {
+  std::vector<ImVec4> quads;
+  for (int i = 0; i < 20; ++i) {
+    quads.push_back(ImVec4(60.0F * i, 37.0F * i, 60.0F * i + 4, 37.0F * i + 4));
+  }
+  ExpectRecolouredQuadsCovered(quads, 4);
+}
+
+// Changes scattered over the whole screen, far more than are kept apart while adding (2,000 here):
+// still at most max_rects rectangles, still covering every change.
+TEST(UiDamage, ThousandsOfScatteredChangesStayCoveredByAFewRectangles) {
+  std::vector<ImVec4> quads;
+  for (int i = 0; i < 2000; ++i) {
+    const float x = static_cast<float>((i * 37) % 1270), y = static_cast<float>((i * 53) % 790);
+    quads.push_back(ImVec4(x, y, x + 2, y + 2));
+  }
+  ExpectRecolouredQuadsCovered(quads, 8);
 }
 
 }  // namespace
