@@ -103,6 +103,14 @@ void Describe(const io::RigFile& input, std::ostream& out) {
   if (!clip.root_translation.empty()) {
     out << ", root translation " << Plural(static_cast<int>(clip.root_translation.size()), "key");
   }
+  for (const auto& [tracks, what] : {std::pair{&clip.translations, "translation track"},
+                                     std::pair{&clip.scales, "scale track"}}) {
+    if (tracks->empty()) continue;
+    int keys = 0;
+    for (const animation::VectorTrack& track : *tracks) keys += static_cast<int>(track.keys.size());
+    out << ", " << Plural(static_cast<int>(tracks->size()), what) << " (" << Plural(keys, "key")
+        << ")";
+  }
   if (input.range) {
     out << "\n  frames: " << input.range->start_frame << " to " << input.range->end_frame << " at "
         << input.range->fps << " fps";

@@ -4,7 +4,8 @@
 //
 // Precision: each bone's sample within CompiledTrack's contract of the reference (angles within
 // 1e-6 × (1° + the largest |key angle|), quaternions within 1e-6 per component); the root
-// translation is sampled in double, exactly as the reference samples it.
+// translation and the bones' translations and scales are sampled in double, exactly as the
+// reference samples them.
 #pragma once
 
 #include <cstdint>
@@ -41,10 +42,16 @@ class CompiledClip {
   }
   // The root translation at t (rest-space units), as SampleRootTranslation gives it.
   Vec3 RootTranslation(double t) const;
+  // The bones' translations and scales at t, as SampleClipTranslations and SampleClipScales
+  // give them (sampled in double; empty when the clip has none).
+  void Translations(double t, std::vector<Vec3>* translations) const;
+  void Scales(double t, std::vector<Vec3>* scales) const;
 
  private:
   std::vector<CompiledTrack> tracks_;  // #bones, empty for a bone without a track
   std::vector<TranslationKey> root_translation_;
+  Clip vectors_;  // the clip's translation and scale tracks only
+  int bone_count_ = 0;
 };
 
 }  // namespace marionette::animation

@@ -66,6 +66,11 @@ double Clip::StartTime() const {
   for (const Track& track : tracks) {
     if (!track.keys.empty()) start = std::min(start, track.keys.front().time);
   }
+  for (const std::vector<VectorTrack>* list : {&translations, &scales}) {
+    for (const VectorTrack& track : *list) {
+      if (!track.keys.empty()) start = std::min(start, track.keys.front().time);
+    }
+  }
   if (!root_translation.empty()) start = std::min(start, root_translation.front().time);
   return std::isinf(start) ? 0.0 : start;
 }
@@ -74,6 +79,11 @@ double Clip::EndTime() const {
   double end = -std::numeric_limits<double>::infinity();
   for (const Track& track : tracks) {
     if (!track.keys.empty()) end = std::max(end, track.keys.back().time);
+  }
+  for (const std::vector<VectorTrack>* list : {&translations, &scales}) {
+    for (const VectorTrack& track : *list) {
+      if (!track.keys.empty()) end = std::max(end, track.keys.back().time);
+    }
   }
   if (!root_translation.empty()) end = std::max(end, root_translation.back().time);
   return std::isinf(end) ? 0.0 : end;
@@ -92,23 +102,49 @@ const Track* Clip::FindTrack(int bone) const {
   return nullptr;
 }
 
-std::optional<double> NextKeyTime(const Clip& clip, double t) {
-  std::optional<double> next;
+namespace {
+
+const VectorTrack* FindVectorTrack(const std::vector<VectorTrack>& tracks, int bone) {
+  for (const VectorTrack& track : tracks) {
+    if (track.bone == bone) return &track;
+  }
+  return nullptr;
+}
+
+// Calls visit(time) for every key time of the clip's tracks (rotation, translation, scale).
+template <typename Visit>
+void ForEachKeyTime(const Clip& clip, Visit visit) {
   for (const Track& track : clip.tracks) {
-    for (const Key& key : track.keys) {
-      if (key.time > t + kSameKeyTime && (!next || key.time < *next)) next = key.time;
+    for (const Key& key : track.keys) visit(key.time);
+  }
+  for (const std::vector<VectorTrack>* list : {&clip.translations, &clip.scales}) {
+    for (const VectorTrack& track : *list) {
+      for (const VectorKey& key : track.keys) visit(key.time);
     }
   }
+}
+
+}  // namespace
+
+const VectorTrack* Clip::FindTranslation(int bone) const {
+  return FindVectorTrack(translations, bone);
+}
+
+const VectorTrack* Clip::FindScale(int bone) const { return FindVectorTrack(scales, bone); }
+
+std::optional<double> NextKeyTime(const Clip& clip, double t) {
+  std::optional<double> next;
+  ForEachKeyTime(clip, [&](double time) {
+    if (time > t + kSameKeyTime && (!next || time < *next)) next = time;
+  });
   return next;
 }
 
 std::optional<double> PreviousKeyTime(const Clip& clip, double t) {
   std::optional<double> previous;
-  for (const Track& track : clip.tracks) {
-    for (const Key& key : track.keys) {
-      if (key.time < t - kSameKeyTime && (!previous || key.time > *previous)) previous = key.time;
-    }
-  }
+  ForEachKeyTime(clip, [&](double time) {
+    if (time < t - kSameKeyTime && (!previous || time > *previous)) previous = time;
+  });
   return previous;
 }
 

@@ -98,21 +98,57 @@ struct TranslationKey {
   bool operator==(const TranslationKey&) const = default;
 };
 
-// A clip: a set of tracks, at most one per bone, and the root translation.
+// A key of a bone's translation or scale track (VectorTrack): a 3-vector at a time (seconds).
+// kStep holds the value to the next key, kLinear interpolates linearly, kCubicSpline is glTF's
+// cubic spline on the keys' tangents (per second, as glTF stores them), and kCatmullRom (keys
+// set in the editor) is the lecture's Catmull-Rom on each component; kBezier samples as
+// kCatmullRom.
+struct VectorKey {
+  double time = 0.0;
+  Vec3 value = Vec3::Zero();
+  Interpolation interpolation = Interpolation::kLinear;
+  Vec3 in_tangent = Vec3::Zero();
+  Vec3 out_tangent = Vec3::Zero();
+
+  bool operator==(const VectorKey&) const = default;
+};
+
+// A bone's translation or scale over time (strictly increasing key times, clamped outside them).
+// Translation: where the bone's tail moves in its canonical frame, rest-space units (zero at
+// rest). Scale: the bone's scale along its scale axes (rig::Bone::scale_axes), one at rest.
+// Both act before the bone's rotation: kinematics::Pose.
+struct VectorTrack {
+  int bone = -1;
+  std::vector<VectorKey> keys;
+
+  bool operator==(const VectorTrack&) const = default;
+};
+
+// A clip: a set of tracks, at most one per bone, the bones' translation and scale tracks (at
+// most one of each per bone), and the root translation.
 struct Clip {
   std::string name;
   std::vector<Track> tracks;
+  std::vector<VectorTrack> translations;
+  std::vector<VectorTrack> scales;
   // Strictly increasing times, linear between keys and clamped outside them; empty: no
-  // translation. Imported motion (BVH root positions) has it; the editor does not key it.
+  // translation. Keyframe files written before bones had translation tracks hold it; importers
+  // write translation tracks instead.
   std::vector<TranslationKey> root_translation;
 
-  // [first key time, last key time] over all tracks and the root translation; (0, 0) for a
-  // clip without keys. KeyCount counts the tracks' keys only.
+  // [first key time, last key time] over all tracks (rotation, translation, scale) and the root
+  // translation; (0, 0) for a clip without keys. KeyCount counts the rotation tracks' keys only.
   double StartTime() const;
   double EndTime() const;
   int KeyCount() const;
   // The track of `bone`, or nullptr.
   const Track* FindTrack(int bone) const;
+  // The translation (scale) track of `bone`, or nullptr.
+  const VectorTrack* FindTranslation(int bone) const;
+  const VectorTrack* FindScale(int bone) const;
+  // Whether any bone has a translation (scale) track.
+  bool has_translations() const { return !translations.empty(); }
+  bool has_scales() const { return !scales.empty(); }
 
   bool operator==(const Clip&) const = default;
 };
@@ -122,7 +158,8 @@ struct Clip {
 // rounding of frame / fps.
 inline constexpr double kSameKeyTime = 5e-7;
 
-// The earliest key time after t (the latest before t) over all of the clip's tracks; keys
+// The earliest key time after t (the latest before t) over all of the clip's tracks (rotation,
+// translation and scale); keys
 // within kSameKeyTime of t do not count. Nothing when there is no such key.
 std::optional<double> NextKeyTime(const Clip& clip, double t);
 std::optional<double> PreviousKeyTime(const Clip& clip, double t);

@@ -5,10 +5,12 @@
 #include <cmath>
 
 #include "core/animation/sample_track.h"
+#include "core/animation/sample_vector_track.h"
 #include "core/edit/breakdown_pose.h"
 #include "core/frame/evaluate_frame.h"
 #include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
+#include "core/kinematics/offset_rest_skeleton.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/rig/ik_chain.h"
 
@@ -25,14 +27,21 @@ Editor::Editor(std::unique_ptr<Document> document) : document_(std::move(documen
 
 std::vector<Vec3> Editor::CurrentPose() const { return document_->PoseAt(timeline_.playhead()); }
 
-Vec3 Editor::CurrentRootTranslation() const {
-  return animation::SampleRootTranslation(document_->state().clip, timeline_.playhead());
+frame::PoseOffsets Editor::CurrentOffsets() const {
+  const animation::Clip& clip = document_->state().clip;
+  const double t = timeline_.playhead();
+  const int n = document_->rig().skeleton.size();
+  frame::PoseOffsets offsets;
+  offsets.root_translation = animation::SampleRootTranslation(clip, t);
+  animation::SampleClipTranslations(clip, t, n, &offsets.translations);
+  animation::SampleClipScales(clip, t, n, &offsets.scales);
+  return offsets;
 }
 
 AffineList Editor::CurrentTransforms() const { return CurrentFrame().transforms; }
 
 frame::Frame Editor::CurrentFrame() const {
-  return frame::EvaluatePose(document_->rig(), CurrentPose(), CurrentRootTranslation());
+  return frame::EvaluatePose(document_->rig(), CurrentPose(), CurrentOffsets());
 }
 
 void Editor::SetPlayhead(double t) {
@@ -116,14 +125,15 @@ void Editor::UpdateRotate(const Vec3& xzx) {
 
 void Editor::BeginIkDrag(int bone) {
   BeginDrag(DragKind::kIk, bone, "Drag " + document_->rig().skeleton.bone(bone).name);
+  const frame::PoseOffsets offsets = CurrentOffsets();
+  drag_->ik_skeleton = kinematics::OffsetRestSkeleton(
+      document_->rig().skeleton, offsets.root_translation, offsets.translations);
 }
 
 ik::IkProblem Editor::IkDragProblem(const Vec3& target) const {
   ik::IkProblem problem;
   const rig::IkHandleSetup* dragged = rig::FindHandle(document_->state().handles, drag_->bone);
-  // The solver poses without the root translation, which moves every tip by the same offset.
-  problem.handles.push_back(
-      {drag_->bone, target - CurrentRootTranslation(), 1.0, dragged ? dragged->chain : 0});
+  problem.handles.push_back({drag_->bone, target, 1.0, dragged ? dragged->chain : 0});
   // Pinned handles hold their bones as they were when the drag began, for the whole drag.
   for (const rig::IkHandleSetup& h : document_->state().handles) {
     if (h.pinned && h.bone != drag_->bone) {
@@ -146,7 +156,7 @@ ik::IkResult Editor::UpdateIkDrag(const Vec3& target, double budget_microseconds
   // Warm start from the current preview (the previous frame's answer): called again with the
   // same target, the solve goes on from where the last frame stopped.
   const ik::IkResult result =
-      ik::SolveFast(document_->rig().skeleton, IkDragProblem(target), CurrentPose(), options);
+      ik::SolveFast(*drag_->ik_skeleton, IkDragProblem(target), CurrentPose(), options);
   drag_->interaction->Update([&](DocumentState* s) { s->pose_override = result.xzx; });
   const bool out_of_time = result.seconds * 1e6 >= options.max_microseconds;
   drag_->budget_scale =

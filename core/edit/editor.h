@@ -51,10 +51,11 @@ class Editor {
 
   // The pose shown now (#bones xzx degrees): the unkeyed edit, else the clip at the playhead.
   std::vector<Vec3> CurrentPose() const;
-  // The clip's root translation at the playhead (rest-space units; imported motion only).
-  Vec3 CurrentRootTranslation() const;
-  // Forward kinematics of what is shown: CurrentPose with CurrentRootTranslation (#bones, rest
-  // space -> posed space).
+  // The clip's root translation and bone translations and scales at the playhead (imported
+  // motion; frame::PoseOffsets).
+  frame::PoseOffsets CurrentOffsets() const;
+  // Forward kinematics of what is shown: CurrentPose with CurrentOffsets (#bones, rest space ->
+  // posed space).
   AffineList CurrentTransforms() const;
   // What is shown as a frame (frame::EvaluatePose of CurrentPose): transforms and bone tips.
   frame::Frame CurrentFrame() const;
@@ -176,6 +177,9 @@ class Editor {
     std::vector<Vec3> pose;                    // the pose when the drag began
     std::optional<Vec3> last_target;           // kIk: the target of the last update
     double budget_scale = 1.0;                 // kIk: the next update's budget multiple
+    // kIk: the skeleton the solver poses, moved by CurrentOffsets' translations when the drag
+    // began (kinematics::OffsetRestSkeleton).
+    std::optional<rig::Skeleton> ik_skeleton;
   };
   bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
   void BeginDrag(DragKind kind, int bone, const std::string& label);

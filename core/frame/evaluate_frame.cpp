@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/animation/sample_track.h"
+#include "core/animation/sample_vector_track.h"
 #include "core/frame/float_rig.h"
 #include "core/kinematics/euler_angles_to_rotations_f.h"
 #include "core/kinematics/forward_kinematics.h"
@@ -25,13 +26,40 @@ bool AllFinite(std::span<const Vec3> values) {
   return true;
 }
 
+// Empty, or #bones finite entries.
+bool ValidList(const std::vector<Vec3>& values, int bone_count) {
+  return values.empty() || (static_cast<int>(values.size()) == bone_count && AllFinite(values));
+}
+
+// The pose FK takes: the frame's angles and offsets.
+kinematics::Pose FramePose(const Frame& frame) {
+  kinematics::Pose pose = kinematics::PoseFromEulerAngles(frame.xzx);
+  pose.root_translation = frame.root_translation;
+  pose.translations = frame.translations;
+  pose.scales = frame.scales;
+  return pose;
+}
+
+// Each scaled bone's lane of *rotations times its scale matrix (R_i · K_i).
+void ScaleRotations(const rig::Skeleton& skeleton, const std::vector<Vec3>& scales,
+                    kinematics::RotationBlocksF* rotations) {
+  for (size_t i = 0; i < scales.size(); ++i) {
+    if (scales[i] == Vec3::Ones()) continue;
+    const Quat& axes = skeleton.bone(static_cast<int>(i)).scale_axes;
+    kinematics::ScaleRotationF(static_cast<int>(i), kinematics::ScaleMatrix(axes, scales[i]),
+                               rotations);
+  }
+}
+
 }  // namespace
 
 bool EvaluateFrameJob::Validate() const {
   if (rig == nullptr || output == nullptr) return false;
   if (pose) {
-    if (static_cast<int>(pose->size()) != rig->skeleton.size() || !AllFinite(*pose)) return false;
-    if (!root_translation.allFinite()) return false;
+    const int n = rig->skeleton.size();
+    if (static_cast<int>(pose->size()) != n || !AllFinite(*pose)) return false;
+    if (!offsets.root_translation.allFinite()) return false;
+    if (!ValidList(offsets.translations, n) || !ValidList(offsets.scales, n)) return false;
   } else if (clip == nullptr || !std::isfinite(time)) {
     return false;
   }
@@ -68,6 +96,9 @@ void EvaluateFrameJob::SampleCompiled(Frame* out, kinematics::RotationBlocksF* r
     }
   }
   out->root_translation = compiled_clip->RootTranslation(time);
+  compiled_clip->Translations(time, &out->translations);
+  compiled_clip->Scales(time, &out->scales);
+  ScaleRotations(rig->skeleton, out->scales, rotations);
 }
 
 void EvaluateFrameJob::RunFloat(const kinematics::RotationBlocksF& rotations,
@@ -75,7 +106,8 @@ void EvaluateFrameJob::RunFloat(const kinematics::RotationBlocksF& rotations,
   std::optional<FloatRig> own;
   if (prepared == nullptr) prepared = &own.emplace(MakeFloatRig(*rig, options.skin));
   AffineFList transforms;
-  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, out->root_translation, &transforms);
+  kinematics::ForwardKinematicsF(prepared->skeleton, rotations, out->root_translation, &transforms,
+                                 out->translations);
   out->transforms.clear();
   for (const AffineF& t : transforms) out->transforms.push_back(t.ToAffine());
   out->tips = kinematics::TransformedTips(rig->skeleton, out->transforms);
@@ -102,12 +134,17 @@ bool EvaluateFrameJob::Run() const {
     RunFloat(rotations, float_rig, &out);
     return true;
   }
+  const int n = rig->skeleton.size();
   if (pose) {
     out.xzx.assign(pose->begin(), pose->end());
-    out.root_translation = root_translation;
+    out.root_translation = offsets.root_translation;
+    out.translations = offsets.translations;
+    out.scales = offsets.scales;
   } else {
-    animation::SampleClip(*clip, time, rig->skeleton.size(), &out.xzx);
+    animation::SampleClip(*clip, time, n, &out.xzx);
     out.root_translation = animation::SampleRootTranslation(*clip, time);
+    animation::SampleClipTranslations(*clip, time, n, &out.translations);
+    animation::SampleClipScales(*clip, time, n, &out.scales);
   }
   if (options.float_kernels) {
     // Each angle less its whole turns, in double, before float (which would round an angle of
@@ -120,10 +157,11 @@ bool EvaluateFrameJob::Run() const {
     }
     kinematics::RotationBlocksF rotations;
     kinematics::EulerAnglesToRotationsF(angles, &rotations);
+    ScaleRotations(rig->skeleton, out.scales, &rotations);
     RunFloat(rotations, float_rig, &out);
     return true;
   }
-  out.transforms = kinematics::PosedTransforms(rig->skeleton, out.xzx, out.root_translation);
+  kinematics::ForwardKinematics(rig->skeleton, FramePose(out), &out.transforms);
   out.tips = kinematics::TransformedTips(rig->skeleton, out.transforms);
   if (options.skin && rig->has_mesh()) {
     MatX3d positions, unused_normals;  // no weights: the mesh stays at rest
@@ -173,11 +211,11 @@ Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip,
   return RunValid(&job, rig, options, float_rig);
 }
 
-Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx, const Vec3& root_translation,
+Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx, const PoseOffsets& offsets,
                    const FrameOptions& options, const FloatRig* float_rig) {
   EvaluateFrameJob job;
   job.pose = xzx;
-  job.root_translation = root_translation;
+  job.offsets = offsets;
   return RunValid(&job, rig, options, float_rig);
 }
 

@@ -1,7 +1,7 @@
 // Evaluating a Marionette rig at a time, as a job in the manner of ozz-animation: explicit inputs
 // and an output, validated, then run. The one place where a clip becomes transforms, tips and
-// skinned vertices (SampleClip, SampleRootTranslation, PosedTransforms, TransformedTips,
-// SkinMesh).
+// skinned vertices (SampleClip, SampleClipTranslations, SampleClipScales, ForwardKinematics,
+// TransformedTips, SkinMesh).
 #pragma once
 
 #include <optional>
@@ -24,9 +24,9 @@ struct EvaluateFrameJob {
   const animation::Clip* clip = nullptr;
   double time = 0.0;
   // A pose given directly instead of a clip: #bones xzx angles (degrees) and the root
-  // translation (rest-space units).
+  // translation and bone translations and scales (each #bones or empty).
   std::optional<std::span<const Vec3>> pose{};
-  Vec3 root_translation = Vec3::Zero();
+  PoseOffsets offsets{};
   FrameOptions options{};
   // With options.float_kernels: the rig prepared for them (float_rig.h), or null to prepare it
   // for this call.
@@ -47,11 +47,12 @@ struct EvaluateFrameJob {
   bool Run() const;
 
  private:
-  // compiled_clip at `time` into out->xzx and out->root_translation, the local rotations into
-  // *rotations (quaternion tracks' straight from their quaternion).
+  // compiled_clip at `time` into out->xzx and the offsets (root translation, translations,
+  // scales), the local rotations into *rotations (quaternion tracks' straight from their
+  // quaternion; times the scale matrix for a scaled bone).
   void SampleCompiled(Frame* out, kinematics::RotationBlocksF* rotations) const;
-  // The float kernels' FK (from the local rotations and out->root_translation) and skinning into
-  // *out.
+  // The float kernels' FK (from the local rotations and out's root translation and
+  // translations) and skinning into *out.
   void RunFloat(const kinematics::RotationBlocksF& rotations, const FloatRig* prepared,
                 Frame* out) const;
 };
@@ -64,9 +65,8 @@ Frame EvaluateFrame(const rig::Rig& rig, const animation::Clip& clip,
                     const animation::CompiledClip& compiled, animation::ClipCursors* cursors,
                     double t, const FrameOptions& options, const FloatRig* float_rig);
 
-// `rig` in the pose `xzx` (#bones, degrees) with `root_translation` (asserts as above).
-Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx,
-                   const Vec3& root_translation = Vec3::Zero(), const FrameOptions& options = {},
-                   const FloatRig* float_rig = nullptr);
+// `rig` in the pose `xzx` (#bones, degrees) with `offsets` (asserts as above).
+Frame EvaluatePose(const rig::Rig& rig, std::span<const Vec3> xzx, const PoseOffsets& offsets = {},
+                   const FrameOptions& options = {}, const FloatRig* float_rig = nullptr);
 
 }  // namespace marionette::frame

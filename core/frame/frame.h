@@ -18,10 +18,20 @@ struct FrameOptions {
   bool float_kernels = false;
 };
 
+// What a pose holds besides its angles (kinematics::Pose): the root translation and the bones'
+// translations and scales.
+struct PoseOffsets {
+  Vec3 root_translation = Vec3::Zero();  // rest-space units, added to every root
+  std::vector<Vec3> translations;        // #bones or empty: tails moved in canonical frames
+  std::vector<Vec3> scales;              // #bones or empty: scales along the bones' scale axes
+};
+
 struct Frame {
   std::vector<Vec3>
       xzx;  // #bones twist-bend-twist angles, degrees (Marionette rigs; empty for glTF)
   Vec3 root_translation = Vec3::Zero();  // rest-space units, added to every root
+  std::vector<Vec3> translations;        // #bones or empty: PoseOffsets::translations
+  std::vector<Vec3> scales;              // #bones or empty: PoseOffsets::scales
   AffineList transforms;                 // #bones T_i, rest (bind) space -> posed (world) space
   std::vector<Vec3> tips;  // #bones, posed space: a bone's tip (glTF: its joint's position)
   // Per mesh, #V by 3 posed-space vertex positions; empty unless FrameOptions::skin.

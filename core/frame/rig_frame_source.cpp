@@ -39,7 +39,7 @@ const FloatRig* RigFrameSource::PreparedFloatRig(const FrameOptions& options) co
 }
 
 Frame RigFrameSource::Rest(const FrameOptions& options) const {
-  return EvaluatePose(rig_, rest_pose_, Vec3::Zero(), options, PreparedFloatRig(options));
+  return EvaluatePose(rig_, rest_pose_, {}, options, PreparedFloatRig(options));
 }
 
 Frame RigFrameSource::At(double t, const FrameOptions& options) const {

@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -178,18 +179,65 @@ Vec4 Sandwich(const Quat& a, const Vec4& xyzw, const Quat& b) {
   return (a * k * b).coeffs();
 }
 
-// Bone i's quaternion track: a ⊗ k ⊗ b for every key (and tangent) of its node's rotation
-// channel, or one key for a constant rotation that differs from the bind pose.
-std::optional<animation::Track> RotationTrack(const Joints& j, const rig::Skeleton& skeleton,
+// The constant maps that take joint i's node TRS to its bone's local motion (kinematics::Pose):
+// the bone's M = rest_T⁻¹ · bind(parent) · between · [T · R · S] · bind⁻¹ · rest_T, which for
+// similarity transforms (C = before, D = after) is
+//   M = Tr(c + σc · Rc · T) · (Rc · R · Rd) · Rdᵀ · diag(σc σd · S) · Rd,
+// a translation track c + σc Rc T, a rotation track Rc ⊗ q ⊗ Rd and a scale track σc σd S along
+// the axes Rdᵀ (rig::Bone::scale_axes). All three are affine in the node's channel values, so
+// step, linear, slerp and cubic splines map key for key, exactly.
+struct JointMaps {
+  Vec3 c = Vec3::Zero();
+  Quat rc = Quat::Identity(), rd = Quat::Identity();
+  double sc = 1.0, sd = 1.0;
+  bool similar = true;  // C and D are similarities (no shear, no uneven scale)
+};
+
+// Float32 bind matrices are similarities to about 1e-6 (RiggedFigure: 2.2e-6); a shear or uneven
+// scale an artist made is far above this.
+constexpr double kSimilarity = 1e-4;
+// Float32 rigid binds have determinants 1 ± 1e-7: a scale this near 1 is 1, so that they make
+// no scale tracks.
+constexpr double kUnitScale = 1e-6;
+
+// The uniform scale σ and rotation R of a linear part l = σ R; *similar false when l is not one
+// (|lᵀl − σ²I| > kSimilarity σ²).
+void SplitSimilarity(const Mat3& l, double* sigma, Quat* r, bool* similar) {
+  *sigma = std::cbrt(std::abs(l.determinant()));
+  if (std::abs(*sigma - 1) <= kUnitScale) *sigma = 1;  // a rigid bind, rounded to float32
+  *r = Quat(Orthonormal(l)).normalized();
+  const double s2 = *sigma * *sigma;
+  if (!(s2 > 0) || ((l.transpose() * l) - s2 * Mat3::Identity()).norm() > kSimilarity * s2) {
+    *similar = false;
+  }
+}
+
+JointMaps MapsOf(const Joints& j, const rig::Skeleton& skeleton, int i) {
+  const rig::Bone& bone = skeleton.bone(skeleton.FromSourceIndex(i));
+  const int p = j.parents[static_cast<size_t>(i)];
+  const Affine parent_bind = p < 0 ? Affine::Identity() : j.binds[static_cast<size_t>(p)];
+  const Affine before = bone.rest_T.inverse() * parent_bind * j.betweens[static_cast<size_t>(i)];
+  const Mat3 after = j.ibms[static_cast<size_t>(i)].linear() * bone.rest_T.linear();
+  JointMaps m;
+  m.c = before.translation();
+  SplitSimilarity(before.linear(), &m.sc, &m.rc, &m.similar);
+  SplitSimilarity(after, &m.sd, &m.rd, &m.similar);
+  return m;
+}
+
+// What each channel's values become on the bone: a row of the node's channel (3 or 4 values)
+// mapped to the track's value; `tangent` for a cubic spline's tangents (no constant part).
+Vec4 MapRotation(const JointMaps& m, const Vec4& xyzw) { return Sandwich(m.rc, xyzw, m.rd); }
+Vec3 MapTranslation(const JointMaps& m, const Vec3& t, bool tangent) {
+  return (tangent ? Vec3::Zero() : m.c) + m.sc * (m.rc * t);
+}
+Vec3 MapScale(const JointMaps& m, const Vec3& s) { return m.sc * m.sd * s; }
+
+// Bone i's quaternion track: the mapped keys (and tangents) of its node's rotation channel, or
+// one key for a constant rotation that differs from the bind pose.
+std::optional<animation::Track> RotationTrack(const Joints& j, const JointMaps& m, int bone,
                                               int animation, int i) {
   const GltfScene& scene = *j.scene;
-  const int bone = skeleton.FromSourceIndex(i);
-  const Mat3 frame = skeleton.bone(bone).rest_T.linear();
-  const int p = j.parents[static_cast<size_t>(i)];
-  const Mat3 parent_axes = p < 0 ? Mat3::Identity() : j.bind_axes[static_cast<size_t>(p)];
-  const Quat a(Mat3(frame.transpose() * parent_axes *
-                    Orthonormal(j.betweens[static_cast<size_t>(i)].linear())));
-  const Quat b(Mat3(j.bind_axes[static_cast<size_t>(i)].transpose() * frame));
   animation::Track track;
   track.bone = bone;
   track.quaternion = true;
@@ -197,7 +245,7 @@ std::optional<animation::Track> RotationTrack(const Joints& j, const rig::Skelet
   const GltfChannel* channel = FindChannel(scene, animation, node, GltfPath::kRotation);
   if (channel == nullptr) {
     const Quat rest = scene.nodes[static_cast<size_t>(node)].rotation.normalized();
-    const Quat constant = (a * rest * b).normalized();
+    const Quat constant = (m.rc * rest * m.rd).normalized();
     if (constant.angularDistance(Quat::Identity()) < 1e-9) return std::nullopt;
     animation::Key key;
     key.interpolation = animation::Interpolation::kLinear;
@@ -211,14 +259,98 @@ std::optional<animation::Track> RotationTrack(const Joints& j, const rig::Skelet
     animation::Key key;
     key.time = channel->times[k];
     key.interpolation = KeyInterpolation(channel->interpolation);
-    key.rotation = Sandwich(a, channel->values.row(row).transpose(), b);
+    key.rotation = MapRotation(m, channel->values.row(row).transpose());
     if (cubic) {
-      key.in_tangent = Sandwich(a, channel->values.row(row - 1).transpose(), b);
-      key.out_tangent = Sandwich(a, channel->values.row(row + 1).transpose(), b);
+      key.in_tangent = MapRotation(m, channel->values.row(row - 1).transpose());
+      key.out_tangent = MapRotation(m, channel->values.row(row + 1).transpose());
     }
     track.keys.push_back(key);
   }
   return track;
+}
+
+// Bone i's translation (path kTranslation) or scale (kScale) track: the mapped keys of its
+// node's channel, or one key for a constant; nothing when every value is within `tolerance` of
+// rest (zero translation, unit scale) and every tangent within `tolerance` of zero per second.
+std::optional<animation::VectorTrack> VectorTrackOf(const Joints& j, const JointMaps& m, int bone,
+                                                    int animation, int i, GltfPath path,
+                                                    double tolerance) {
+  const bool scale = path == GltfPath::kScale;
+  const auto map = [&](const Vec3& v, bool tangent) {
+    return scale ? MapScale(m, v) : MapTranslation(m, v, tangent);
+  };
+  animation::VectorTrack track;
+  track.bone = bone;
+  const int node = j.nodes[static_cast<size_t>(i)];
+  const GltfChannel* channel = FindChannel(*j.scene, animation, node, path);
+  if (channel == nullptr) {
+    const io::GltfNode& n = j.scene->nodes[static_cast<size_t>(node)];
+    const Vec3 constant = map(scale ? n.scale : n.translation, false);
+    if ((constant - (scale ? Vec3::Ones() : Vec3::Zero())).norm() <= tolerance) {
+      return std::nullopt;
+    }
+    track.keys.push_back({0.0, constant});
+    return track;
+  }
+  const bool cubic = channel->interpolation == GltfInterpolation::kCubicSpline;
+  const auto value = [&](Eigen::Index row) {
+    return Vec3(channel->values.row(row).head<3>().transpose());
+  };
+  for (size_t k = 0; k < channel->times.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(cubic ? 3 * k + 1 : k);
+    animation::VectorKey key;
+    key.time = channel->times[k];
+    key.interpolation = KeyInterpolation(channel->interpolation);
+    key.value = map(value(row), false);
+    if (cubic) {
+      key.in_tangent = map(value(row - 1), true);
+      key.out_tangent = map(value(row + 1), true);
+    }
+    track.keys.push_back(key);
+  }
+  const Vec3 rest = scale ? Vec3::Ones() : Vec3::Zero();
+  const bool moves = std::any_of(track.keys.begin(), track.keys.end(), [&](const auto& key) {
+    return (key.value - rest).norm() > tolerance || key.in_tangent.norm() > tolerance ||
+           key.out_tangent.norm() > tolerance;
+  });
+  if (!moves) return std::nullopt;
+  return track;
+}
+
+std::string NodeName(const GltfScene& scene, int node) {
+  const std::string& name = scene.nodes[static_cast<size_t>(node)].name;
+  return "node " + std::to_string(node) + (name.empty() ? "" : " \"" + name + "\"");
+}
+
+// Every joint's rotation, translation and scale tracks into out->clip (and each bone's scale
+// axes into its skeleton); a warning for each joint whose maps are not similarities.
+void AddJointTracks(const Joints& j, int animation, io::RigFile* out) {
+  std::vector<rig::Bone> bones(out->rig.skeleton.bones().begin(), out->rig.skeleton.bones().end());
+  // Bind and node translations of one joint that differ by float32 rounding (1e-8 of the size)
+  // make no translation track; dropping one moves vertices by at most this.
+  const double tolerance = 1e-7 * out->rig.skeleton.RestSize();
+  for (int i = 0; i < static_cast<int>(j.nodes.size()); ++i) {
+    const int bone = out->rig.skeleton.FromSourceIndex(i);
+    const JointMaps m = MapsOf(j, out->rig.skeleton, i);
+    bones[static_cast<size_t>(bone)].scale_axes = m.rd.conjugate();
+    if (!m.similar) {
+      out->warnings.push_back("joint " + NodeName(*j.scene, j.nodes[static_cast<size_t>(i)]) +
+                              ": its bind matrix or the nodes above it scale unevenly or shear, "
+                              "which a bone cannot hold; its motion is approximated");
+    }
+    if (auto track = RotationTrack(j, m, bone, animation, i)) {
+      out->clip.tracks.push_back(std::move(*track));
+    }
+    if (auto track = VectorTrackOf(j, m, bone, animation, i, GltfPath::kTranslation, tolerance)) {
+      out->clip.translations.push_back(std::move(*track));
+    }
+    if (auto track = VectorTrackOf(j, m, bone, animation, i, GltfPath::kScale, kUnitScale)) {
+      out->clip.scales.push_back(std::move(*track));
+    }
+  }
+  Result<rig::Skeleton> axes = rig::Skeleton::Create(std::move(bones), "");
+  assert(axes.ok() && "scale axes leave a skeleton valid");
+  out->rig.skeleton = std::move(axes).value();
 }
 
 // Appends one primitive (mesh space) with its influences over 8 slots (bones as skeleton indices).
@@ -263,95 +395,13 @@ void AddMesh(const GltfScene& scene, int joint_count, io::RigFile* out) {
                                                   std::move(weights));
 }
 
-// The first root joint's translation as the clip's root translation: τ(t) = W · T(t) − p, with
-// W its parent's global rest transform, T its node's translation and p its bind position.
-void AddRootTranslation(const Joints& j, int animation, io::RigFile* out) {
-  const int root =
-      static_cast<int>(std::find(j.parents.begin(), j.parents.end(), -1) - j.parents.begin());
-  if (root >= static_cast<int>(j.nodes.size())) return;
-  const Affine parent = j.betweens[static_cast<size_t>(root)];
-  const Vec3 bind = j.binds[static_cast<size_t>(root)].translation();
-  const int node = j.nodes[static_cast<size_t>(root)];
-  const GltfChannel* channel = FindChannel(*j.scene, animation, node, GltfPath::kTranslation);
-  std::vector<animation::TranslationKey>& keys = out->clip.root_translation;
-  if (channel == nullptr) {
-    const Vec3 offset = parent * j.scene->nodes[static_cast<size_t>(node)].translation - bind;
-    if (offset.norm() > 1e-12) keys.push_back({0.0, offset});
-    return;
-  }
-  const bool cubic = channel->interpolation == GltfInterpolation::kCubicSpline;
-  for (size_t k = 0; k < channel->times.size(); ++k) {
-    const Vec3 t =
-        channel->values.row(static_cast<Eigen::Index>(cubic ? 3 * k + 1 : k)).transpose();
-    keys.push_back({channel->times[k], parent * t - bind});
-  }
-  if (channel->interpolation != GltfInterpolation::kLinear) {
-    out->warnings.push_back(
-        "the root joint's translation is not LINEAR; its keys are kept and "
-        "interpolated linearly");
-  }
-}
-
-// Joint i's node translation that keeps the bind pose: S · T = IBM(parent) · p_i (S the nodes
-// between, p_i the bind position).
-Vec3 BindTranslation(const Joints& j, int i) {
-  const int p = j.parents[static_cast<size_t>(i)];
-  const Vec3 at = j.binds[static_cast<size_t>(i)].translation();
-  return j.betweens[static_cast<size_t>(i)].inverse() *
-         (p < 0 ? at : j.ibms[static_cast<size_t>(p)] * at);
-}
-
-std::string NodeName(const GltfScene& scene, int node) {
-  const std::string& name = scene.nodes[static_cast<size_t>(node)].name;
-  return "node " + std::to_string(node) + (name.empty() ? "" : " \"" + name + "\"");
-}
-
-// Largest distance of a channel's values (its keys' values, not tangents) from `expected`.
-double Deviation(const GltfChannel& channel, const Vec3& expected) {
-  const bool cubic = channel.interpolation == GltfInterpolation::kCubicSpline;
-  double worst = 0;
-  for (size_t k = 0; k < channel.times.size(); ++k) {
-    const auto row = static_cast<Eigen::Index>(cubic ? 3 * k + 1 : k);
-    worst = std::max(worst, (channel.values.row(row).head<3>().transpose() - expected).norm());
-  }
-  return worst;
-}
-
-// One warning per channel whose motion the rig cannot hold, and per joint whose own node
-// transform does not keep the bind pose.
-void WarnAboutWhatIsLeftOut(const Joints& j, int animation, double size, io::RigFile* out) {
-  const GltfScene& scene = *j.scene;
-  const double tolerance = 1e-5 * size;  // the evaluation check's bound (1e-5 × size)
-  const int root =
-      static_cast<int>(std::find(j.parents.begin(), j.parents.end(), -1) - j.parents.begin());
-  for (size_t i = 0; i < j.nodes.size(); ++i) {
-    const io::GltfNode& node = scene.nodes[static_cast<size_t>(j.nodes[i])];
-    const bool moved =
-        static_cast<int>(i) != root &&
-        (node.translation - BindTranslation(j, static_cast<int>(i))).norm() > tolerance;
-    if (moved || (node.scale - Vec3::Ones()).norm() > 1e-5) {
-      out->warnings.push_back("joint " + NodeName(scene, j.nodes[i]) +
-                              ": its node's translation or scale differs from the bind pose, "
-                              "which is kept");
-    }
-  }
+// One warning for the animated nodes that are not joints (their motion is left out).
+void WarnAboutWhatIsLeftOut(const Joints& j, int animation, io::RigFile* out) {
   if (animation < 0) return;
   std::set<int> other_nodes;  // animated nodes that are not joints: one warning for them all
-  for (const GltfChannel& c : scene.animations[static_cast<size_t>(animation)].channels) {
-    const auto it = std::find(j.nodes.begin(), j.nodes.end(), c.node);
-    const int i = it == j.nodes.end() ? -1 : static_cast<int>(it - j.nodes.begin());
-    std::string what;
-    if (i < 0) {
+  for (const GltfChannel& c : j.scene->animations[static_cast<size_t>(animation)].channels) {
+    if (std::find(j.nodes.begin(), j.nodes.end(), c.node) == j.nodes.end()) {
       other_nodes.insert(c.node);
-    } else if (c.path == GltfPath::kScale && Deviation(c, Vec3::Ones()) > 1e-5) {
-      what = "joints cannot scale";
-    } else if (c.path == GltfPath::kTranslation && i != root &&
-               Deviation(c, BindTranslation(j, i)) > tolerance) {
-      what = "only the root joint's translation is kept";
-    }
-    if (!what.empty()) {
-      out->warnings.push_back("the animation of " + NodeName(scene, c.node) + " (" +
-                              io::GltfPathName(c.path) + ") is left out: " + what);
     }
   }
   if (other_nodes.empty()) return;
@@ -381,15 +431,9 @@ Result<io::RigFile> GltfRig(const GltfScene& scene, int animation, std::string_v
   out.clip.name = animation >= 0 && !scene.animations[static_cast<size_t>(animation)].name.empty()
                       ? scene.animations[static_cast<size_t>(animation)].name
                       : name;
-  for (int i = 0; i < static_cast<int>(joints.nodes.size()); ++i) {
-    if (std::optional<animation::Track> track =
-            RotationTrack(joints, out.rig.skeleton, animation, i)) {
-      out.clip.tracks.push_back(std::move(*track));
-    }
-  }
-  AddRootTranslation(joints, animation, &out);
+  AddJointTracks(joints, animation, &out);
   AddMesh(scene, static_cast<int>(joints.nodes.size()), &out);
-  WarnAboutWhatIsLeftOut(joints, animation, out.rig.skeleton.RestSize(), &out);
+  WarnAboutWhatIsLeftOut(joints, animation, &out);
   for (std::string& warning : out.warnings) warning = std::string(file) + ": " + warning;
   return out;
 }

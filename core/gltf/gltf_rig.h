@@ -13,15 +13,16 @@
 // Mesh: every primitive of the nodes that use the first skin, in node order, in mesh space, with
 // their JOINTS/WEIGHTS (renormalised; vertices whose weights sum to 0 stay at rest). Normals are
 // computed when a primitive has none. Meshes of other skins or without a skin are left out.
-// Motion (animation `animation`): a joint's rotation channel becomes a quaternion track
-// (animation::Track::quaternion) whose keys are a · k · b (and so its tangents), with a, b the
-// constant rotations that take the node's local rotation to the bone's canonical frame; left
-// and right products commute with slerp, normalisation and the cubic spline, so sampling the
-// track gives exactly what the specification gives, at any time. STEP, LINEAR and CUBICSPLINE
-// keep their interpolation. The root joint's translation channel becomes the root translation
-// (LINEAR keys are exact; STEP and CUBICSPLINE are sampled at their keys, with a warning).
-// Translation channels of other joints, scale channels and animated non-joint nodes cannot be
-// represented; they are left out with a warning when their values change.
+// Motion (animation `animation`): each joint's node channels map to its bone's tracks by constant
+// maps (the nodes between joints, the bind matrices and the bone's frame): rotation to a
+// quaternion track (animation::Track::quaternion) with keys a · k · b, translation to a
+// translation track c + σ·A·t and scale to a scale track σ'·s along the bone's scale axes
+// (rig::Bone::scale_axes), tangents mapped likewise. The maps are affine in the channels' values,
+// so STEP, LINEAR and CUBICSPLINE keep their keys and the rig evaluates as the specification
+// does, at any time. A joint's constant node transform that differs from its bind pose becomes
+// a one-key track. Bind matrices or nodes between joints that shear or scale unevenly cannot be
+// held by a bone: a warning, and the nearest similarity is used. Animated nodes that are not
+// joints are left out with a warning.
 #pragma once
 
 #include <string>

@@ -2,22 +2,30 @@
 //
 // Nodes: one per bone, in skeleton order, named as the bone, with the bone's parent; then, for a
 // rig with a mesh, a last root node holding the mesh (and the skin when the rig has weights).
-// A bone's node is its canonical frame: global(node) at rest = rest_T, so its local transform is
-// rest_T(parent)⁻¹ · rest_T (rigid: translation and rotation, scale 1), and the skin's
-// inverseBindMatrix is rest_T⁻¹ (joint matrices are the identity at rest). A pose with local
-// rotations R_i (kinematics::Pose) gives global(node) = T_i · rest_T, i.e. the local rotation
-// L_i · R_i, and a root translation τ adds τ to every root's translation.
+// A bone's node is its canonical frame turned to its scale axes Q (rig::Bone::scale_axes, the
+// identity but for imported scaled bones): global(node) at rest = rest_T · Q, so its local
+// transform is (rest_T(parent) · Q_parent)⁻¹ · rest_T · Q (translation and rotation, scale 1),
+// and the skin's inverseBindMatrix is (rest_T · Q)⁻¹ (joint matrices are the identity at rest).
+// A pose with local rotations R_i, translations d_i and scales s_i (kinematics::Pose) gives the
+// local transform Q_pᵀ · L_i · [R_i · Q diag(s_i) Qᵀ | d_i] · Q: translation Q_pᵀ (t + A d_i),
+// rotation Q_pᵀ · A · R_i · Q and scale s_i (L_i = [A | t] the rest local above); a root
+// translation τ adds τ to every root's translation.
 // Skin: joints = every bone node in skeleton order, skeleton = the first root, written even
 // without a mesh (importers then still see a skeleton); JOINTS_0/1 and
 // WEIGHTS_0/1 from the rig's weights (bone index = joint index), renormalised, unused slots
 // joint 0 weight 0. A vertex without influences cannot be written (glTF weights sum to 1): it
 // gets weight 1 on the first bone. Zero normals (vertices on no triangle) become +y.
-// Animation: Catmull-Rom on Euler angles is not a quaternion spline, so the clip is baked: at
-// every frame of the range (from frame max(0, start) — glTF times are ≥ 0 — to the end), each
-// bone with a track gets its rotation key, LINEAR (slerp between frames, quaternions kept on
-// one side so consecutive keys have a non-negative dot product), and each root gets a LINEAR
-// translation channel when the clip has root translation. At the frames the glTF evaluation
-// equals Marionette's up to float32 rounding. No tracks and no translation: no animation.
+// Animation: tracks whose keys glTF holds are written key for key, so the glTF evaluation equals
+// Marionette's at any time: quaternion tracks of one interpolation (STEP, LINEAR, CUBICSPLINE;
+// Catmull-Rom and Bézier keys sample as slerp, so LINEAR), and translation and scale tracks of
+// one interpolation (STEP, LINEAR, CUBICSPLINE), with key times ≥ 0 (glTF's rule); the maps
+// above are linear in the keys, tangents included. Other tracks are baked: Catmull-Rom on Euler
+// angles is not a quaternion spline, so at every frame of the range (from frame max(0, start)
+// to the end) the bone gets its rotation (LINEAR, slerp between frames, quaternions kept on one
+// side so consecutive keys have a non-negative dot product), translation or scale key; a root
+// under the clip's root translation gets a baked translation channel. At the frames the glTF
+// evaluation of baked channels equals Marionette's up to float32 rounding. No tracks: no
+// animation.
 #pragma once
 
 #include "core/animation/time_range.h"

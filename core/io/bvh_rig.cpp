@@ -91,33 +91,27 @@ animation::Track RotationTrack(const BvhFile& bvh, const rig::Bone& bone, int j)
   return track;
 }
 
-// The first root's position channels, one key per frame.
-std::vector<animation::TranslationKey> RootTranslation(const BvhFile& bvh, int root) {
-  std::vector<animation::TranslationKey> keys;
-  const Vec3 offset = bvh.joints[static_cast<size_t>(root)].offset;
+// A joint's position channels as its bone's translation track, one linear key per frame: the
+// joint's move from its offset, in its bone's canonical frame.
+animation::VectorTrack TranslationTrack(const BvhFile& bvh, const rig::Bone& bone, int j) {
+  animation::VectorTrack track;
+  track.bone = j;
+  const Vec3 offset = bvh.joints[static_cast<size_t>(j)].offset;
+  const Mat3 axes = bone.rest_T.linear();
   for (Eigen::Index f = 0; f < bvh.frames.rows(); ++f) {
-    const Vec3 at = BvhLocalTransform(bvh, root, static_cast<int>(f)).translation();
-    keys.push_back({static_cast<double>(f) * bvh.frame_time, at - offset});
+    const Vec3 at = BvhLocalTransform(bvh, j, static_cast<int>(f)).translation();
+    track.keys.push_back(
+        {static_cast<double>(f) * bvh.frame_time, axes.transpose() * (at - offset)});
   }
-  return keys;
+  return track;
 }
 
-void AddMotion(const BvhFile& bvh, std::string_view file, RigFile* out) {
-  bool translated = false;
+void AddMotion(const BvhFile& bvh, RigFile* out) {
   for (int j = 0; j < static_cast<int>(bvh.joints.size()); ++j) {
     const BvhJoint& joint = bvh.joints[static_cast<size_t>(j)];
-    if (HasChannel(joint, true)) {
-      out->clip.tracks.push_back(RotationTrack(bvh, out->rig.skeleton.bone(j), j));
-    }
-    if (!HasChannel(joint, false)) continue;
-    if (joint.parent < 0 && !translated) {
-      out->clip.root_translation = RootTranslation(bvh, j);
-      translated = true;
-    } else {
-      out->warnings.push_back(std::string(file) + ": joint \"" + joint.name +
-                              "\": its position channels are left out (only the first root's " +
-                              "move the rig)");
-    }
+    const rig::Bone& bone = out->rig.skeleton.bone(j);
+    if (HasChannel(joint, true)) out->clip.tracks.push_back(RotationTrack(bvh, bone, j));
+    if (HasChannel(joint, false)) out->clip.translations.push_back(TranslationTrack(bvh, bone, j));
   }
 }
 
@@ -138,7 +132,7 @@ Result<RigFile> BvhRig(const BvhFile& bvh, std::string_view file) {
   out.rig.name = name;
   out.rig.skeleton = std::move(skeleton).value();
   out.clip.name = name;
-  AddMotion(bvh, file, &out);
+  AddMotion(bvh, &out);
   out.range = animation::TimeRange{1.0 / bvh.frame_time, 0,
                                    std::max(0, static_cast<int>(bvh.frames.rows()) - 1)};
   return out;

@@ -13,9 +13,10 @@
 // listed, io::BvhLocalTransform) becomes the key at f · frame time of angles xzx with
 // R(xzx) = R0ᵀ Q R0 (R0 the bone's canonical axes), which rotates the bone about its joint as Q
 // does; the angles are taken nearest to the previous frame's, so they do not jump by 360°. Keys
-// are linear. A root's position channels become the clip's root translation (one key per frame);
-// position channels of other joints are left out, with a warning. The range is frame 0 to F − 1
-// at 1 / frame time frames per second.
+// are linear. A joint's position channels (the root's, or any other joint's) become its bone's
+// translation track (animation::VectorTrack), one linear key per frame: R0ᵀ p, p the channels'
+// values (the joint's move from its offset). The range is frame 0 to F − 1 at 1 / frame time
+// frames per second.
 #pragma once
 
 #include <string_view>

@@ -19,6 +19,7 @@
 #include "core/io/key_handles_json.h"
 #include "core/io/keyframe_header.h"
 #include "core/io/read_file_bytes.h"
+#include "core/io/vector_tracks_json.h"
 #include "core/io/write_file_atomic.h"
 
 namespace marionette::io {
@@ -163,6 +164,8 @@ std::string WriteKeyframeText(const KeyframeDocument& document, const rig::Skele
   WriteHeader(document, skeleton, &json);
   WriteTracks(document, skeleton, &json);
   WriteRootTranslation(document.clip, &json);
+  WriteVectorTracks("translations", document.clip.translations, skeleton, &json);
+  WriteVectorTracks("scales", document.clip.scales, skeleton, &json);
   WriteHandles(document, skeleton, &json);
   if (document.recovery) WriteKeyframeRecovery(*document.recovery, &json);
   json.EndObject();

@@ -12,13 +12,14 @@ namespace marionette::io {
 
 inline constexpr std::string_view kKeyframeFormat = "marionette-keys";
 // Version 2 added the IK handles' "chain" and "position_only", version 3 Bézier keys ("bezier"
-// and the keys' "handles"); versions 1 and 2 are still read.
-inline constexpr int kKeyframeVersion = 3;
+// and the keys' "handles"), version 4 the bones' "translations" and "scales"; versions 1 to 3
+// are still read.
+inline constexpr int kKeyframeVersion = 4;
 inline constexpr int kOldestKeyframeVersion = 1;
 
-// `root` must be an object with "format": "marionette-keys" and "version" 1 to 3; returns the
-// version. Errors name the member ("version: version 4 is not supported (supported: versions 1
-// to 3)").
+// `root` must be an object with "format": "marionette-keys" and "version" 1 to 4; returns the
+// version. Errors name the member ("version: version 5 is not supported (supported: versions 1
+// to 4)").
 Result<int> CheckKeyframeHeader(const JsonValue& root);
 
 struct KeyframeRigReference {

@@ -14,6 +14,7 @@
 #include "core/io/key_handles_json.h"
 #include "core/io/keyframe_file.h"
 #include "core/io/keyframe_header.h"
+#include "core/io/vector_tracks_json.h"
 
 namespace marionette::io {
 namespace {
@@ -323,6 +324,32 @@ Result<animation::Clip> ReadTracks(const JsonValue& root, int version, BoneMatch
   return clip;
 }
 
+// The optional `member` ("translations" or "scales", version 4) into *tracks, in skeleton
+// order; tracks of bones the rig lacks are dropped with a warning.
+Status ReadVectorTrackList(const JsonValue& root, std::string_view member, int version,
+                           BoneMatcher* matcher, std::vector<animation::VectorTrack>* tracks) {
+  const std::optional<JsonValue> list = root.Find(member);
+  if (!list) return Status::Ok();
+  if (version < 4) return list->ErrorAt("bone translations and scales need version 4");
+  Result<std::vector<JsonValue>> elements = list->Elements();
+  if (!elements.ok()) return elements.error();
+  std::map<std::string, std::string> seen;
+  for (const JsonValue& element : *elements) {
+    Result<BoneField> field = ReadBoneField(element, matcher, &seen);
+    if (!field.ok()) return field.error();
+    Result<std::vector<animation::VectorKey>> keys = ReadVectorKeys(element);
+    if (!keys.ok()) return keys.error();
+    if (field->bone < 0) {
+      matcher->Drop(field->value, field->name, KeysLeftOut(keys->size()));
+    } else if (!keys->empty()) {
+      tracks->push_back(animation::VectorTrack{field->bone, std::move(keys).value()});
+    }
+  }
+  std::stable_sort(tracks->begin(), tracks->end(),
+                   [](const auto& a, const auto& b) { return a.bone < b.bone; });
+  return Status::Ok();
+}
+
 Result<bool> BoolMember(const JsonValue& value, std::string_view key) {
   Result<JsonValue> member = value.Get(key);
   if (!member.ok()) return member.error();
@@ -427,6 +454,11 @@ Status ReadBody(const JsonValue& root, int version, std::string_view file,
   Result<std::vector<animation::TranslationKey>> translation = ReadRootTranslation(root);
   if (!translation.ok()) return translation.error();
   clip->root_translation = std::move(translation).value();
+  for (const auto& [member, tracks] :
+       {std::pair{"translations", &clip->translations}, std::pair{"scales", &clip->scales}}) {
+    const Status status = ReadVectorTrackList(root, member, version, &matcher, tracks);
+    if (!status.ok()) return status.error();
+  }
   const int dropped_tracks = matcher.dropped();
   Result<std::vector<rig::IkHandleSetup>> handles = ReadHandles(root, version, &matcher);
   if (!handles.ok()) return handles.error();

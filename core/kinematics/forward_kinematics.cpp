@@ -20,7 +20,8 @@ EIGEN_ALWAYS_INLINE Eigen::Matrix4d AffineProduct(const Eigen::Matrix4d& a,
   return product;
 }
 
-// a · [r 0; 0 1] for a rotation r (3x3): 9 vector FMAs; the translation column is a's.
+// a · [r 0; 0 1] for a 3x3 r (a rotation, or one times a scale): 9 vector FMAs; the translation
+// column is a's.
 EIGEN_ALWAYS_INLINE Eigen::Matrix4d TimesRotation(const Eigen::Matrix4d& a, const Mat3& r) {
   Eigen::Matrix4d product;
   for (int j = 0; j < 3; ++j) {
@@ -34,14 +35,23 @@ EIGEN_ALWAYS_INLINE Eigen::Matrix4d TimesRotation(const Eigen::Matrix4d& a, cons
 
 void ForwardKinematics(const rig::Skeleton& skeleton, const Pose& pose, AffineList* transforms) {
   assert(pose.size() == skeleton.size() && "one rotation per bone");
+  assert((pose.translations.empty() || static_cast<int>(pose.translations.size()) == pose.size()) &&
+         (pose.scales.empty() || static_cast<int>(pose.scales.size()) == pose.size()) &&
+         "translations and scales: one per bone or none");
   const int n = skeleton.size();
   transforms->resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const rig::Bone& bone = skeleton.bone(i);
-    // rest_T_i · R_i · rest_T_i⁻¹ (rest space -> rest space, rotating about the bone's tail).
-    const Eigen::Matrix4d local =
-        AffineProduct(TimesRotation(bone.rest_T.matrix(), pose.rotations[static_cast<size_t>(i)]),
-                      skeleton.rest_inverse(i).matrix());
+    // rest_T_i · [R_i K_i | d_i] · rest_T_i⁻¹ (rest space -> rest space, rotating about the
+    // bone's tail, moved by d_i).
+    Eigen::Matrix4d moved =
+        pose.scales.empty()
+            ? TimesRotation(bone.rest_T.matrix(), pose.rotations[static_cast<size_t>(i)])
+            : TimesRotation(bone.rest_T.matrix(), LocalLinear(pose, bone.scale_axes, i));
+    if (!pose.translations.empty()) {
+      moved.col(3).head<3>() += bone.rest_T.linear() * pose.translations[static_cast<size_t>(i)];
+    }
+    const Eigen::Matrix4d local = AffineProduct(moved, skeleton.rest_inverse(i).matrix());
     Affine& t = (*transforms)[static_cast<size_t>(i)];
     if (bone.parent >= 0) {
       t.matrix() = AffineProduct((*transforms)[static_cast<size_t>(bone.parent)].matrix(), local);

@@ -1,4 +1,6 @@
-// Forward kinematics (DESIGN §2): T_i = T_parent(i) · rest_T_i · R_i · rest_T_i⁻¹.
+// Forward kinematics (DESIGN §2): T_i = T_parent(i) · rest_T_i · R_i · rest_T_i⁻¹, and for a
+// pose with translations d_i and scales K_i (kinematics::Pose)
+// T_i = T_parent(i) · rest_T_i · [R_i · K_i | d_i] · rest_T_i⁻¹.
 //
 // T_i maps rest-pose space to posed space; all T_i are identity in the rest pose. Roots have an
 // identity parent and additionally get the pose's root translation (applied last).

@@ -109,8 +109,27 @@ SkeletonF SkeletonF::From(const rig::Skeleton& skeleton) {
   return s;
 }
 
+namespace {
+
+// Adds A_i · d_i (the rest frame times the bone's translation) to the locals' translations of
+// block b's bones.
+void AddTranslations(const RestBlock& rest, std::span<const Vec3> translations, int b, int n,
+                     Float8 local[3][4]) {
+  for (int i = b * kLanes; i < std::min(n, (b + 1) * kLanes); ++i) {
+    const int lane = i - b * kLanes;
+    const Vec3& d = translations[static_cast<size_t>(i)];
+    for (int k = 0; k < 3; ++k) {
+      local[k][3][lane] += static_cast<float>(
+          rest.a.m[k][0][lane] * d[0] + rest.a.m[k][1][lane] * d[1] + rest.a.m[k][2][lane] * d[2]);
+    }
+  }
+}
+
+}  // namespace
+
 void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const Matrix3Block> rotations,
-                        const Vec3& root_translation, AffineFList* transforms) {
+                        const Vec3& root_translation, AffineFList* transforms,
+                        std::span<const Vec3> translations) {
   assert(rotations.size() == skeleton.rest.size() && "one rotation block per 8 bones");
   const int n = skeleton.size();
   transforms->resize(static_cast<size_t>(n));
@@ -118,6 +137,9 @@ void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const Matrix3Block>
   alignas(32) Float8 local[3][4];
   for (int b = 0; b * kLanes < n; ++b) {
     Locals(skeleton.rest[static_cast<size_t>(b)], rotations[static_cast<size_t>(b)], local);
+    if (!translations.empty()) {
+      AddTranslations(skeleton.rest[static_cast<size_t>(b)], translations, b, n, local);
+    }
     const int end = std::min(n, (b + 1) * kLanes);
     for (int i = b * kLanes; i < end; ++i) {
       const int parent = skeleton.parents[static_cast<size_t>(i)];
@@ -138,6 +160,15 @@ void RotationsF(const Pose& pose, RotationBlocksF* rotations) {
 
 void SetRotationF(int bone, const Mat3& r, RotationBlocksF* rotations) {
   SetLane(r, bone % kLanes, &(*rotations)[static_cast<size_t>(bone / kLanes)]);
+}
+
+void ScaleRotationF(int bone, const Mat3& k, RotationBlocksF* rotations) {
+  const Matrix3Block& block = (*rotations)[static_cast<size_t>(bone / kLanes)];
+  Mat3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r(i, j) = block.m[i][j][bone % kLanes];
+  }
+  SetRotationF(bone, r * k, rotations);
 }
 
 }  // namespace marionette::kinematics

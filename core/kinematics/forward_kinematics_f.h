@@ -55,11 +55,13 @@ struct SkeletonF {
 // last bone are ignored.
 using RotationBlocksF = std::vector<Matrix3Block>;
 
-// Inputs: `skeleton`; rotations: the local rotations R_i (ceil(#bones / 8) blocks);
-// root_translation (rest-space units).
+// Inputs: `skeleton`; rotations: the local rotations R_i (ceil(#bones / 8) blocks), or R_i · K_i
+// for a pose with scales (forward_kinematics.h); root_translation (rest-space units);
+// translations: #bones bone translations d_i (canonical frames, rest-space units), or empty.
 // Output: *transforms resized to #bones, T_i as above.
 void ForwardKinematicsF(const SkeletonF& skeleton, std::span<const Matrix3Block> rotations,
-                        const Vec3& root_translation, AffineFList* transforms);
+                        const Vec3& root_translation, AffineFList* transforms,
+                        std::span<const Vec3> translations = {});
 
 // The rotations of `pose` in blocks into *rotations (resized; the lanes past the last bone are
 // the identity).
@@ -67,5 +69,8 @@ void RotationsF(const Pose& pose, RotationBlocksF* rotations);
 
 // Bone `bone`'s lane of *rotations (which has its block) set to r.
 void SetRotationF(int bone, const Mat3& r, RotationBlocksF* rotations);
+
+// Bone `bone`'s lane of *rotations times k (3x3, on the right): R_i becomes R_i · K_i.
+void ScaleRotationF(int bone, const Mat3& k, RotationBlocksF* rotations);
 
 }  // namespace marionette::kinematics

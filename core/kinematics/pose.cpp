@@ -17,4 +17,15 @@ Pose PoseFromEulerAngles(std::span<const Vec3> xzx_degrees) {
   return pose;
 }
 
+Mat3 ScaleMatrix(const Quat& axes, const Vec3& scale) {
+  const Mat3 q = axes.toRotationMatrix();
+  return q * scale.asDiagonal() * q.transpose();
+}
+
+Mat3 LocalLinear(const Pose& pose, const Quat& scale_axes, int i) {
+  const Mat3& r = pose.rotations[static_cast<size_t>(i)];
+  if (pose.scales.empty()) return r;
+  return r * ScaleMatrix(scale_axes, pose.scales[static_cast<size_t>(i)]);
+}
+
 }  // namespace marionette::kinematics

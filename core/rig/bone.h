@@ -25,6 +25,10 @@ struct Bone {
   // Maya's preferred angle: the xzx pose (degrees) a straight hinge at its stop bends toward
   // when IK must shorten the limb. None: it bends the way that lowers the error.
   std::optional<Vec3> preferred_xzx;
+  // The axes a scale track scales along (animation::VectorTrack), as the rotation from them to
+  // the canonical frame: scale s acts as K = Q · diag(s) · Qᵀ with Q this rotation's matrix.
+  // The identity for the lecture's rigs; imported bones keep their node's axes (gltf_rig.h).
+  Quat scale_axes = Quat::Identity();
 };
 
 }  // namespace marionette::rig

@@ -39,9 +39,10 @@ TEST(BvhInput, InfoOnBvhSaysWhatItHolds) {
   EXPECT_NE(result.out.find("valid.bvh: BVH motion \"valid\"\n  skeleton: 2 bones (1 root)"),
             std::string::npos)
       << result.out;
-  EXPECT_NE(result.out.find("animation: 2 tracks, 4 keys, 0 s to 0.5 s, root translation 2 keys\n"
-                            "  frames: 0 to 1 at 2 fps\n"),
-            std::string::npos)
+  EXPECT_NE(
+      result.out.find("animation: 2 tracks, 4 keys, 0 s to 0.5 s, 1 translation track (2 keys)\n"
+                      "  frames: 0 to 1 at 2 fps\n"),
+      std::string::npos)
       << result.out;
   EXPECT_NE(result.out.find("0 Hips  parent none, length 0.5, θ1 free, θ2 free, θ3 free"),
             std::string::npos)

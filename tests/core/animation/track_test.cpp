@@ -33,6 +33,22 @@ TEST(Track, NextAndPreviousKeyTimesLookAcrossTracks) {
   EXPECT_EQ(NextKeyTime(Clip(), 0.0), std::nullopt);
 }
 
+// Translation and scale keys count for the clip's span and for the jumps to keys.
+TEST(Track, TranslationAndScaleKeysCountAsKeyTimes) {
+  Clip clip = TwoTracks();
+  clip.translations.push_back({2, {{-0.5}, {0.7}}});
+  clip.scales.push_back({0, {{2.5}}});
+  EXPECT_EQ(clip.StartTime(), -0.5);
+  EXPECT_EQ(clip.EndTime(), 2.5);
+  EXPECT_EQ(clip.KeyCount(), 5);  // the rotation tracks' keys
+  EXPECT_EQ(NextKeyTime(clip, 0.5), 0.7);
+  EXPECT_EQ(PreviousKeyTime(clip, 0.0), -0.5);
+  EXPECT_EQ(NextKeyTime(clip, 2.0), 2.5);
+  EXPECT_EQ(clip.FindTranslation(2), &clip.translations[0]);
+  EXPECT_EQ(clip.FindScale(0), &clip.scales[0]);
+  EXPECT_EQ(clip.FindScale(2), nullptr);
+}
+
 TEST(Track, KeysWithinHalfAMicrosecondAreAtTheTime) {
   const Clip clip = TwoTracks();
   EXPECT_EQ(NextKeyTime(clip, 1.0 - 0.4e-6), 1.5);

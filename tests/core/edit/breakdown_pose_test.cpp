@@ -222,8 +222,8 @@ TEST(BreakdownPose, InvalidInputsBlendNothing) {
   const std::vector<Case> cases = {
       {"NaN factor", good, 0.5, kNan},
       {"NaN time", good, kNan, 0.5},
-      {"zero quaternion key", Clip{"", {zero_quaternion}, {}}, 0.5, 0.5},
-      {"infinite quaternion key", Clip{"", {infinite_quaternion}, {}}, 0.5, 0.5},
+      {"zero quaternion key", Clip{"", {zero_quaternion}, {}, {}, {}}, 0.5, 0.5},
+      {"infinite quaternion key", Clip{"", {infinite_quaternion}, {}, {}, {}}, 0.5, 0.5},
       {"NaN angle key", AngleClip({{0.0, Vec3(0, 0, 0)}, {1.0, Vec3(kNan, 0, 0)}}), 0.5, 0.5},
       {"NaN angle key at f = 1", AngleClip({{0.0, Vec3(0, 0, 0)}, {1.0, Vec3(0, kNan, 0)}}), 0.5,
        1.0},

@@ -29,7 +29,8 @@ TEST(OpenRigFile, ReadsBvhAsARigWithItsMotion) {
   EXPECT_FALSE(input->rig.has_mesh());
   ASSERT_TRUE(input->range.has_value());
   EXPECT_EQ(input->range->fps, 2.0);
-  EXPECT_EQ(input->clip.root_translation.size(), 2u);
+  ASSERT_EQ(input->clip.translations.size(), 1u);  // the root's position channels
+  EXPECT_EQ(input->clip.translations[0].keys.size(), 2u);
   EXPECT_EQ(input->path, ValidBvh());
   EXPECT_EQ(input->rig_path, ValidBvh());
 }

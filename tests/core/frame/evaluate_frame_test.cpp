@@ -46,6 +46,38 @@ void ExpectNear(const Vec3& actual, const Vec3& expected) {
   EXPECT_NEAR((actual - expected).norm(), 0.0, 1e-12) << actual.transpose();
 }
 
+// `rig` with every other bone's scale axes turned (so that scales act along tilted axes).
+rig::Rig WithScaleAxes(rig::Rig rig) {
+  std::vector<rig::Bone> bones(rig.skeleton.bones().begin(), rig.skeleton.bones().end());
+  for (size_t i = 0; i < bones.size(); i += 2) {
+    bones[i].scale_axes = Quat(Eigen::AngleAxisd(0.3 + 0.1 * i, Vec3(1, 2, 3).normalized()));
+  }
+  rig.skeleton = rig::Skeleton::Create(std::move(bones), "scaled").value();
+  return rig;
+}
+
+// A translation track on every third bone (linear, then cubic) and a scale track on every
+// fourth (step, then Catmull-Rom), of the rig's size.
+void AddTranslationsAndScales(const rig::Rig& rig, animation::Clip* clip) {
+  using animation::Interpolation;
+  const double size = rig.skeleton.RestSize();
+  for (int b = 0; b < rig.skeleton.size(); b += 3) {
+    clip->translations.push_back(
+        {b,
+         {{0.0, Vec3::Zero(), Interpolation::kLinear},
+          {0.4, size * Vec3(0.05, -0.02, 0.01 * b), Interpolation::kCubicSpline, Vec3(0.1, 0, 0),
+           size * Vec3(0, 0.2, -0.1)},
+          {1.0, size * Vec3(-0.03, 0.04, 0), Interpolation::kLinear, Vec3(0, 0, 0.3)}}});
+  }
+  for (int b = 1; b < rig.skeleton.size(); b += 4) {
+    clip->scales.push_back({b,
+                            {{0.0, Vec3(1, 1, 1), Interpolation::kStep},
+                             {0.3, Vec3(1.2, 0.9, 1.1), Interpolation::kCatmullRom},
+                             {0.7, Vec3(0.8, 1.3, 1.0)},
+                             {1.0, Vec3(1, 1, 1)}}});
+  }
+}
+
 TEST(EvaluateFrame, HalfwayThroughTheBendTheChainPointsAt45Degrees) {
   const rig::Rig rig = ChainWithTipVertex();
   const Frame frame = EvaluateFrame(rig, BendClip(), 0.5, {.skin = true});
@@ -70,7 +102,9 @@ TEST(EvaluateFrame, WithoutSkinningThereAreNoPositions) {
 
 TEST(EvaluateFrame, AGivenPoseIsUsedInsteadOfAClip) {
   const std::vector<Vec3> pose = {Vec3(0, 0, 0), Vec3(0, -90, 0)};
-  const Frame frame = EvaluatePose(ChainWithTipVertex(), pose, Vec3(1, 0, 0), {.skin = true});
+  PoseOffsets offsets;
+  offsets.root_translation = Vec3(1, 0, 0);
+  const Frame frame = EvaluatePose(ChainWithTipVertex(), pose, offsets, {.skin = true});
   ExpectNear(frame.tips[0], Vec3(2, 0, 0));
   ExpectNear(frame.tips[1], Vec3(2, -1, 0));
   ExpectNear(frame.positions[0].row(0).transpose(), Vec3(2, -1, 0));
@@ -116,9 +150,10 @@ TEST(EvaluateFrameJob, InvalidInputsAreRefusedAndLeaveTheOutputAlone) {
 
 // The float kernels (`eval --precision float`): transforms (tests/support/float_contract.h) and
 // vertices within 1e-6 × the extent of the double frame, LBS and DQS, at
-// several times, on the tests' dense rig with a root translation.
+// several times, on the tests' dense rig with a root translation and bone translations and
+// scales.
 TEST(EvaluateFrame, TheFloatKernelsAreWithinTheirContractOfTheDoubleFrame) {
-  const rig::Rig rig = testing::MakeDenseRig(6, 40, 50, 2);
+  const rig::Rig rig = WithScaleAxes(testing::MakeDenseRig(6, 40, 50, 2));
   animation::Clip clip;
   for (int b = 0; b < rig.skeleton.size(); ++b) {
     clip.tracks.push_back(
@@ -126,6 +161,7 @@ TEST(EvaluateFrame, TheFloatKernelsAreWithinTheirContractOfTheDoubleFrame) {
          .keys = {{.time = 0, .xzx = Vec3(0, 0, 0)}, {.time = 1, .xzx = Vec3(40.0 * b, 70, -30)}}});
   }
   clip.root_translation = {{0, Vec3(0, 0, 0)}, {1, Vec3(2, -1, 0.5)}};
+  AddTranslationsAndScales(rig, &clip);
   const FloatRig prepared = MakeFloatRig(rig);
   for (skinning::SkinningMethod method :
        {skinning::SkinningMethod::kLinearBlend, skinning::SkinningMethod::kDualQuaternion}) {
@@ -153,7 +189,7 @@ double RelativeTransformError(const rig::Rig& rig, const Frame& d, const Frame& 
 // cursors and at random times without: the angles within the compiled tracks' contract of
 // SampleClip, transforms and vertices within the float contract of the double frame.
 TEST(EvaluateFrame, TheCompiledClipIsWithinTheContractOfTheDoubleFrame) {
-  const rig::Rig rig = testing::MakeDenseRig(6, 40, 50, 2);
+  const rig::Rig rig = WithScaleAxes(testing::MakeDenseRig(6, 40, 50, 2));
   animation::Clip clip;
   for (int b = 0; b < rig.skeleton.size(); ++b) {
     clip.tracks.push_back({.bone = b,
@@ -162,6 +198,7 @@ TEST(EvaluateFrame, TheCompiledClipIsWithinTheContractOfTheDoubleFrame) {
                                     {.time = 1, .xzx = Vec3(40.0 * b, 70, -30)}}});
   }
   clip.root_translation = {{0, Vec3(0, 0, 0)}, {1, Vec3(2, -1, 0.5)}};
+  AddTranslationsAndScales(rig, &clip);
   const FloatRig prepared = MakeFloatRig(rig);
   const animation::CompiledClip compiled(clip, rig.skeleton.size());
   animation::ClipCursors cursors;
@@ -177,6 +214,8 @@ TEST(EvaluateFrame, TheCompiledClipIsWithinTheContractOfTheDoubleFrame) {
     }
     EXPECT_LE(angle_error, 1e-6 * (1 + 40.0 * 5)) << t;
     EXPECT_EQ(f.root_translation, d.root_translation) << t;
+    EXPECT_EQ(f.translations, d.translations) << t;
+    EXPECT_EQ(f.scales, d.scales) << t;
     EXPECT_LE(RelativeTransformError(rig, d, f), 1e-6) << t;
     const double extent =
         std::max(d.positions[0].cwiseAbs().maxCoeff(), rig.mesh.vertices.cwiseAbs().maxCoeff());
@@ -204,7 +243,7 @@ TEST(EvaluateFrame, AnglesOfManyTurnsStayWithinTheContract) {
   for (double t : {0.0, 0.37, 1.0, 1.61, 2.0}) {
     const Frame d = EvaluateFrame(rig, clip, t, {.skin = true});
     const Frame f = EvaluateFrame(rig, clip, compiled, &cursors, t, options, &prepared);
-    const Frame p = EvaluatePose(rig, d.xzx, Vec3::Zero(), options, &prepared);
+    const Frame p = EvaluatePose(rig, d.xzx, {}, options, &prepared);
     EXPECT_LE(RelativeTransformError(rig, d, f), 1e-6) << t;
     EXPECT_LE(RelativeTransformError(rig, d, p), 1e-6) << t;
     double angle_error = 0;

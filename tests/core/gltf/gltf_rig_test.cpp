@@ -6,11 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/animation/sample_track.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/gltf/gltf_evaluation.h"
 #include "core/io/gltf_reader.h"
-#include "core/kinematics/forward_kinematics.h"
-#include "core/skinning/linear_blend_skinning.h"
 #include "tests/support/test_data.h"
 
 namespace marionette::gltf {
@@ -19,8 +17,7 @@ namespace {
 struct Sample {
   std::string file;
   int animation;
-  bool rotations_only = false;  // keep only the rotation channels (the rest cannot be held)
-  size_t warnings = 0;          // how many things the mapping says it leaves out
+  size_t warnings = 0;  // how many things the mapping says it leaves out
 };
 
 std::ostream& operator<<(std::ostream& out, const Sample& s) {
@@ -51,10 +48,6 @@ TEST_P(GltfRigSamples, SkinsAsTheSpecificationSaysAtEveryTime) {
   Result<io::GltfScene> scene = io::ReadGltf(testing::SharedDataPath(path));
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   const int animation = GetParam().animation;
-  if (GetParam().rotations_only) {
-    std::erase_if(scene->animations[static_cast<size_t>(animation)].channels,
-                  [](const io::GltfChannel& c) { return c.path != io::GltfPath::kRotation; });
-  }
   const Result<io::RigFile> rig = GltfRig(*scene, animation, GetParam().file);
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   for (const std::string& warning : rig->warnings) std::printf("  warning: %s\n", warning.c_str());
@@ -63,13 +56,8 @@ TEST_P(GltfRigSamples, SkinsAsTheSpecificationSaysAtEveryTime) {
   const MatX3d& rest = rig->rig.mesh.vertices;
   const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
   double worst = 0;
-  std::vector<Vec3> xzx;
   for (double t : TimesOf(*scene, animation)) {
-    animation::SampleClip(rig->clip, t, rig->rig.skeleton.size(), &xzx);
-    const AffineList transforms = kinematics::PosedTransforms(
-        rig->rig.skeleton, xzx, animation::SampleRootTranslation(rig->clip, t));
-    MatX3d posed, unused;
-    skinning::LinearBlendSkinning(rest, MatX3d(), rig->rig.weights, transforms, &posed, &unused);
+    const MatX3d posed = frame::EvaluateFrame(rig->rig, rig->clip, t, {.skin = true}).positions[0];
     const AffineList globals = GlobalTransforms(*scene, LocalTransforms(*scene, animation, t));
     Eigen::Index row = 0;
     for (int n = 0; n < static_cast<int>(scene->nodes.size()); ++n) {
@@ -87,34 +75,38 @@ TEST_P(GltfRigSamples, SkinsAsTheSpecificationSaysAtEveryTime) {
   std::printf("%s animation %d: %d bones, %d vertices, worst %.3g (%.3g x diagonal %.4g)\n",
               GetParam().file.c_str(), animation, rig->rig.skeleton.size(),
               rig->rig.mesh.vertex_count(), worst, worst / diagonal, diagonal);
-  EXPECT_LE(worst, 1e-5 * diagonal);
+  EXPECT_LE(worst, 1e-6 * diagonal);
 }
 
-INSTANTIATE_TEST_SUITE_P(Samples, GltfRigSamples,
-                         ::testing::Values(Sample{"SimpleSkin/SimpleSkin.gltf", 0},
-                                           Sample{"SimpleSkin/SimpleSkin.gltf", -1},
-                                           Sample{"RiggedSimple/RiggedSimple.gltf", 0},
-                                           Sample{"RiggedSimple/RiggedSimple-current.glb", 0},
-                                           Sample{"RiggedFigure/RiggedFigure.glb", 0},
-                                           Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 0, true},
-                                           Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 1, true},
-                                           Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 2, true},
-                                           Sample{"RecursiveSkeletons/RecursiveSkeletons.glb", 0,
-                                                  false, 2}));
+INSTANTIATE_TEST_SUITE_P(
+    Samples, GltfRigSamples,
+    ::testing::Values(Sample{"SimpleSkin/SimpleSkin.gltf", 0},
+                      Sample{"SimpleSkin/SimpleSkin.gltf", -1},
+                      Sample{"RiggedSimple/RiggedSimple.gltf", 0},
+                      Sample{"RiggedSimple/RiggedSimple-current.glb", 0},
+                      Sample{"RiggedFigure/RiggedFigure.glb", 0},
+                      Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 0},
+                      Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 1},
+                      Sample{"SkinSamplerTest/SkinSamplerTest.gltf", 2}, Sample{"Fox/Fox.glb", 0},
+                      Sample{"Fox/Fox.glb", 1}, Sample{"Fox/Fox.glb", 2},
+                      Sample{"RecursiveSkeletons/RecursiveSkeletons.glb", 0, 2}));
 
-// SkinSamplerTest animates J0's scale and J2's translation too, which a Marionette rig cannot
-// hold: each is named in a warning (the rotations, above, stay exact).
-TEST(GltfRig, ScaleAndChildTranslationChannelsAreNamedInWarnings) {
+// SkinSamplerTest animates J0's scale and J2's translation too: they become J0's scale track and
+// J2's translation track, with no warning (the sampling above checks their values).
+TEST(GltfRig, ScaleAndChildTranslationChannelsBecomeTheirBonesTracks) {
   const std::string path = "gltf/SkinSamplerTest/SkinSamplerTest.gltf";
   MARIONETTE_REQUIRE_SHARED_DATA(path);
   const Result<io::RigFile> rig = ReadGltfRig(testing::SharedDataPath(path));
   ASSERT_TRUE(rig.ok()) << rig.error().message;
-  EXPECT_EQ(rig->warnings,
-            (std::vector<std::string>{
-                "SkinSamplerTest.gltf: the animation of node 4 \"J2\" (translation) is left out: "
-                "only the root joint's translation is kept",
-                "SkinSamplerTest.gltf: the animation of node 2 \"J0\" (scale) is left out: joints "
-                "cannot scale"}));
+  EXPECT_TRUE(rig->warnings.empty()) << rig->warnings.front();
+  const int j0 = rig->rig.skeleton.FindBone("J0"), j2 = rig->rig.skeleton.FindBone("J2");
+  const animation::VectorTrack* scale = rig->clip.FindScale(j0);
+  ASSERT_NE(scale, nullptr);
+  EXPECT_EQ(scale->keys.size(), 2u);
+  const animation::VectorTrack* translation = rig->clip.FindTranslation(j2);
+  ASSERT_NE(translation, nullptr);
+  EXPECT_EQ(translation->keys.size(), 3u);
+  EXPECT_TRUE(rig->clip.root_translation.empty());
   EXPECT_EQ(rig->clip.name, "linear");
   EXPECT_EQ(rig->rig.skeleton.bone(1).name, "J1");
   const animation::Track* j1 = rig->clip.FindTrack(1);

@@ -10,6 +10,7 @@
 #include "core/animation/sample_track.h"
 #include "core/base/parallel_for.h"
 #include "core/character/default_character.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/gltf/gltf_evaluation.h"
 #include "core/gltf/gltf_rig.h"
 #include "core/io/bvh_rig.h"
@@ -105,24 +106,21 @@ Reimport ExportAndCompare(const rig::Rig& rig, const animation::Clip& clip,
                                            rig.mesh.vertices.colwise().maxCoeff().transpose())
                      : Eigen::AlignedBox3d();
   out.diagonal = rig.has_mesh() ? box.diagonal().norm() : rig.skeleton.RestSize();
-  std::vector<Vec3> xzx;
   for (int f = std::max(0, range.start_frame); f <= range.end_frame; ++f) {
     const double t = f / range.fps;
-    animation::SampleClip(clip, t, rig.skeleton.size(), &xzx);
-    const AffineList transforms =
-        kinematics::PosedTransforms(rig.skeleton, xzx, animation::SampleRootTranslation(clip, t));
+    const frame::Frame frame = frame::EvaluateFrame(rig, clip, t, {.skin = rig.has_mesh()});
+    const AffineList& transforms = frame.transforms;
     const AffineList globals = GlobalTransforms(*read, LocalTransforms(*read, 0, t));
     for (int i = 0; i < rig.skeleton.size(); ++i) {
-      const Affine expected = transforms[static_cast<size_t>(i)] * rig.skeleton.bone(i).rest_T;
+      const rig::Bone& bone = rig.skeleton.bone(i);
+      const Affine expected = transforms[static_cast<size_t>(i)] * bone.rest_T * bone.scale_axes;
       const Affine& got = globals[static_cast<size_t>(i)];
       out.worst_joint =
           std::max(out.worst_joint, (got.translation() - expected.translation()).norm() +
                                         out.diagonal * (got.linear() - expected.linear()).norm());
     }
     if (!rig.has_mesh()) continue;
-    MatX3d skinned, normals;
-    skinning::LinearBlendSkinning(rig.mesh.vertices, MatX3d(), rig.weights, transforms, &skinned,
-                                  &normals);
+    const MatX3d& skinned = frame.positions[0];
     const MatX3d positions =
         PrimitivePositions(*read, static_cast<int>(read->nodes.size()) - 1, 0, globals);
     out.worst_vertex =
@@ -201,6 +199,70 @@ TEST(RigGltfScene, BvhMotionWithRootTranslationComesBackAtEveryFrame) {
   ASSERT_TRUE(bvh.ok()) << bvh.error().message;
   const Reimport r = ExportAndCompare(bvh->rig, bvh->clip, *bvh->range, "valid.glb");
   EXPECT_LE(r.worst_joint, 1e-4 * r.diagonal);
+}
+
+// The skinned positions of skin 0's meshes in `scene` at t (animation `animation`), by the
+// specification's evaluation, in node order then primitive order (#V by 3).
+MatX3d SpecificationPositions(const io::GltfScene& scene, int animation, double t) {
+  const AffineList globals = GlobalTransforms(scene, LocalTransforms(scene, animation, t));
+  MatX3d out(0, 3);
+  for (int n = 0; n < static_cast<int>(scene.nodes.size()); ++n) {
+    const io::GltfNode& node = scene.nodes[static_cast<size_t>(n)];
+    if (node.mesh < 0 || node.skin != 0) continue;
+    for (size_t p = 0; p < scene.meshes[static_cast<size_t>(node.mesh)].primitives.size(); ++p) {
+      const MatX3d part = PrimitivePositions(scene, n, static_cast<int>(p), globals);
+      out.conservativeResize(out.rows() + part.rows(), 3);
+      out.bottomRows(part.rows()) = part;
+    }
+  }
+  return out;
+}
+
+// Every shared glTF sample with a skin, clip by clip: imported into the rig model, exported
+// (written and read back: float32) and evaluated by the specification at 10 random times within
+// and beyond the clip's keys, against the specification's evaluation of the original file.
+TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
+  const std::vector<std::string> files = {"gltf/Fox/Fox.glb",
+                                          "gltf/RecursiveSkeletons/RecursiveSkeletons.glb",
+                                          "gltf/RiggedFigure/RiggedFigure.glb",
+                                          "gltf/RiggedSimple/RiggedSimple-current.glb",
+                                          "gltf/RiggedSimple/RiggedSimple.gltf",
+                                          "gltf/SimpleSkin/SimpleSkin.gltf",
+                                          "gltf/SkinSamplerTest/SkinSamplerTest.gltf"};
+  std::mt19937 rng(17);
+  const std::string dir = testing::MakeTempDir("round-trip");
+  for (const std::string& file : files) {
+    MARIONETTE_REQUIRE_SHARED_DATA(file);
+    const Result<io::GltfScene> source = io::ReadGltf(testing::SharedDataPath(file));
+    ASSERT_TRUE(source.ok()) << source.error().message;
+    for (int a = 0; a < static_cast<int>(source->animations.size()); ++a) {
+      const Result<io::RigFile> rig = GltfRig(*source, a, file);
+      ASSERT_TRUE(rig.ok()) << rig.error().message;
+      const double end = rig->clip.EndTime();
+      const std::string path = dir + "/clip.glb";
+      const animation::TimeRange range{24.0, 0, static_cast<int>(std::ceil(end * 24))};
+      ASSERT_TRUE(io::WriteGltf(RigGltfScene(rig->rig, rig->clip, range), path).ok());
+      const Result<io::GltfScene> exported = io::ReadGltf(path);
+      ASSERT_TRUE(exported.ok()) << exported.error().message;
+      ASSERT_EQ(exported->animations.size(), 1u) << file << " clip " << a;
+      const MatX3d& rest = rig->rig.mesh.vertices;
+      const double extent = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+      std::uniform_real_distribution<double> time(-0.1 * end, 1.1 * end);
+      double worst = 0;
+      for (int k = 0; k < 10; ++k) {
+        const double t = time(rng);
+        const MatX3d want = SpecificationPositions(*source, a, t);
+        const MatX3d got = SpecificationPositions(*exported, 0, t);
+        ASSERT_EQ(got.rows(), want.rows()) << file;
+        worst = std::max(worst, (got - want).rowwise().norm().maxCoeff());
+      }
+      std::printf("%s clip %d \"%s\": %d channels, worst %.3g (%.3g x extent %.4g)\n", file.c_str(),
+                  a, rig->clip.name.c_str(),
+                  static_cast<int>(exported->animations[0].channels.size()), worst, worst / extent,
+                  extent);
+      EXPECT_LE(worst, 1e-6 * extent) << file << " clip " << a;
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/animation/sample_track.h"
+#include "core/frame/evaluate_frame.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/kinematics/transformed_tips.h"
 
@@ -19,10 +20,7 @@ std::string CorpusFile(const std::string& name) {
 
 // Posed-space transforms of the rig at time t: the clip's angles and root translation.
 AffineList RigTransforms(const RigFile& rig, double t) {
-  std::vector<Vec3> xzx;
-  animation::SampleClip(rig.clip, t, rig.rig.skeleton.size(), &xzx);
-  return kinematics::PosedTransforms(rig.rig.skeleton, xzx,
-                                     animation::SampleRootTranslation(rig.clip, t));
+  return frame::EvaluateFrame(rig.rig, rig.clip, t).transforms;
 }
 
 // valid.bvh (tests/data/bvh/README.md): Hips at (0, 1, 0) -> Spine at (0, 1.5, 0) -> End Site at
@@ -51,8 +49,13 @@ TEST(BvhRig, BonesFromTheOffsetsAndMotionFromTheFrames) {
   EXPECT_EQ(rig->clip.tracks[1].keys.size(), 2u);
   EXPECT_EQ(rig->clip.tracks[1].keys[1].time, 0.5);
   EXPECT_EQ(rig->clip.tracks[1].keys[1].interpolation, animation::Interpolation::kLinear);
-  ASSERT_EQ(rig->clip.root_translation.size(), 2u);
-  EXPECT_EQ(rig->clip.root_translation[1].offset, Vec3(0, 0, 1));
+  // The root's move, (0, 0, 1) in frame 1, in its bone's canonical frame.
+  ASSERT_EQ(rig->clip.translations.size(), 1u);
+  const animation::VectorTrack& hips = rig->clip.translations[0];
+  EXPECT_EQ(hips.bone, 0);
+  ASSERT_EQ(hips.keys.size(), 2u);
+  EXPECT_EQ(hips.keys[1].value, s.bone(0).rest_T.linear().transpose() * Vec3(0, 0, 1));
+  EXPECT_TRUE(rig->clip.root_translation.empty());
   EXPECT_TRUE(rig->warnings.empty());
 
   const std::vector<Vec3> rest = kinematics::TransformedTips(s, RigTransforms(*rig, 0.0));
@@ -119,7 +122,7 @@ TEST(BvhRig, EveryFrameMovesEveryJointAsTheFileSays) {
   }
 }
 
-TEST(BvhRig, PositionChannelsBelowTheRootAreLeftOutWithAWarning) {
+TEST(BvhRig, PositionChannelsBelowTheRootMoveTheirJoint) {
   Result<BvhFile> bvh = ParseBvh(R"(HIERARCHY
 ROOT Hips
 {
@@ -144,17 +147,15 @@ Frame Time: 0.1
   ASSERT_TRUE(bvh.ok()) << bvh.error().message;
   Result<RigFile> rig = BvhRig(*bvh, "arm.bvh");
   ASSERT_TRUE(rig.ok()) << rig.error().message;
-  ASSERT_EQ(rig->warnings.size(), 1u);
-  EXPECT_EQ(rig->warnings[0],
-            "arm.bvh: joint \"Arm\": its position channels are left out (only the first root's "
-            "move the rig)");
+  EXPECT_TRUE(rig->warnings.empty());
   ASSERT_EQ(rig->clip.tracks.size(), 1u);  // Hips has no rotation channels
   EXPECT_EQ(rig->clip.tracks[0].bone, 1);
-  EXPECT_EQ(rig->clip.root_translation[0].offset, Vec3(1, 2, 3));
-  // Arm turns 90° about z: its tip goes from (2, 0, 0) to (1, 1, 0) + the root's (1, 2, 3).
+  ASSERT_EQ(rig->clip.translations.size(), 2u);  // Hips and Arm
+  // Arm's joint moves from (1, 0, 0) by the root's (1, 2, 3) and its own (4, 5, 6) to (6, 7, 9),
+  // and turns 90° about z: its End Site, 1 along x, goes to (6, 8, 9).
   const std::vector<Vec3> tips =
       kinematics::TransformedTips(rig->rig.skeleton, RigTransforms(*rig, 0.0));
-  EXPECT_NEAR((tips[1] - Vec3(2, 3, 3)).norm(), 0, 1e-12);
+  EXPECT_NEAR((tips[1] - Vec3(6, 8, 9)).norm(), 0, 1e-12);
 }
 
 }  // namespace

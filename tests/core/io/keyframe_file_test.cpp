@@ -79,7 +79,7 @@ TEST(KeyframeFile, WritesTheDocumentedLayout) {
   document.handles = {{1, true, 4, false}, {0, false, 0, true}};
   EXPECT_EQ(
       WriteKeyframeText(document, chain),
-      "{\"format\": \"marionette-keys\", \"version\": 3,\n"
+      "{\"format\": \"marionette-keys\", \"version\": 4,\n"
       " \"rig\": {\"path\": \"chain.json\", \"fingerprint\": \"f9c2b2482bcaaf0f\"},\n"
       " \"fps\": 24, \"range\": {\"start_frame\": 0, \"end_frame\": 48},\n"
       " \"tracks\": [\n"
@@ -109,7 +109,7 @@ TEST(KeyframeFile, ReadsVersionOneHandlesAsUnlimitedChainsAndPositionPins) {
   const std::vector<rig::IkHandleSetup> expected = {{1, true, 0, true}, {0, false, 0, true}};
   EXPECT_EQ(load->document.handles, expected);
   const std::string saved = WriteKeyframeText(load->document, chain);
-  EXPECT_NE(saved.find("\"version\": 3"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"version\": 4"), std::string::npos) << saved;
   EXPECT_NE(saved.find("{\"bone\": \"bone_1\", \"pinned\": true, \"chain\": 0, "
                        "\"position_only\": true}"),
             std::string::npos)
@@ -289,12 +289,57 @@ TEST(KeyframeFile, BezierKeysAndHandlesRoundTripExactly) {
 TEST(KeyframeFile, VersionTwoIgnoresMembersItDidNotHave) {
   const rig::Skeleton leg = MakeLeg();
   std::string text = WriteKeyframeText(MakeLegDocument(), leg);
-  text.replace(text.find("\"version\": 3"), 12, "\"version\": 2");
+  text.replace(text.find("\"version\": 4"), 12, "\"version\": 2");
   const std::string linear = "\"interpolation\": \"linear\"";
   text.replace(text.find(linear), linear.size(), linear + ", \"handles\": \"from the future\"");
   const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
   ASSERT_TRUE(load.ok()) << load.error().message;
   EXPECT_EQ(load->document.clip.tracks[1], MakeLegDocument().clip.tracks[0]);
+}
+
+// Version 4: bone translation and scale tracks come back exactly, every interpolation included.
+TEST(KeyframeFile, TranslationAndScaleTracksRoundTrip) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  using animation::Interpolation;
+  document.clip.translations = {
+      {1,
+       {{0.0, Vec3(0.1, -0.2, 0.3), Interpolation::kCubicSpline, Vec3(1, 2, 3), Vec3(-1, 0.5, 0)},
+        {0.5, Vec3(0, 0, 1), Interpolation::kStep},
+        {1.0, Vec3(0.25, 0, 0), Interpolation::kCatmullRom}}},
+      {0, {{0.0, Vec3(1, 2, 3), Interpolation::kLinear}}}};
+  document.clip.scales = {{2, {{0.25, Vec3(1, 2, 0.5)}, {0.75, Vec3(1, 1, 1)}}}};
+  const std::string text = WriteKeyframeText(document, leg);
+  EXPECT_NE(text.find("\"translations\": [\n  {\"bone\": \"hip\""), std::string::npos) << text;
+  const Result<KeyframeLoad> load = ReadKeyframeText(text, "walk.keys.json", leg);
+  ASSERT_TRUE(load.ok()) << load.error().message;
+  std::swap(document.clip.translations[0], document.clip.translations[1]);  // skeleton order
+  EXPECT_EQ(load->document.clip.translations, document.clip.translations);
+  EXPECT_EQ(load->document.clip.scales, document.clip.scales);
+}
+
+// Bad translation and scale tracks are one-line errors naming the place.
+TEST(KeyframeFile, BadTranslationTracksNameThePlace) {
+  const rig::Skeleton leg = MakeLeg();
+  KeyframeDocument document = MakeLegDocument();
+  document.clip.translations = {{1, {{0.0, Vec3(0, 0, 0)}, {0.5, Vec3(1, 0, 0)}}}};
+  const std::string text = WriteKeyframeText(document, leg);
+  const auto error = [&](const std::string& from, const std::string& to) {
+    std::string bad = text;
+    bad.replace(bad.find(from), from.size(), to);
+    const Result<KeyframeLoad> load = ReadKeyframeText(bad, "walk.keys.json", leg);
+    return load.ok() ? std::string("loaded") : load.error().message;
+  };
+  EXPECT_EQ(error("{\"t\": 0.5, \"v\"", "{\"t\": 0, \"v\""),
+            "walk.keys.json: translations[0].keys[1].t: key times must be strictly increasing (0 "
+            "after 0)");
+  EXPECT_EQ(error("\"interpolation\": \"linear\"}]", "\"interpolation\": \"bezier\"}]"),
+            "walk.keys.json: translations[0].keys[1].interpolation: unknown interpolation "
+            "\"bezier\" (expected \"catmull-rom\", \"linear\", \"step\" or \"cubic-spline\")");
+  EXPECT_EQ(error("\"v\": [1, 0, 0]", "\"v\": [1, 0]"),
+            "walk.keys.json: translations[0].keys[1].v: expected an array of 3 elements, got 2");
+  EXPECT_EQ(error("\"version\": 4", "\"version\": 3"),
+            "walk.keys.json: translations: bone translations and scales need version 4");
 }
 
 TEST(KeyframeFile, RootTranslationTimesMustIncrease) {
@@ -404,10 +449,10 @@ TEST(KeyframeFile, RigPathIsResolvedAgainstTheFileFolder) {
             "walk.keys.json: rig.path: rig file \"../rigs/leg.json\" not found (looked for " + dir +
                 "/rigs/leg.json)");
   const Result<std::string> wrong_version = ReadKeyframeRigPath(
-      WriteTestFile(dir, "v4.keys.json", R"({"format": "marionette-keys", "version": 4})"));
+      WriteTestFile(dir, "v5.keys.json", R"({"format": "marionette-keys", "version": 5})"));
   ASSERT_FALSE(wrong_version.ok());
   EXPECT_EQ(wrong_version.error().message,
-            "v4.keys.json: version: version 4 is not supported (supported: versions 1 to 3)");
+            "v5.keys.json: version: version 5 is not supported (supported: versions 1 to 4)");
   EXPECT_FALSE(ReadKeyframeRigPath(dir + "/absent.keys.json").ok());
 }
 

@@ -70,6 +70,41 @@ TEST(ForwardKinematics, RootTranslationMovesEverything) {
   EXPECT_TRUE(tips[2].isApprox(Vec3(3, 0, 2)));
 }
 
+// A chain along x (bones of length 1 at 0, 1 and 2 on x, canonical frames = world axes).
+// Bone 1 moved by d = (0, 0.5, 0) in its canonical frame and bent 90° about z: its tail goes to
+// (1, 0.5, 0) and its tip (1 along x, turned) to (1, 1.5, 0); bone 2 rides on bone 1's motion:
+// its tip (3, 0, 0), 2 along x from bone 1's tail, goes to (1, 0.5, 0) + (0, 2, 0).
+TEST(ForwardKinematics, ABoneTranslationMovesItsTailBeforeItsRotation) {
+  const rig::Skeleton chain = testing::MakeChain(3, 1.0);
+  Pose pose = RestPose(3);
+  pose.rotations[1] = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  pose.translations.assign(3, Vec3::Zero());
+  pose.translations[1] = Vec3(0, 0.5, 0);
+  AffineList t;
+  ForwardKinematics(chain, pose, &t);
+  EXPECT_TRUE((t[1] * Vec3(1, 0, 0)).isApprox(Vec3(1, 0.5, 0), 1e-15));
+  const std::vector<Vec3> tips = TransformedTips(chain, t);
+  EXPECT_TRUE(tips[1].isApprox(Vec3(1, 1.5, 0), 1e-15));
+  EXPECT_TRUE(tips[2].isApprox(Vec3(1, 2.5, 0), 1e-15));
+}
+
+// A scale of (2, 1, 1) along axes turned 90° about z (the scale's x is the canonical y): bone 0
+// keeps its length along x and doubles everything along y; bone 1's tail at (1, 0, 0) stays, a
+// point (1, 1, 0) of the rest pose goes to (1, 2, 0).
+TEST(ForwardKinematics, AScaleActsAlongTheBonesScaleAxes) {
+  const rig::Skeleton straight = testing::MakeChain(2, 1.0);
+  std::vector<rig::Bone> bones(straight.bones().begin(), straight.bones().end());
+  bones[0].scale_axes = Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+  const rig::Skeleton chain = rig::Skeleton::Create(bones, "chain").value();
+  Pose pose = RestPose(2);
+  pose.scales = {Vec3(2, 1, 1), Vec3(1, 1, 1)};
+  AffineList t;
+  ForwardKinematics(chain, pose, &t);
+  EXPECT_TRUE((t[0] * Vec3(1, 0, 0)).isApprox(Vec3(1, 0, 0), 1e-15));
+  EXPECT_TRUE((t[0] * Vec3(1, 1, 0)).isApprox(Vec3(1, 2, 0), 1e-15));
+  EXPECT_TRUE((t[1] * Vec3(1, 1, 0)).isApprox(Vec3(1, 2, 0), 1e-15));
+}
+
 TEST(ForwardKinematics, RobotArmRestTipsMatchKnownValues) {
   // The arm stands along +y at rest, so tip_i = (0, Σ_{j ≤ i} ℓ_j, 0) exactly (to 1e-9); the
   // data README prints the same values rounded to about 6 digits (checked to half a unit there).
