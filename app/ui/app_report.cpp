@@ -30,6 +30,10 @@ void WriteRotateMembers(EditorApp& app, io::JsonWriter* json) {
   json->Key("modal").Bool(rotate.modal()).Key("axis").String(rotate.axis_name());
   json->Key("degrees").Number(rotate.degrees()).Key("at_limit").Bool(rotate.at_limit());
   json->Key("hint").String(rotate.Hint(editor)).EndObject();
+  const GrabTool& grab = app.viewport().grab_tool();
+  json->Key("grab").BeginObject().Key("active").Bool(grab.active());
+  json->Key("offset").Vec3(grab.offset()).Key("hint").String(grab.Hint(editor));
+  json->Key("refusal").String(grab.refusal()).EndObject();
 }
 
 // "handles" and "bones": where the IK handles and the bones' middles are on screen.

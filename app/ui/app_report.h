@@ -24,6 +24,8 @@ namespace marionette::app {
 // bone's rotation rings about the joint when shown: a point of each to grab, and their radius),
 // "rotate": {"active": bool, "modal": bool (R key; else a ring drag), "axis": "local X",
 // "degrees": d, "at_limit": bool, "hint": "..."} (rotate_tool.h),
+// "grab": {"active": bool, "offset": [x, y, z] (world units), "hint": "...", "refusal": "..."}
+// (grab_tool.h),
 // "timeline": "dope-sheet" | "graph", "steps": undo steps recorded,
 // "breakdown": {"active": bool, "factor": f} (breakdown_tool.h),
 // "graph" (in the graph editor only): [{"bone": "...", "t": seconds, "channel": 0..2,

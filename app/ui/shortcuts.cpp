@@ -9,7 +9,7 @@
 namespace marionette::app {
 namespace {
 
-constexpr std::array<Shortcut, 43> kShortcuts = {{
+constexpr std::array<Shortcut, 45> kShortcuts = {{
     {"I", "insert keys for the selected bones (all without a selection)", Action::kInsertKey},
     {"Alt+I", "delete the keys at the current frame", Action::kDeleteKey},
     {"Space", "play / pause", Action::kPlayPause},
@@ -47,6 +47,9 @@ constexpr std::array<Shortcut, 43> kShortcuts = {{
      Action::kNone},
     {"R, then digits, Enter", "rotate by the typed degrees (Enter or click confirms)",
      Action::kNone},
+    {"G", "move the active bone with the mouse (bones with a translation track only)",
+     Action::kNone},
+    {"G, then X / Y / Z", "move along the world axis (Enter or click confirms)", Action::kNone},
     {"Left drag", "drag a rotation ring or an IK handle, or rotate the active bone (trackball)",
      Action::kNone},
     {"Middle drag / Alt+left drag", "orbit (Shift: pan)", Action::kNone},

@@ -105,6 +105,7 @@ void Viewport::HandleInput(edit::Editor& editor, double pos_x, double pos_y, dou
   const ImGuiIO& io = ImGui::GetIO();
   const double mx = io.MousePos.x - x_, my = io.MousePos.y - y_;
   const bool inside = mx >= 0 && my >= 0 && mx < width_ && my < height_;
+  if (HandleGrabTool(editor, mx, my, inside && !io.WantCaptureMouse)) return;
   if (HandleRotateTool(editor, mx, my, inside && !io.WantCaptureMouse)) return;
   if (tool_ != Tool::kNone) {
     ContinueTool(editor, mx, my);
@@ -153,6 +154,48 @@ void Viewport::EndTool(edit::Editor& editor) {
   bone_tool_.End(editor);
   ik_tool_.End(editor);
   tool_ = Tool::kNone;
+}
+
+bool Viewport::HandleGrabTool(edit::Editor& editor, double x, double y, bool inside) {
+  RotateInput input;
+  input.x = x;
+  input.y = y;
+  input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  input.right_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  const std::vector<KeyPress>& keys = PressesThisFrame();
+  if (!grab_.active()) {
+    if (!grab_.refusal().empty() && ImGui::GetTime() < refusal_until_) {
+      DrawViewNote(grab_.refusal(), IM_COL32(255, 217, 0, 255));
+    }
+    // G (no modifiers) over the view; the keys typed after it in the same frame go to the tool.
+    auto g = std::find_if(keys.begin(), keys.end(), [](const KeyPress& k) {
+      return k.key == GLFW_KEY_G && !k.ctrl && !k.shift && !k.alt && !k.repeat;
+    });
+    if (tool_ != Tool::kNone || rotate_.active() || !inside || ImGui::GetIO().WantTextInput ||
+        g == keys.end()) {
+      return false;
+    }
+    if (!grab_.Begin(editor, RotateArea(), x, y)) {
+      refusal_until_ = ImGui::GetTime() + 3.0;
+      return false;
+    }
+    input.keys.assign(g + 1, keys.end());
+    input.left_clicked = input.right_clicked = false;
+  } else {
+    input.keys = keys;
+  }
+  grab_.Update(editor, RotateArea(), input);
+  if (grab_.active()) DrawViewNote(grab_.Hint(editor), IM_COL32(235, 235, 235, 255));
+  return true;
+}
+
+void Viewport::DrawViewNote(const std::string& text, unsigned color) const {
+  const ImVec2 at(static_cast<float>(x_ + 10), static_cast<float>(y_ + 10));
+  const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  draw->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4),
+                      IM_COL32(20, 20, 24, 210), 3.0F);
+  draw->AddText(at, color, text.c_str());
 }
 
 bool Viewport::HandleRotateTool(edit::Editor& editor, double x, double y, bool inside) {

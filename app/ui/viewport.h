@@ -9,6 +9,8 @@
 //   R                 rotate the active bone about the view axis following the mouse; then R
 //                     trackball, X/Y/Z world axis (twice: local), typed degrees, Enter or click
 //                     confirm (rotate_tool.h)
+//   G                 move the active bone (one with a translation track) in the view plane;
+//                     X/Y/Z world axis, Enter or click confirm (grab_tool.h)
 //   middle drag / Alt+left drag         orbit      Shift+middle / Alt+middle / Alt+Shift+left  pan
 //   wheel                               zoom       Esc or right click during a drag          cancel
 #pragma once
@@ -21,6 +23,7 @@
 #include "app/render/scene_renderer.h"
 #include "app/tools/bone_drag_tool.h"
 #include "app/tools/camera_tool.h"
+#include "app/tools/grab_tool.h"
 #include "app/tools/ik_drag_tool.h"
 #include "app/tools/rotate_tool.h"
 #include "core/base/result.h"
@@ -84,7 +87,8 @@ class Viewport {
   // The R-key rotate or ring drag, while it runs (its Hint is shown at the top of the view).
   const RotateTool& rotate_tool() const { return rotate_; }
   // Whether the keyboard belongs to the view (a rotate runs): no global shortcuts meanwhile.
-  bool TakesKeyboard() const { return rotate_.active(); }
+  bool TakesKeyboard() const { return rotate_.active() || grab_.active(); }
+  const GrabTool& grab_tool() const { return grab_; }
 
   // The last IK solve of the current IK drag, or of the last committed one (the status bar keeps
   // showing it); nothing before the first IK drag or after a cancelled one.
@@ -104,6 +108,9 @@ class Viewport {
   // The rotate tool's share of HandleInput: runs it, or starts it on R; true when it took the
   // frame's input.
   bool HandleRotateTool(edit::Editor& editor, double x, double y, bool inside);
+  bool HandleGrabTool(edit::Editor& editor, double x, double y, bool inside);
+  // A one-line note at the view's top-left corner, over a dark box.
+  void DrawViewNote(const std::string& text, unsigned color) const;
   void DrawRotateHint(const edit::Editor& editor) const;
   RotateView RotateArea() const { return {&camera_, width_, height_}; }
   HandleOnScreen OnScreen(int bone, const Vec3& world) const;
@@ -122,6 +129,8 @@ class Viewport {
   BoneDragTool bone_tool_;
   IkDragTool ik_tool_;
   RotateTool rotate_;
+  GrabTool grab_;
+  double refusal_until_ = 0;  // ImGui time until which the grab tool's refusal is shown
   std::optional<ik::IkResult> last_ik_;
   int nonrigid_bones_ = 0;
 

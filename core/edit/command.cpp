@@ -37,6 +37,26 @@ std::set<int> TrackedBones(const animation::Clip& a, const animation::Clip& b) {
   return bones;
 }
 
+Command::Motion MotionOf(const animation::Clip& clip) {
+  return {clip.translations, clip.scales, clip.root_translation};
+}
+
+void SetMotion(const Command::Motion& motion, animation::Clip* clip) {
+  clip->translations = motion.translations;
+  clip->scales = motion.scales;
+  clip->root_translation = motion.root_translation;
+}
+
+size_t MotionBytes(const Command::Motion& m) {
+  size_t bytes = m.root_translation.size() * sizeof(animation::TranslationKey);
+  for (const auto* tracks : {&m.translations, &m.scales}) {
+    for (const animation::VectorTrack& t : *tracks) {
+      bytes += sizeof(t) + t.keys.size() * sizeof(animation::VectorKey);
+    }
+  }
+  return bytes;
+}
+
 size_t TrackBytes(const std::optional<animation::Track>& t) {
   return t ? sizeof(animation::Track) + t->keys.size() * sizeof(animation::Key) : 0;
 }
@@ -56,10 +76,17 @@ std::unique_ptr<Command> Command::FromStates(std::string label, const DocumentSt
   if (before.pose_override != after.pose_override) {
     command->pose_.emplace(before.pose_override, after.pose_override);
   }
+  if (before.translation_override != after.translation_override) {
+    command->translation_override_.emplace(before.translation_override, after.translation_override);
+  }
+  if (Motion b = MotionOf(before.clip), a = MotionOf(after.clip); b != a) {
+    command->motion_.emplace(std::move(b), std::move(a));
+  }
   if (before.clip.name != after.clip.name)
     command->clip_name_.emplace(before.clip.name, after.clip.name);
   const bool empty = command->tracks_.empty() && !command->range_ && !command->handles_ &&
-                     !command->pose_ && !command->clip_name_;
+                     !command->pose_ && !command->translation_override_ && !command->motion_ &&
+                     !command->clip_name_;
   return empty ? nullptr : std::move(command);
 }
 
@@ -68,6 +95,8 @@ void Command::Apply(DocumentState* state) const {
   if (range_) state->range = range_->second;
   if (handles_) state->handles = handles_->second;
   if (pose_) state->pose_override = pose_->second;
+  if (translation_override_) state->translation_override = translation_override_->second;
+  if (motion_) SetMotion(motion_->second, &state->clip);
   if (clip_name_) state->clip.name = clip_name_->second;
 }
 
@@ -76,6 +105,8 @@ void Command::Revert(DocumentState* state) const {
   if (range_) state->range = range_->first;
   if (handles_) state->handles = handles_->first;
   if (pose_) state->pose_override = pose_->first;
+  if (translation_override_) state->translation_override = translation_override_->first;
+  if (motion_) SetMotion(motion_->first, &state->clip);
   if (clip_name_) state->clip.name = clip_name_->first;
 }
 
@@ -88,6 +119,11 @@ size_t Command::ByteSize() const {
     bytes += (handles_->first.size() + handles_->second.size()) * sizeof(rig::IkHandleSetup);
   }
   if (pose_) bytes += (pose_->first.size() + pose_->second.size()) * sizeof(Vec3);
+  if (translation_override_) {
+    bytes +=
+        (translation_override_->first.size() + translation_override_->second.size()) * sizeof(Vec3);
+  }
+  if (motion_) bytes += MotionBytes(motion_->first) + MotionBytes(motion_->second);
   return bytes;
 }
 

@@ -23,6 +23,14 @@ class Command {
   const std::string& label() const { return label_; }
   size_t ByteSize() const;  // approximate heap bytes held, for the history's memory cap
 
+  // What a clip holds besides its rotation tracks: its translation and scale tracks and root
+  // translation (kept whole when a command changes them).
+  struct Motion {
+    std::vector<animation::VectorTrack> translations, scales;
+    std::vector<animation::TranslationKey> root_translation;
+    bool operator==(const Motion&) const = default;
+  };
+
  private:
   struct TrackChange {
     int bone = -1;
@@ -34,6 +42,8 @@ class Command {
   std::optional<std::pair<std::vector<rig::IkHandleSetup>, std::vector<rig::IkHandleSetup>>>
       handles_;
   std::optional<std::pair<std::vector<Vec3>, std::vector<Vec3>>> pose_;
+  std::optional<std::pair<std::vector<Vec3>, std::vector<Vec3>>> translation_override_;
+  std::optional<std::pair<Motion, Motion>> motion_;
   std::optional<std::pair<std::string, std::string>> clip_name_;
 };
 

@@ -17,6 +17,9 @@ struct DocumentState {
   // The unkeyed pose being edited (#bones xzx degrees), or empty when the pose is the clip's.
   // Like Blender, it is shown until the playhead moves (Editor discards it then).
   std::vector<Vec3> pose_override;
+  // The unkeyed bone translations being edited (#bones, canonical frames: the G tool), or empty
+  // when they are the clip's; discarded with pose_override.
+  std::vector<Vec3> translation_override;
 
   bool operator==(const DocumentState&) const = default;
 };

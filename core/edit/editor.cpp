@@ -33,7 +33,11 @@ frame::PoseOffsets Editor::CurrentOffsets() const {
   const int n = document_->rig().skeleton.size();
   frame::PoseOffsets offsets;
   offsets.root_translation = animation::SampleRootTranslation(clip, t);
-  animation::SampleClipTranslations(clip, t, n, &offsets.translations);
+  if (!document_->state().translation_override.empty()) {
+    offsets.translations = document_->state().translation_override;
+  } else {
+    animation::SampleClipTranslations(clip, t, n, &offsets.translations);
+  }
   animation::SampleClipScales(clip, t, n, &offsets.scales);
   return offsets;
 }
@@ -46,8 +50,9 @@ frame::Frame Editor::CurrentFrame() const {
 
 void Editor::SetPlayhead(double t) {
   timeline_.SetPlayhead(t, document_->state().range);
-  if (!document_->state().pose_override.empty() && !dragging()) {
+  if (!dragging()) {
     document_->mutable_state().pose_override.clear();
+    document_->mutable_state().translation_override.clear();
   }
 }
 
@@ -121,6 +126,28 @@ void Editor::UpdateRotate(const Vec3& xzx) {
   const int bone = drag_->bone;
   pose[static_cast<size_t>(bone)] = ClampToLimits(document_->rig().skeleton.bone(bone), xzx);
   drag_->interaction->Update([&](DocumentState* s) { s->pose_override = pose; });
+}
+
+bool Editor::CanTranslate(int bone) const {
+  return bone >= 0 && bone < document_->bone_count() &&
+         document_->state().clip.FindTranslation(bone) != nullptr;
+}
+
+void Editor::BeginTranslate(int bone) {
+  assert(CanTranslate(bone) && "only a bone with a translation track moves");
+  BeginDrag(DragKind::kTranslate, bone, "Move " + document_->rig().skeleton.bone(bone).name);
+  drag_->translations = CurrentOffsets().translations;
+  const rig::Bone& b = document_->rig().skeleton.bone(bone);
+  const Affine parent =
+      b.parent < 0 ? Affine::Identity() : CurrentTransforms()[static_cast<size_t>(b.parent)];
+  drag_->world_to_bone = (parent.linear() * b.rest_T.linear()).inverse();
+}
+
+void Editor::UpdateTranslate(const Vec3& world_offset) {
+  assert(dragging() && drag_->kind == DragKind::kTranslate);
+  std::vector<Vec3> translations = drag_->translations;
+  translations[static_cast<size_t>(drag_->bone)] += drag_->world_to_bone * world_offset;
+  drag_->interaction->Update([&](DocumentState* s) { s->translation_override = translations; });
 }
 
 void Editor::BeginIkDrag(int bone) {
@@ -246,10 +273,17 @@ bool Editor::ApplyEase(EasePreset preset) {
 }
 
 void Editor::AutoKey(DocumentState* state, const std::vector<int>& bones) const {
-  if (!auto_key || state->pose_override.empty()) return;
-  const std::vector<Vec3> pose = state->pose_override;
-  edit::InsertKeys(state, bones, timeline_.playhead(), pose);
-  state->pose_override.clear();
+  if (!auto_key) return;
+  if (!state->pose_override.empty()) {
+    const std::vector<Vec3> pose = state->pose_override;
+    edit::InsertKeys(state, bones, timeline_.playhead(), pose);
+    state->pose_override.clear();
+  }
+  if (!state->translation_override.empty()) {
+    const std::vector<Vec3> translations = state->translation_override;
+    edit::InsertTranslationKeys(state, MovedBones(), timeline_.playhead(), translations);
+    state->translation_override.clear();
+  }
 }
 
 bool Editor::CommitDrag() {
@@ -300,17 +334,41 @@ std::vector<int> Editor::EditedBones() const {
   return bones;
 }
 
+std::vector<int> Editor::MovedBones() const {
+  const std::vector<Vec3>& moved = document_->state().translation_override;
+  std::vector<int> bones;
+  if (moved.empty()) return bones;
+  std::vector<Vec3> keyed;
+  animation::SampleClipTranslations(document_->state().clip, timeline_.playhead(),
+                                    document_->bone_count(), &keyed);
+  for (size_t b = 0; b < moved.size(); ++b) {
+    if (keyed.empty() || moved[b] != keyed[b]) bones.push_back(static_cast<int>(b));
+  }
+  return bones;
+}
+
 bool Editor::InsertKeys(bool all) {
   std::vector<int> bones = all ? AllBones() : SelectedOrAllBones();
   for (int b : EditedBones()) {
     if (std::find(bones.begin(), bones.end(), b) == bones.end()) bones.push_back(b);
   }
   std::sort(bones.begin(), bones.end());
+  // Translations: the keyed bones that have a translation track, and every moved bone.
+  std::vector<int> moved;
+  for (int b : bones) {
+    if (CanTranslate(b)) moved.push_back(b);
+  }
+  for (int b : MovedBones()) {
+    if (std::find(moved.begin(), moved.end(), b) == moved.end()) moved.push_back(b);
+  }
   const std::vector<Vec3> pose = CurrentPose();
+  const std::vector<Vec3> translations = CurrentOffsets().translations;
   const double t = timeline_.playhead();
   return Apply("Insert keys", [&](DocumentState* s) {
     edit::InsertKeys(s, bones, t, pose);
+    if (!translations.empty()) edit::InsertTranslationKeys(s, moved, t, translations);
     s->pose_override.clear();
+    s->translation_override.clear();
   });
 }
 

@@ -85,6 +85,13 @@ class Editor {
   // Rotating one bone: xzx degrees, clamped to its limits.
   void BeginRotate(int bone);
   void UpdateRotate(const Vec3& xzx);
+  // Moving one bone (the G tool): only a bone with a translation track moves (CanTranslate:
+  // imported motion that moves it; the lecture's bones are rotation-only). UpdateTranslate puts
+  // its tail `world_offset` (posed space) from where it was when the drag began, as the unkeyed
+  // translation edit (DocumentState::translation_override); auto-key keys it on commit.
+  bool CanTranslate(int bone) const;
+  void BeginTranslate(int bone);
+  void UpdateTranslate(const Vec3& world_offset);
   // Dragging the IK handle of `bone` to a target (posed space): the fast solver moves the
   // handle's chain from the drag's current pose (warm start, least change from it), with the
   // other pinned handles held as they were when the drag began (planted, or position only). One
@@ -167,7 +174,7 @@ class Editor {
   // A copy of the timeline moved by `move`; when its playhead changed, SetPlayhead takes it there
   // (a move that goes nowhere keeps an unkeyed pose edit).
   void MovePlayheadLike(const std::function<void(Timeline*)>& move);
-  enum class DragKind { kRotate, kIk, kMoveKeys, kGraph, kBreakdown };
+  enum class DragKind { kRotate, kIk, kMoveKeys, kGraph, kBreakdown, kTranslate };
   struct Drag {
     DragKind kind;
     int bone = -1;
@@ -180,6 +187,11 @@ class Editor {
     // kIk: the skeleton the solver poses, moved by CurrentOffsets' translations when the drag
     // began (kinematics::OffsetRestSkeleton).
     std::optional<rig::Skeleton> ik_skeleton;
+    // kTranslate: the translations when the drag began (#bones), and the map from a posed-space
+    // offset of the bone's tail to its canonical-frame translation ((T_parent · rest_T)⁻¹'s
+    // linear part).
+    std::vector<Vec3> translations;
+    Mat3 world_to_bone = Mat3::Identity();
   };
   bool Apply(const std::string& label, const std::function<void(DocumentState*)>& edit);
   void BeginDrag(DragKind kind, int bone, const std::string& label);
@@ -188,6 +200,8 @@ class Editor {
   std::vector<int> SelectedOrAllBones() const;
   // Bones whose angles in the unkeyed pose edit differ from the clip at the playhead.
   std::vector<int> EditedBones() const;
+  // Bones whose translation in the unkeyed edit differs from the clip at the playhead.
+  std::vector<int> MovedBones() const;
   void AutoKey(DocumentState* state, const std::vector<int>& bones) const;
 
   std::unique_ptr<Document> document_;

@@ -32,11 +32,51 @@ void PlaceKeyIn(Track* track, const Key& key) {
   track->keys.insert(where, key);
 }
 
+// The interpolation of a new key at `time` in `keys` (InsertTranslationKeys).
+animation::Interpolation NewVectorKeyInterpolation(const std::vector<animation::VectorKey>& keys,
+                                                   double time) {
+  using animation::Interpolation;
+  if (keys.empty()) return Interpolation::kCatmullRom;
+  const auto after =
+      std::lower_bound(keys.begin(), keys.end(), time,
+                       [](const animation::VectorKey& k, double t) { return k.time < t; });
+  const Interpolation near = (after == keys.begin() ? *after : *(after - 1)).interpolation;
+  const bool editable = near == Interpolation::kStep || near == Interpolation::kLinear ||
+                        near == Interpolation::kCatmullRom;
+  return editable ? near : Interpolation::kCatmullRom;
+}
+
+// The translation key of `bone` at `time` set to `value` (see InsertTranslationKeys).
+void PlaceTranslationKey(animation::Clip* clip, int bone, double time, const Vec3& value) {
+  auto& tracks = clip->translations;
+  auto it = std::lower_bound(tracks.begin(), tracks.end(), bone,
+                             [](const animation::VectorTrack& t, int b) { return t.bone < b; });
+  if (it == tracks.end() || it->bone != bone) it = tracks.insert(it, {bone, {}});
+  std::vector<animation::VectorKey>& keys = it->keys;
+  for (animation::VectorKey& key : keys) {
+    if (std::abs(key.time - time) <= animation::kSameKeyTime) {
+      key.value = value;
+      return;
+    }
+  }
+  animation::VectorKey key{time, value, NewVectorKeyInterpolation(keys, time)};
+  keys.insert(std::lower_bound(keys.begin(), keys.end(), time,
+                               [](const animation::VectorKey& k, double t) { return k.time < t; }),
+              key);
+}
+
 void DropEmptyTracks(animation::Clip* clip) {
   std::erase_if(clip->tracks, [](const Track& t) { return t.keys.empty(); });
 }
 
 }  // namespace
+
+void InsertTranslationKeys(DocumentState* state, std::span<const int> bones, double time,
+                           const std::vector<Vec3>& translations) {
+  for (int bone : bones) {
+    PlaceTranslationKey(&state->clip, bone, time, translations[static_cast<size_t>(bone)]);
+  }
+}
 
 Track* FindTrack(animation::Clip* clip, int bone) {
   for (Track& t : clip->tracks) {

@@ -27,6 +27,14 @@ void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
                 const std::vector<Vec3>& pose,
                 animation::Interpolation interpolation = animation::Interpolation::kCatmullRom);
 
+// Translation keys at `time` for each of `bones` with `translations` (#bones, canonical frames,
+// rest-space units), into the bone's translation track (created for a bone without one). An
+// existing key at that time keeps its interpolation and tangents; a new key takes its previous
+// key's interpolation (the next key's when it comes first) where that is step, linear or
+// Catmull-Rom, else Catmull-Rom (a cubic-spline key needs tangents the editor does not set).
+void InsertTranslationKeys(DocumentState* state, std::span<const int> bones, double time,
+                           const std::vector<Vec3>& translations);
+
 // Removes the keys; tracks left without keys are removed. Unknown refs are ignored.
 void DeleteKeys(DocumentState* state, std::span<const KeyRef> keys);
 

@@ -206,6 +206,72 @@ TEST(Editor, AGltfCharacterIsPosedByIkAndKeyedIntoItsQuaternionTrack) {
   EXPECT_GT(quaternion_tracks, 10);  // the imported tracks took the keys and stayed quaternions
 }
 
+// Fox's hips carry a translation track (the walk's bounce): G moves them, and with them the whole
+// body, by exactly the dragged offset; the move is one undo step, shown until the playhead moves
+// unless keyed, and keying it puts a translation key at the playhead. Bones without a
+// translation track are rotation-only.
+TEST(Editor, GMovesABoneWithATranslationTrackAndKeysIt) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/Fox/Fox.glb");
+  Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("gltf/Fox/Fox.glb"));
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Editor e(std::move(opened->document));
+  const rig::Skeleton& s = e.document().rig().skeleton;
+  const int hips = s.FindBone("b_Hip_01"), head = s.FindBone("b_Head_05");
+  ASSERT_GE(hips, 0);
+  EXPECT_TRUE(e.CanTranslate(hips));
+  EXPECT_FALSE(e.CanTranslate(head));
+  e.SetPlayhead(1.0);
+  const DocumentState before = e.document().state();
+  const auto tail = [&](int b) {
+    return Vec3(e.CurrentTransforms()[static_cast<size_t>(b)] * s.bone(b).rest_T.translation());
+  };
+  const Vec3 hips_at = tail(hips), head_at = tail(head), offset(5, -3, 2);
+  e.BeginTranslate(hips);
+  e.UpdateTranslate(offset);
+  ASSERT_TRUE(e.CommitDrag());
+  EXPECT_NEAR((tail(hips) - (hips_at + offset)).norm(), 0, 1e-9);
+  EXPECT_NEAR((tail(head) - (head_at + offset)).norm(), 0, 1e-9);
+  ASSERT_TRUE(e.Undo());
+  EXPECT_EQ(e.document().state(), before);
+  ASSERT_TRUE(e.Redo());
+  ASSERT_TRUE(e.InsertKeys());
+  e.SetPlayhead(0.0);
+  e.SetPlayhead(1.0);  // the key, not the unkeyed edit, now gives the move
+  EXPECT_NEAR((tail(hips) - (hips_at + offset)).norm(), 0, 1e-9);
+  const animation::VectorTrack* track = e.document().state().clip.FindTranslation(hips);
+  ASSERT_NE(track, nullptr);
+  EXPECT_TRUE(std::any_of(track->keys.begin(), track->keys.end(),
+                          [](const animation::VectorKey& k) { return k.time == 1.0; }));
+  ASSERT_TRUE(e.Undo());
+  ASSERT_TRUE(e.Undo());
+  EXPECT_EQ(e.document().state(), before);
+}
+
+// With auto-key on, a committed G keys the moved bone at the playhead; a cancelled one leaves
+// nothing.
+TEST(Editor, AutoKeyKeysAMovedBoneAndCancelLeavesNothing) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/Fox/Fox.glb");
+  Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("gltf/Fox/Fox.glb"));
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Editor e(std::move(opened->document));
+  const int hips = e.document().rig().skeleton.FindBone("b_Hip_01");
+  const DocumentState before = e.document().state();
+  e.SetPlayhead(0.51);  // between the hips' keys (every 1/24 s)
+  e.BeginTranslate(hips);
+  e.UpdateTranslate(Vec3(1, 1, 1));
+  e.CancelDrag();
+  EXPECT_EQ(e.document().state(), before);
+  e.auto_key = true;
+  e.BeginTranslate(hips);
+  e.UpdateTranslate(Vec3(0, 4, 0));
+  ASSERT_TRUE(e.CommitDrag());
+  EXPECT_TRUE(e.document().state().translation_override.empty());
+  const animation::VectorTrack* track = e.document().state().clip.FindTranslation(hips);
+  const size_t keys = before.clip.FindTranslation(hips)->keys.size();
+  EXPECT_EQ(track->keys.size(), keys + 1);
+  EXPECT_EQ(e.document().state().clip.tracks, before.clip.tracks);  // no rotation key
+}
+
 TEST(Editor, CancelledDragLeavesNoStep) {
   Editor e(ArmDocument());
   e.BeginRotate(0);
