@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   std::printf("renderer: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   // Without the default character (a bare copy of the program) its cases are left out.
   Result<io::RigFile> character =
-      edit::OpenRigFile(app::DefaultCharacterPath(), {.automatic_weights = true});
+      edit::OpenRigFile(app::DefaultCharacterPath(), {.automatic_weights = true, .choice = {}});
   if (!character.ok()) {
     std::fprintf(stderr, "gpu_skinning_bench: the default character's cases are left out: %s\n",
                  character.error().message.c_str());

@@ -31,7 +31,8 @@ struct EvalOptions {
   std::string output;
   std::string pose_file;
   std::string anim_file;  // a keyframe file whose keys replace the input's animation
-  std::string clip;       // glTF: the animation, by index or name ("" = the first)
+  std::string clip;       // the clip (glTF: the animation), by index or name ("" = the first)
+  std::string skin;       // the skin, by index or name ("" = glTF: every skin; else the first)
   std::vector<double> times;
   int stride = 1;
   bool with_vertices = true;
@@ -79,7 +80,6 @@ void CheckEvalOptions(const EvalOptions& options) {
   const bool gltf = io::IsGltfPath(options.input);
   Check(gltf && (!options.pose_file.empty() || !options.anim_file.empty()),
         "--pose and --anim take Marionette rigs; a glTF input plays its own clips (--clip)");
-  Check(!gltf && !options.clip.empty(), "--clip is for glTF inputs");
   Check(gltf && options.skinning != skinning::SkinningMethod::kLinearBlend,
         "--skinning dqs takes Marionette rigs; a glTF input is evaluated as glTF says (LBS)");
   Check(gltf && options.float_kernels,
@@ -114,7 +114,8 @@ Result<io::EvalDocument> EvaluateAll(const io::RigFile& input, const EvalOptions
 // INPUT with its own animation; with --anim, the keyframe file's keys instead (and without INPUT,
 // the rig that file names).
 Result<io::RigFile> LoadEvalInput(const EvalOptions& options) {
-  const edit::OpenRigFileOptions open{.automatic_weights = options.with_vertices};
+  const edit::OpenRigFileOptions open{.automatic_weights = options.with_vertices,
+                                      .choice = {options.clip, options.skin}};
   if (options.input.empty()) return edit::OpenKeyframeFile(options.anim_file, open);
   Result<io::RigFile> input = edit::OpenRigFile(options.input, open);
   if (!input.ok() || options.anim_file.empty()) return input;
@@ -129,8 +130,15 @@ Result<io::EvalDocument> EvaluateGltf(const EvalOptions& options) {
   if (!scene.ok()) return scene.error();
   Result<int> clip = ResolveClip(*scene, options.clip, BaseName(options.input));
   if (!clip.ok()) return clip.error();
+  Result<int> skin = -1;
+  if (!options.skin.empty()) {
+    std::vector<std::string> names;
+    for (const io::GltfSkin& s : scene->skins) names.push_back(s.name);
+    skin = io::ChooseByIndexOrName("skin", options.skin, names, BaseName(options.input));
+    if (!skin.ok()) return skin.error();
+  }
   return gltf::GltfEvalDocument(*scene, BaseName(options.input), *clip, options.times,
-                                options.stride, options.with_vertices);
+                                options.stride, options.with_vertices, *skin);
 }
 
 int RunEval(const EvalOptions& options) {
@@ -179,6 +187,7 @@ void AddEvalOptions(CLI::App* verb, EvalOptions* options) {
                    "--anim)")
       ->type_name("FILE");
   AddClip(verb, &options->clip);
+  AddSkin(verb, &options->skin);
   AddSkinning(verb, &options->skinning,
               "linear blend (default, the lecture's formula) or dual-quaternion skinning of\n"
               "the vertices (Marionette rigs)");

@@ -6,17 +6,10 @@
 
 #include "app/cli/cli_args.h"
 #include "core/gltf/gltf_frame_source.h"
+#include "core/io/rig_file.h"
 
 namespace marionette::cli {
 namespace {
-
-std::string ClipList(const io::GltfScene& scene) {
-  std::string list;
-  for (size_t a = 0; a < scene.animations.size(); ++a) {
-    list += (a ? ", " : "") + std::to_string(a) + " \"" + scene.animations[a].name + "\"";
-  }
-  return list.empty() ? "none" : list;
-}
 
 // First and last key time over an animation's channels (0, 0 without keys).
 std::pair<double, double> TimeSpan(const io::GltfAnimation& animation) {
@@ -46,16 +39,10 @@ void DescribeMeshes(const io::GltfScene& scene, std::ostream& out) {
 
 Result<int> ResolveClip(const io::GltfScene& scene, const std::string& clip,
                         const std::string& file) {
-  const int count = static_cast<int>(scene.animations.size());
-  if (clip.empty()) return count > 0 ? 0 : -1;
-  if (const std::optional<int> index = ParseInt(clip); index.has_value()) {
-    if (*index >= 0 && *index < count) return *index;
-  }
-  for (int a = 0; a < count; ++a) {
-    if (scene.animations[static_cast<size_t>(a)].name == clip) return a;
-  }
-  return Error{file + ": --clip " + clip + ": no such animation (the file has: " + ClipList(scene) +
-               ")"};
+  if (clip.empty()) return scene.animations.empty() ? -1 : 0;
+  std::vector<std::string> names;
+  for (const io::GltfAnimation& a : scene.animations) names.push_back(a.name);
+  return io::ChooseByIndexOrName("clip", clip, names, file);
 }
 
 std::string DescribeGltf(const io::GltfScene& scene, const std::string& file) {

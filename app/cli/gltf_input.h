@@ -11,7 +11,8 @@
 namespace marionette::cli {
 
 // The animation `clip` names in `scene`: "" = the first (−1 when there is none), a whole number
-// = that index, otherwise the animation of that name. Errors name `file` and list the clips.
+// = that index, otherwise the animation of that name (io::ChooseByIndexOrName). Errors name
+// `file` and list the clips.
 Result<int> ResolveClip(const io::GltfScene& scene, const std::string& clip,
                         const std::string& file);
 

@@ -37,6 +37,7 @@ struct ChainArg {
 
 struct IkOptions {
   std::string input, output, from_pose, solver = "fast";
+  io::RigFileChoice choice;
   std::vector<TargetArg> targets;
   std::vector<ChainArg> chains;
   std::vector<std::string> pins, position_pins, locks;
@@ -171,7 +172,8 @@ std::string IkJson(const io::RigFile& input, const IkOptions& options, const ik:
 }
 
 int RunIk(const IkOptions& options) {
-  Result<io::RigFile> input = edit::OpenRigFile(options.input);
+  Result<io::RigFile> input =
+      edit::OpenRigFile(options.input, {.automatic_weights = false, .choice = options.choice});
   if (!input.ok()) return ReportError("ik", input.error().message);
   for (const std::string& warning : input->warnings) Warn(warning);
   const rig::Skeleton& skeleton = input->rig.skeleton;
@@ -238,6 +240,7 @@ void AddSolverOptions(CLI::App* verb, IkOptions* options) {
 
 void AddIkOptions(CLI::App* verb, IkOptions* options) {
   AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
+  AddClipAndSkin(verb, &options->choice);
   AddBoneOptions(verb, options);
   AddSolverOptions(verb, options);
   AddOutput(verb, &options->output, "OUT|-", "the output file, or - for standard output");

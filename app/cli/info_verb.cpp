@@ -96,6 +96,16 @@ void Describe(const io::RigFile& input, std::ostream& out) {
     out << "  mesh: none\n";
   }
   DescribeWeights(rig, out);
+  if (input.kind == io::RigFileKind::kGltf) {
+    out << "  skin: " << input.skin_index << " \"" << input.skin_name << "\"\n";
+  }
+  if (input.clips.size() > 1) {
+    out << "  clips: " << input.clips.size() << " (";
+    for (size_t c = 0; c < input.clips.size(); ++c) {
+      out << (c ? ", " : "") << c << " \"" << input.clips[c].name << "\"";
+    }
+    out << "), clip " << input.clip_index << " below\n";
+  }
   const animation::Clip& clip = input.clip;
   out << "  animation: " << Plural(static_cast<int>(clip.tracks.size()), "track") << ", "
       << Plural(clip.KeyCount(), "key");
@@ -122,28 +132,38 @@ void Describe(const io::RigFile& input, std::ostream& out) {
   DescribeBones(input, out);
 }
 
-int RunInfo(const std::string& path) {
-  if (io::IsGltfPath(path)) {
+// INPUT, and the clip and skin to describe it with: a glTF file is described as glTF unless one
+// of them is given, and then as the rig they make.
+struct InfoOptions {
+  std::string input;
+  io::RigFileChoice choice;
+};
+
+int RunInfo(const InfoOptions& options) {
+  const std::string& path = options.input;
+  if (io::IsGltfPath(path) && options.choice.clip.empty() && options.choice.skin.empty()) {
     Result<io::GltfScene> scene = io::ReadGltf(path);
     if (!scene.ok()) return ReportError("info", scene.error().message);
     std::cout << DescribeGltf(*scene, BaseName(path));
     return kExitOk;
   }
-  Result<io::RigFile> input = edit::OpenRigFile(path, {.automatic_weights = true});
+  Result<io::RigFile> input = edit::OpenRigFile(path, {.automatic_weights = true, .choice = options.choice});
   if (!input.ok()) return ReportError("info", input.error().message);
   for (const std::string& warning : input->warnings) Warn(warning);
   Describe(*input, std::cout);
   return kExitOk;
 }
 
-void AddInfoOptions(CLI::App* verb, std::string* input) {
-  AddInput(verb, input, "a seed rig, BVH, glTF or keyframe file");
+void AddInfoOptions(CLI::App* verb, InfoOptions* options) {
+  AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
+  AddClip(verb, &options->choice.clip);
+  AddSkin(verb, &options->choice.skin);
 }
 
 }  // namespace
 
 Verb AddInfoVerb(CLI::App* root) {
-  return MakeVerb<std::string>(root, "info", kDescription, AddInfoOptions, nullptr, RunInfo,
+  return MakeVerb<InfoOptions>(root, "info", kDescription, AddInfoOptions, nullptr, RunInfo,
                                "Exit codes: 0 success, 2 bad usage or bad input.");
 }
 

@@ -95,8 +95,21 @@ void AddAnim(CLI::App* verb, std::string* anim_file, const std::string& descript
 
 void AddClip(CLI::App* verb, std::string* clip) {
   verb->add_option("--clip", *clip,
-                   "glTF: the animation to sample, by index or name (default: the first)")
+                   "the clip (a glTF animation), by index or name (default: the first; a\n"
+                   "keyframe file: its own)")
       ->type_name("N|NAME");
+}
+
+void AddSkin(CLI::App* verb, std::string* skin) {
+  verb->add_option("--skin", *skin,
+                   "the skin that is the rig (glTF), by index or name (default: the first; a\n"
+                   "keyframe file: its own)")
+      ->type_name("N|NAME");
+}
+
+void AddClipAndSkin(CLI::App* verb, io::RigFileChoice* choice) {
+  AddClip(verb, &choice->clip);
+  AddSkin(verb, &choice->skin);
 }
 
 void AddSkinning(CLI::App* verb, skinning::SkinningMethod* method, const std::string& description) {

@@ -8,6 +8,8 @@
 #include <functional>
 #include <optional>
 #include <string>
+
+#include "core/io/rig_file.h"
 #include <vector>
 
 #include "core/skinning/skinning_method.h"
@@ -29,8 +31,11 @@ void AddTimes(CLI::App* verb, std::vector<double>* times, const std::string& des
 void AddTime(CLI::App* verb, double* time, const std::string& description);
 // --anim FILE: a keyframe file whose keys replace INPUT's animation.
 void AddAnim(CLI::App* verb, std::string* anim_file, const std::string& description);
-// --clip N|NAME: a glTF animation by index or name.
+// --clip N|NAME and --skin N|NAME: the clip and skin a file opens with (io::RigFileChoice).
 void AddClip(CLI::App* verb, std::string* clip);
+void AddSkin(CLI::App* verb, std::string* skin);
+// Both, into *choice.
+void AddClipAndSkin(CLI::App* verb, io::RigFileChoice* choice);
 // --skinning lbs|dqs.
 void AddSkinning(CLI::App* verb, skinning::SkinningMethod* method, const std::string& description);
 

@@ -27,6 +27,7 @@ constexpr const char* kDescription =
 
 struct RenderOptions {
   std::string input, output, anim_file;
+  io::RigFileChoice choice;
   double time = 0;
   int width = 1280, height = 800;  // pixels
   double yaw = 25, pitch = 12;     // degrees (core/view/orbit_camera.h)
@@ -140,7 +141,7 @@ int Draw(const io::RigFile& input, const RenderOptions& options) {
 }
 
 int RunRender(const RenderOptions& options) {
-  Result<io::RigFile> input = edit::OpenRigFile(options.input, {.automatic_weights = true});
+  Result<io::RigFile> input = edit::OpenRigFile(options.input, {.automatic_weights = true, .choice = options.choice});
   if (input.ok() && !options.anim_file.empty()) {
     if (Status s = edit::ApplyKeyframeFile(options.anim_file, &*input); !s.ok()) input = s.error();
   }
@@ -155,6 +156,7 @@ int RunRender(const RenderOptions& options) {
 
 void AddRenderOptions(CLI::App* verb, RenderOptions* options) {
   AddInput(verb, &options->input, "a seed rig, BVH, glTF or keyframe file");
+  AddClipAndSkin(verb, &options->choice);
   AddTime(verb, &options->time, "the animation at T seconds (default 0)");
   AddAnim(verb, &options->anim_file,
           "a keyframe file whose keys are the animation instead of INPUT's own");

@@ -22,10 +22,12 @@ constexpr const char* kDescription =
 
 struct WeightsOptions {
   std::string input, output;
+  io::RigFileChoice choice;
 };
 
 int RunWeights(const WeightsOptions& options) {
-  Result<io::RigFile> input = edit::OpenRigFile(options.input);
+  Result<io::RigFile> input =
+      edit::OpenRigFile(options.input, {.automatic_weights = false, .choice = options.choice});
   if (!input.ok()) return ReportError("weights", input.error().message);
   const rig::Rig& rig = input->rig;
   if (!rig.has_mesh()) return ReportError("weights", options.input + ": the rig has no mesh");
@@ -46,6 +48,7 @@ void AddWeightsOptions(CLI::App* verb, WeightsOptions* options) {
            "a seed rig (.json with bones), glTF (.gltf, .glb), or a keyframe file");
   AddOutput(verb, &options->output, "OUT.dmat|-",
             "the DMAT file (written atomically), or - for standard output");
+  AddSkin(verb, &options->choice.skin);
 }
 
 void CheckWeightsOptions(const WeightsOptions& options) {

@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 namespace marionette::app {
 namespace {
@@ -56,6 +58,27 @@ void DrawFrameField(edit::Editor& editor) {
   }
 }
 
+constexpr float kClipPickerWidth = 160.0F;  // screen pixels
+
+// The clip picker of a document with several clips (a glTF file's animations): picking one edits
+// it instead, one undo step (Editor::SwitchClip).
+void DrawClipPicker(edit::Editor& editor) {
+  const std::vector<std::string> names = editor.ClipNames();
+  if (names.size() < 2) return;
+  ImGui::SameLine(0.0F, kGroupSpacing);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Clip");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(kClipPickerWidth);
+  const int current = editor.clip_index();
+  if (!ImGui::BeginCombo("##clip", names[static_cast<size_t>(current)].c_str())) return;
+  for (int c = 0; c < static_cast<int>(names.size()); ++c) {
+    const std::string label = names[static_cast<size_t>(c)] + "##clip" + std::to_string(c);
+    if (ImGui::Selectable(label.c_str(), c == current) && c != current) editor.SwitchClip(c);
+  }
+  ImGui::EndCombo();
+}
+
 }  // namespace
 
 void DrawTimelineTransport(edit::Editor& editor) {
@@ -72,6 +95,7 @@ void DrawTimelineTransport(edit::Editor& editor) {
   ImGui::SameLine(0.0F, kGroupSpacing);
   const animation::TimeRange& range = editor.document().state().range;
   ImGui::Text("Range %d to %d, %.4g fps", range.start_frame, range.end_frame, range.fps);
+  DrawClipPicker(editor);
 }
 
 }  // namespace marionette::app

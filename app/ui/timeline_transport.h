@@ -1,4 +1,5 @@
-// The timeline's transport row: jumps, play/pause, loop, the current frame, fps and range.
+// The timeline's transport row: jumps, play/pause, loop, the current frame, fps and range, and a
+// clip picker when the document has several clips.
 #pragma once
 
 #include "core/edit/editor.h"

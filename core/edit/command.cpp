@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 
 namespace marionette::edit {
 namespace {
@@ -82,11 +83,15 @@ std::unique_ptr<Command> Command::FromStates(std::string label, const DocumentSt
   if (Motion b = MotionOf(before.clip), a = MotionOf(after.clip); b != a) {
     command->motion_.emplace(std::move(b), std::move(a));
   }
+  if (before.clips != after.clips || before.clip_index != after.clip_index) {
+    command->shelf_.emplace(Shelf{before.clips, before.clip_index},
+                            Shelf{after.clips, after.clip_index});
+  }
   if (before.clip.name != after.clip.name)
     command->clip_name_.emplace(before.clip.name, after.clip.name);
   const bool empty = command->tracks_.empty() && !command->range_ && !command->handles_ &&
                      !command->pose_ && !command->translation_override_ && !command->motion_ &&
-                     !command->clip_name_;
+                     !command->shelf_ && !command->clip_name_;
   return empty ? nullptr : std::move(command);
 }
 
@@ -97,6 +102,7 @@ void Command::Apply(DocumentState* state) const {
   if (pose_) state->pose_override = pose_->second;
   if (translation_override_) state->translation_override = translation_override_->second;
   if (motion_) SetMotion(motion_->second, &state->clip);
+  if (shelf_) std::tie(state->clips, state->clip_index) = shelf_->second;
   if (clip_name_) state->clip.name = clip_name_->second;
 }
 
@@ -107,6 +113,7 @@ void Command::Revert(DocumentState* state) const {
   if (pose_) state->pose_override = pose_->first;
   if (translation_override_) state->translation_override = translation_override_->first;
   if (motion_) SetMotion(motion_->first, &state->clip);
+  if (shelf_) std::tie(state->clips, state->clip_index) = shelf_->first;
   if (clip_name_) state->clip.name = clip_name_->first;
 }
 
@@ -124,6 +131,14 @@ size_t Command::ByteSize() const {
         (translation_override_->first.size() + translation_override_->second.size()) * sizeof(Vec3);
   }
   if (motion_) bytes += MotionBytes(motion_->first) + MotionBytes(motion_->second);
+  if (shelf_) {
+    for (const auto* clips : {&shelf_->first.first, &shelf_->second.first}) {
+      for (const animation::Clip& clip : *clips) {
+        bytes += sizeof(clip) + static_cast<size_t>(clip.KeyCount()) * sizeof(animation::Key) +
+                 MotionBytes(MotionOf(clip));
+      }
+    }
+  }
   return bytes;
 }
 

@@ -44,6 +44,9 @@ class Command {
   std::optional<std::pair<std::vector<Vec3>, std::vector<Vec3>>> pose_;
   std::optional<std::pair<std::vector<Vec3>, std::vector<Vec3>>> translation_override_;
   std::optional<std::pair<Motion, Motion>> motion_;
+  // The document's other clips and which one is edited (DocumentState::clips, clip_index).
+  using Shelf = std::pair<std::vector<animation::Clip>, int>;
+  std::optional<std::pair<Shelf, Shelf>> shelf_;
   std::optional<std::pair<std::string, std::string>> clip_name_;
 };
 

@@ -13,15 +13,24 @@ uint64_t Document::NextRevision() {
   return next.fetch_add(1, std::memory_order_relaxed);
 }
 
-Document::Document(rig::Rig rig, DocumentState state, std::string path, std::string rig_path)
+Document::Document(rig::Rig rig, DocumentState state, std::string path, std::string rig_path,
+                   DocumentSource source)
     : rig_(std::move(rig)),
       state_(std::move(state)),
       path_(std::move(path)),
-      rig_path_(rig_path.empty() ? path_ : std::move(rig_path)) {
+      rig_path_(rig_path.empty() ? path_ : std::move(rig_path)),
+      source_(std::move(source)) {
   std::sort(state_.clip.tracks.begin(), state_.clip.tracks.end(),
             [](const animation::Track& a, const animation::Track& b) { return a.bone < b.bone; });
   assert(state_.pose_override.empty() ||
          static_cast<int>(state_.pose_override.size()) == rig_.skeleton.size());
+}
+
+std::vector<animation::Clip> Document::AllClips() const {
+  std::vector<animation::Clip> all = state_.clips;
+  if (all.empty()) return {state_.clip};
+  all[static_cast<size_t>(state_.clip_index)] = state_.clip;
+  return all;
 }
 
 std::vector<Vec3> Document::PoseAt(double t) const {

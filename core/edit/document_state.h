@@ -12,6 +12,11 @@ namespace marionette::edit {
 
 struct DocumentState {
   animation::Clip clip;                     // keyframe tracks, one per keyed bone
+  // Every clip of the document in its file's order (a glTF file's animations), the edited one's
+  // place (clip_index) holding an empty clip: `clip` is that one. Empty for a document of one
+  // clip made without a file.
+  std::vector<animation::Clip> clips;
+  int clip_index = 0;
   animation::TimeRange range;               // fps and playback range
   std::vector<rig::IkHandleSetup> handles;  // IK handles, at most one per bone
   // The unkeyed pose being edited (#bones xzx degrees), or empty when the pose is the clip's.

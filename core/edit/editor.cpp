@@ -7,6 +7,7 @@
 #include "core/animation/sample_track.h"
 #include "core/animation/sample_vector_track.h"
 #include "core/edit/breakdown_pose.h"
+#include "core/edit/open_document.h"
 #include "core/frame/evaluate_frame.h"
 #include "core/ik/drag_change_cap.h"
 #include "core/ik/fast_solver.h"
@@ -345,6 +346,34 @@ std::vector<int> Editor::MovedBones() const {
     if (keyed.empty() || moved[b] != keyed[b]) bones.push_back(static_cast<int>(b));
   }
   return bones;
+}
+
+std::vector<std::string> Editor::ClipNames() const {
+  std::vector<std::string> names;
+  for (const animation::Clip& clip : document_->AllClips()) names.push_back(clip.name);
+  return names;
+}
+
+bool Editor::SwitchClip(int index) {
+  const DocumentState& state = document_->state();
+  if (dragging() || state.clips.empty() || index == state.clip_index || index < 0 ||
+      index >= static_cast<int>(state.clips.size())) {
+    return false;
+  }
+  const std::string name = state.clips[static_cast<size_t>(index)].name;
+  selection_.keys.clear();
+  selection_.graph.clear();
+  const bool switched = Apply("Switch to clip " + name, [&](DocumentState* s) {
+    s->clips[static_cast<size_t>(s->clip_index)] = std::move(s->clip);
+    s->clip = std::move(s->clips[static_cast<size_t>(index)]);
+    s->clips[static_cast<size_t>(index)] = animation::Clip{};
+    s->clip_index = index;
+    s->range = ClipRange(s->clip, s->range.fps);
+    s->pose_override.clear();
+    s->translation_override.clear();
+  });
+  SetPlayhead(timeline_.playhead());  // within the new range
+  return switched;
 }
 
 bool Editor::InsertKeys(bool all) {

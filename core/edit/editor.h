@@ -145,6 +145,15 @@ class Editor {
   // The active bone's rotation back to rest (in the shown pose).
   bool ResetBone(int bone);
   bool ToggleHandle(int bone);
+  // The document's clips by name, in file order (one entry for a document of one clip), and the
+  // edited one's index.
+  std::vector<std::string> ClipNames() const;
+  int clip_index() const { return document_->state().clip_index; }
+  // Edits clip `index` instead (one undo step, "Switch to clip Walk"): the clip being edited
+  // goes back to its place with its keys, the range becomes the new clip's (frame 0 to its last
+  // key at the same fps) and the playhead stays. False for the clip already edited or an index
+  // out of range, and while a drag is open.
+  bool SwitchClip(int index);
   bool TogglePin(int bone);
   // The chain length of the handle on `bone` (≥ 0; 0 = up to the root), and whether its pin holds
   // the tip only. False (no step) when there is no handle on `bone` or nothing changes.

@@ -101,13 +101,16 @@ void InsertKeys(DocumentState* state, std::span<const int> bones, double time,
   for (int bone : bones) {
     Track* track = TrackFor(&state->clip, bone);
     Key key{time, pose[static_cast<size_t>(bone)], interpolation};
-    if (track->quaternion) {  // an imported track stays a quaternion track
+    if (track->quaternion) {  // an imported track stays a quaternion track (no angles kept)
       key.rotation = Quat(kinematics::EulerAnglesToRotation(key.xzx)).coeffs();
+      key.xzx = Vec3::Zero();
       key.interpolation = animation::Interpolation::kLinear;
     }
     if (const Key* existing = FindKey(track, time)) {
       key.interpolation = existing->interpolation;
       key.handles = existing->handles;
+      key.in_tangent = existing->in_tangent;
+      key.out_tangent = existing->out_tangent;
     }
     PlaceKeyIn(track, key);
   }

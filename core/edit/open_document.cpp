@@ -10,19 +10,30 @@
 
 namespace marionette::edit {
 
+animation::TimeRange ClipRange(const animation::Clip& clip, double fps) {
+  animation::TimeRange range;
+  range.fps = fps;
+  range.start_frame = 0;
+  range.end_frame =
+      clip.KeyCount() > 0 ? static_cast<int>(std::ceil(clip.EndTime() * fps - 1e-9)) : 48;
+  return range;
+}
+
 std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file, std::vector<Vec3> pose_override) {
   DocumentState state;
   state.pose_override = std::move(pose_override);
   state.clip = std::move(file.clip);
-  const double end = state.clip.EndTime();
-  state.range.fps = 24.0;
-  state.range.start_frame = 0;
-  state.range.end_frame =
-      state.clip.KeyCount() > 0 ? static_cast<int>(std::ceil(end * state.range.fps - 1e-9)) : 48;
-  if (file.range) state.range = *file.range;
+  state.range = file.range ? *file.range : ClipRange(state.clip, 24.0);
   state.handles = std::move(file.ik_handles);
+  DocumentSource source{file.skin_index, file.skin_name,
+                        file.rig_clips.empty() ? file.clips : file.rig_clips};
+  if (file.clips.size() > 1) {
+    state.clips = std::move(file.clips);
+    state.clip_index = file.clip_index;
+    state.clips[static_cast<size_t>(state.clip_index)] = animation::Clip{};
+  }
   return std::make_unique<Document>(std::move(file.rig), std::move(state), file.path,
-                                    file.rig_path);
+                                    file.rig_path, std::move(source));
 }
 
 Status SaveDocument(const Document& document, const std::string& path) {
@@ -33,16 +44,34 @@ Status SaveDocument(const Document& document, const std::string& path) {
   keys.range = document.state().range;
   keys.clip = document.state().clip;
   keys.handles = document.state().handles;
+  const DocumentSource& source = document.source();
+  const std::vector<animation::Clip> clips = document.AllClips();
+  if (source.clips.size() > 1 || !source.skin_name.empty() || source.skin_index > 0) {
+    keys.clip_choice = io::KeyframeChoice{document.state().clip_index, keys.clip.name};
+    keys.skin_choice = io::KeyframeChoice{source.skin_index, source.skin_name};
+  }
+  for (size_t c = 0; c < clips.size() && clips.size() == source.clips.size(); ++c) {
+    if (static_cast<int>(c) != document.state().clip_index && clips[c] != source.clips[c]) {
+      keys.other_clips.emplace_back(static_cast<int>(c), clips[c]);
+    }
+  }
   return io::SaveKeyframeFile(path, keys, document.rig().skeleton);
 }
 
 Status ExportDocument(const Document& document, const std::string& path) {
   const DocumentState& state = document.state();
-  return io::WriteGltf(gltf::RigGltfScene(document.rig(), state.clip, state.range), path);
+  const std::vector<animation::Clip> clips = document.AllClips();
+  io::GltfScene scene = gltf::RigGltfScene(document.rig(), {}, state.range);
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const bool edited = static_cast<int>(c) == state.clip_index || clips.size() == 1;
+    gltf::AddClipAnimation(document.rig(), clips[c],
+                           edited ? state.range : ClipRange(clips[c], state.range.fps), &scene);
+  }
+  return io::WriteGltf(scene, path);
 }
 
-Result<OpenedDocument> OpenDocument(const std::string& path) {
-  Result<io::RigFile> file = OpenRigFile(path, {.automatic_weights = true});
+Result<OpenedDocument> OpenDocument(const std::string& path, const io::RigFileChoice& choice) {
+  Result<io::RigFile> file = OpenRigFile(path, {.automatic_weights = true, .choice = choice});
   if (!file.ok()) return file.error();
   OpenedDocument opened;
   opened.warnings = std::move(file->warnings);

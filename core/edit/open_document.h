@@ -23,17 +23,23 @@ struct OpenedDocument {
 std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file,
                                               std::vector<Vec3> pose_override = {});
 
-// Opens `path` as OpenRigFile does (any kind; automatic weights for a mesh without any) and makes
-// its document. Errors name the file and the place. Nothing else is touched: a failed open leaves
-// the caller's document as it was.
-Result<OpenedDocument> OpenDocument(const std::string& path);
+// The range of `clip` at `fps`: frame 0 to its last key (rounded up; 48 frames without keys).
+animation::TimeRange ClipRange(const animation::Clip& clip, double fps);
+
+// Opens `path` as OpenRigFile does (any kind; automatic weights for a mesh without any; the skin
+// and clip of `choice`) and makes its document, which holds every clip of the file
+// (DocumentState::clips). Errors name the file and the place. Nothing else is touched: a failed
+// open leaves the caller's document as it was.
+Result<OpenedDocument> OpenDocument(const std::string& path, const io::RigFileChoice& choice = {});
 
 // Saves the document's keys, range and IK handles as a keyframe file at `path` (atomically),
 // naming its rig relative to the file's folder.
 Status SaveDocument(const Document& document, const std::string& path);
 
-// Exports the rig, its mesh and skin, and the clip baked at every frame of the range as glTF 2.0
-// at `path` (.glb binary, else .gltf text; gltf::RigGltfScene), atomically.
+// Exports the rig, its mesh and skin, and every clip of the document as glTF 2.0 at `path` (.glb
+// binary, else .gltf text; gltf::RigGltfScene), atomically: one animation per clip with keys, in
+// the document's order, each written key for key or baked (the edited clip over the document's
+// range, the others from frame 0 to their last key).
 Status ExportDocument(const Document& document, const std::string& path);
 
 }  // namespace marionette::edit

@@ -8,7 +8,7 @@
 namespace marionette::edit {
 
 Result<RecoveredDocument> OpenRecovery(const std::string& path) {
-  Result<io::RigFile> file = OpenRigFile(path, {.automatic_weights = true});
+  Result<io::RigFile> file = OpenRigFile(path, {.automatic_weights = true, .choice = {}});
   if (!file.ok()) return file.error();
   if (file->kind != io::RigFileKind::kKeyframeFile) {
     return MakeError(BaseName(path), "", "not a recovery file (not a keyframe file)");

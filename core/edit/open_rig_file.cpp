@@ -30,6 +30,20 @@ std::optional<Error> CheckFile(const std::string& path) {
                        "file .keys.json)");
 }
 
+// A file of one skin and one clip: the choice must name them ("", "0" or the name); its clip
+// becomes the one entry of file->clips.
+Status ChooseTheOnlyOnes(const io::RigFileChoice& choice, io::RigFile* file) {
+  const std::string name(BaseName(file->path));
+  Result<int> clip = io::ChooseByIndexOrName("clip", choice.clip, {file->clip.name}, name);
+  if (!clip.ok()) return clip.error();
+  Result<int> skin = io::ChooseByIndexOrName("skin", choice.skin, {file->rig.name}, name);
+  if (!skin.ok()) return skin.error();
+  file->clips = {file->clip};
+  file->clip_index = 0;
+  file->skin_name = file->rig.name;
+  return Status::Ok();
+}
+
 // A rig file (not a keyframe file); `seed_json` is a seed rig's JSON when it has been parsed.
 // Automatic weights come right after the rig, so their note precedes the keys' warnings.
 Result<io::RigFile> ReadRig(const std::string& path, const io::JsonDocument* seed_json,
@@ -37,13 +51,18 @@ Result<io::RigFile> ReadRig(const std::string& path, const io::JsonDocument* see
   const io::RigFileKind kind = io::IsBvhPath(path)    ? io::RigFileKind::kBvhMotion
                                : io::IsGltfPath(path) ? io::RigFileKind::kGltf
                                                       : io::RigFileKind::kSeedRig;
-  Result<io::RigFile> file = kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
-                             : kind == io::RigFileKind::kGltf    ? gltf::ReadGltfRig(path)
-                             : seed_json                         ? io::ReadSeedRig(*seed_json, path)
-                                                                 : io::ReadSeedRig(path);
+  Result<io::RigFile> file =
+      kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
+      : kind == io::RigFileKind::kGltf    ? gltf::ReadGltfRig(path, options.choice)
+      : seed_json                         ? io::ReadSeedRig(*seed_json, path)
+                                          : io::ReadSeedRig(path);
   if (!file.ok()) return file.error();
   file->path = file->rig_path = path;
   file->kind = kind;
+  if (kind != io::RigFileKind::kGltf) {
+    const Status chosen = ChooseTheOnlyOnes(options.choice, &*file);
+    if (!chosen.ok()) return chosen.error();
+  }
   if (options.automatic_weights) skinning::EnsureSkinWeights(&file->rig, &file->warnings);
   return file;
 }
@@ -54,6 +73,12 @@ Status ApplyKeys(const io::KeyframeJson& keys, io::RigFile* file) {
   Result<io::KeyframeLoad> load = io::MatchKeyframeJson(keys, file->rig.skeleton);
   if (!load.ok()) return load.error();
   file->clip = std::move(load->document.clip);
+  if (!file->clips.empty()) file->clips[static_cast<size_t>(file->clip_index)] = file->clip;
+  for (auto& [index, clip] : load->document.other_clips) {
+    if (index >= 0 && index < static_cast<int>(file->clips.size()) && index != file->clip_index) {
+      file->clips[static_cast<size_t>(index)] = std::move(clip);
+    }
+  }
   file->ik_handles = std::move(load->document.handles);
   file->range = load->document.range;
   for (std::string& warning : load->warnings) file->warnings.push_back(std::move(warning));
@@ -69,10 +94,29 @@ Result<io::RigFile> OpenKeys(const std::string& path, std::optional<io::JsonDocu
   Result<io::KeyframeJson> keys =
       json ? io::KeyframeJsonFrom(std::move(*json), path) : io::ReadKeyframeJson(path);
   if (!keys.ok()) return keys.error();
-  Result<io::RigFile> file = OpenByKind(keys->rig_path, options, path);
+  // The rig opens with the skin and clip the keys were made on; a clip asked for is shown after.
+  OpenRigFileOptions rig_options = options;
+  for (const auto& [member, choice] : {std::pair{"clip", &rig_options.choice.clip},
+                                       std::pair{"skin", &rig_options.choice.skin}}) {
+    Result<std::optional<io::KeyframeChoice>> recorded =
+        io::ReadKeyframeChoice(keys->json.root(), member);
+    if (!recorded.ok()) return recorded.error();
+    if (*recorded) *choice = std::to_string((*recorded)->index);
+  }
+  Result<io::RigFile> file = OpenByKind(keys->rig_path, rig_options, path);
   if (!file.ok()) return file.error();
+  file->rig_clips = file->clips;
   const Status applied = ApplyKeys(*keys, &*file);
   if (!applied.ok()) return applied.error();
+  if (!options.choice.clip.empty()) {
+    std::vector<std::string> names;
+    for (const animation::Clip& clip : file->clips) names.push_back(clip.name);
+    Result<int> shown =
+        io::ChooseByIndexOrName("clip", options.choice.clip, names, BaseName(path));
+    if (!shown.ok()) return shown.error();
+    file->clip_index = *shown;
+    file->clip = file->clips[static_cast<size_t>(*shown)];
+  }
   file->path = path;
   file->kind = io::RigFileKind::kKeyframeFile;
   return file;

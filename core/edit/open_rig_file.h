@@ -15,6 +15,9 @@ struct OpenRigFileOptions {
   // note in the warnings). Only what skins the mesh asks for them: they take seconds on a large
   // mesh.
   bool automatic_weights = false;
+  // The skin and clip to open (glTF files may have several; `--skin`, `--clip`): "" = the
+  // first, or a keyframe file's own. A choice the file lacks is an error listing what it has.
+  io::RigFileChoice choice;
 };
 
 // Opens `path` by its kind. A file that does not exist, or whose kind is none of the above, gives

@@ -11,9 +11,10 @@ namespace marionette::gltf {
 
 // The eval document of `scene` (gltf_frame_source.h says which nodes are bones and meshes): one
 // sample per time (the animation `animation` at t seconds; −1 = no animation), or a rest sample
-// (the nodes' own transforms) when `times` is empty; every stride-th vertex when with_vertices.
+// (the nodes' own transforms) when `times` is empty; every stride-th vertex when with_vertices;
+// `skin` −1 for every skin's joints and every mesh, else that skin's joints and meshes.
 io::EvalDocument GltfEvalDocument(const io::GltfScene& scene, const std::string& input_name,
                                   int animation, const std::vector<double>& times, int stride,
-                                  bool with_vertices);
+                                  bool with_vertices, int skin = -1);
 
 }  // namespace marionette::gltf

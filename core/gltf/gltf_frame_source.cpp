@@ -7,11 +7,14 @@
 namespace marionette::gltf {
 namespace {
 
-// Inverse bind matrix of each node as a joint (the first skin listing it), identity otherwise.
-AffineList InverseBinds(const io::GltfScene& scene) {
+// Inverse bind matrix of each node as a joint (of `only`, or else the first skin listing it),
+// identity otherwise.
+AffineList InverseBinds(const io::GltfScene& scene, int only) {
   AffineList binds(scene.nodes.size(), Affine::Identity());
   std::vector<char> set(scene.nodes.size(), 0);
-  for (const io::GltfSkin& skin : scene.skins) {
+  for (size_t s = 0; s < scene.skins.size(); ++s) {
+    if (only >= 0 && static_cast<int>(s) != only) continue;
+    const io::GltfSkin& skin = scene.skins[s];
     for (size_t j = 0; j < skin.joints.size(); ++j) {
       const size_t node = static_cast<size_t>(skin.joints[j]);
       if (!set[node]) binds[node] = Affine(skin.inverse_bind_matrices[j]);
@@ -19,6 +22,14 @@ AffineList InverseBinds(const io::GltfScene& scene) {
     }
   }
   return binds;
+}
+
+// The joints of skin `skin`, ascending by node index.
+std::vector<int> SkinJointNodes(const io::GltfScene& scene, int skin) {
+  std::vector<int> joints = scene.skins[static_cast<size_t>(skin)].joints;
+  std::sort(joints.begin(), joints.end());
+  joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+  return joints;
 }
 
 }  // namespace
@@ -32,11 +43,12 @@ std::vector<int> JointNodes(const io::GltfScene& scene) {
   return joints;
 }
 
-GltfFrameSource::GltfFrameSource(const io::GltfScene& scene, int animation)
+GltfFrameSource::GltfFrameSource(const io::GltfScene& scene, int animation, int skin)
     : scene_(scene),
       animation_(animation),
-      joints_(JointNodes(scene)),
-      inverse_binds_(InverseBinds(scene)) {}
+      skin_(skin),
+      joints_(skin < 0 ? JointNodes(scene) : SkinJointNodes(scene, skin)),
+      inverse_binds_(InverseBinds(scene, skin)) {}
 
 std::vector<io::EvalBone> GltfFrameSource::Bones() const {
   std::vector<io::EvalBone> bones;
@@ -57,7 +69,7 @@ std::vector<io::EvalMesh> GltfFrameSource::Meshes() const {
   std::vector<io::EvalMesh> meshes;
   for (size_t n = 0; n < scene_.nodes.size(); ++n) {
     const int mesh = scene_.nodes[n].mesh;
-    if (mesh < 0) continue;
+    if (mesh < 0 || (skin_ >= 0 && scene_.nodes[n].skin != skin_)) continue;
     const io::GltfMesh& m = scene_.meshes[static_cast<size_t>(mesh)];
     for (size_t p = 0; p < m.primitives.size(); ++p) {
       meshes.push_back({m.name, static_cast<int>(m.primitives[p].positions.rows()),

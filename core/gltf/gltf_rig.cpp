@@ -28,7 +28,7 @@ Mat3 Orthonormal(const Mat3& m) {
   return svd.matrixU() * svd.matrixV().transpose();
 }
 
-// What the mapping needs of the scene and the first skin.
+// What the mapping needs of the scene and the chosen skin.
 struct Joints {
   const GltfScene* scene = nullptr;
   std::vector<int> nodes;       // joint i's node
@@ -49,10 +49,10 @@ Affine Between(const GltfScene& scene, const AffineList& globals, int node, int 
   return globals[static_cast<size_t>(parent_node)].inverse() * from_above;
 }
 
-Joints ReadJoints(const GltfScene& scene) {
+Joints ReadJoints(const GltfScene& scene, int skin_index) {
   Joints j;
   j.scene = &scene;
-  const io::GltfSkin& skin = scene.skins[0];
+  const io::GltfSkin& skin = scene.skins[static_cast<size_t>(skin_index)];
   j.nodes = skin.joints;
   for (size_t i = 0; i < skin.joints.size(); ++i) {
     Affine ibm;
@@ -322,35 +322,52 @@ std::string NodeName(const GltfScene& scene, int node) {
   return "node " + std::to_string(node) + (name.empty() ? "" : " \"" + name + "\"");
 }
 
-// Every joint's rotation, translation and scale tracks into out->clip (and each bone's scale
-// axes into its skeleton); a warning for each joint whose maps are not similarities.
-void AddJointTracks(const Joints& j, int animation, io::RigFile* out) {
-  std::vector<rig::Bone> bones(out->rig.skeleton.bones().begin(), out->rig.skeleton.bones().end());
-  // Bind and node translations of one joint that differ by float32 rounding (1e-8 of the size)
-  // make no translation track; dropping one moves vertices by at most this.
-  const double tolerance = 1e-7 * out->rig.skeleton.RestSize();
+// Each bone's scale axes from its joint's maps, into out->rig.skeleton; a warning for each joint
+// whose maps are not similarities.
+void SetScaleAxes(const Joints& j, io::RigFile* out) {
+  std::vector<rig::Bone> bones(out->rig.skeleton.bones().begin(),
+                               out->rig.skeleton.bones().end());
   for (int i = 0; i < static_cast<int>(j.nodes.size()); ++i) {
-    const int bone = out->rig.skeleton.FromSourceIndex(i);
     const JointMaps m = MapsOf(j, out->rig.skeleton, i);
-    bones[static_cast<size_t>(bone)].scale_axes = m.rd.conjugate();
+    bones[static_cast<size_t>(out->rig.skeleton.FromSourceIndex(i))].scale_axes = m.rd.conjugate();
     if (!m.similar) {
       out->warnings.push_back("joint " + NodeName(*j.scene, j.nodes[static_cast<size_t>(i)]) +
                               ": its bind matrix or the nodes above it scale unevenly or shear, "
                               "which a bone cannot hold; its motion is approximated");
     }
-    if (auto track = RotationTrack(j, m, bone, animation, i)) {
-      out->clip.tracks.push_back(std::move(*track));
-    }
-    if (auto track = VectorTrackOf(j, m, bone, animation, i, GltfPath::kTranslation, tolerance)) {
-      out->clip.translations.push_back(std::move(*track));
-    }
-    if (auto track = VectorTrackOf(j, m, bone, animation, i, GltfPath::kScale, kUnitScale)) {
-      out->clip.scales.push_back(std::move(*track));
-    }
   }
   Result<rig::Skeleton> axes = rig::Skeleton::Create(std::move(bones), "");
   assert(axes.ok() && "scale axes leave a skeleton valid");
   out->rig.skeleton = std::move(axes).value();
+}
+
+// Every joint's rotation, translation and scale tracks of `animation` (−1: the rest pose) on
+// `skeleton`.
+animation::Clip JointClip(const Joints& j, const rig::Skeleton& skeleton, int animation) {
+  animation::Clip clip;
+  // Bind and node translations of one joint that differ by float32 rounding (1e-8 of the size)
+  // make no translation track; dropping one moves vertices by at most this.
+  const double tolerance = 1e-7 * skeleton.RestSize();
+  for (int i = 0; i < static_cast<int>(j.nodes.size()); ++i) {
+    const int bone = skeleton.FromSourceIndex(i);
+    const JointMaps m = MapsOf(j, skeleton, i);
+    if (auto track = RotationTrack(j, m, bone, animation, i)) {
+      clip.tracks.push_back(std::move(*track));
+    }
+    if (auto track = VectorTrackOf(j, m, bone, animation, i, GltfPath::kTranslation, tolerance)) {
+      clip.translations.push_back(std::move(*track));
+    }
+    if (auto track = VectorTrackOf(j, m, bone, animation, i, GltfPath::kScale, kUnitScale)) {
+      clip.scales.push_back(std::move(*track));
+    }
+  }
+  std::stable_sort(clip.tracks.begin(), clip.tracks.end(),
+                   [](const auto& a, const auto& b) { return a.bone < b.bone; });
+  for (auto* list : {&clip.translations, &clip.scales}) {
+    std::stable_sort(list->begin(), list->end(),
+                     [](const auto& a, const auto& b) { return a.bone < b.bone; });
+  }
+  return clip;
 }
 
 // Appends one primitive (mesh space) with its influences over 8 slots (bones as skeleton indices).
@@ -374,14 +391,14 @@ void AppendPrimitive(const io::GltfPrimitive& p, const rig::Skeleton& skeleton, 
   }
 }
 
-// The primitives of every node that uses skin 0, as the rig's mesh and weights.
-void AddMesh(const GltfScene& scene, int joint_count, io::RigFile* out) {
+// The primitives of every node that uses skin `skin`, as the rig's mesh and weights.
+void AddMesh(const GltfScene& scene, int skin, int joint_count, io::RigFile* out) {
   std::vector<int32_t> bones;
   std::vector<double> weights;
   bool others = false;
   for (const io::GltfNode& node : scene.nodes) {
     if (node.mesh < 0) continue;
-    if (node.skin != 0) {
+    if (node.skin != skin) {
       others = true;
       continue;
     }
@@ -389,38 +406,77 @@ void AddMesh(const GltfScene& scene, int joint_count, io::RigFile* out) {
       AppendPrimitive(p, out->rig.skeleton, joint_count, &out->rig.mesh, &bones, &weights);
     }
   }
-  if (others) out->warnings.push_back("meshes without the first skin are left out");
+  if (others) out->warnings.push_back("meshes without the chosen skin are left out");
   if (out->rig.mesh.vertex_count() == 0) return;
   out->rig.weights = rig::SkinWeights::FromSparse(out->rig.mesh.vertex_count(), 8, std::move(bones),
                                                   std::move(weights));
 }
 
 // One warning for the animated nodes that are not joints (their motion is left out).
-void WarnAboutWhatIsLeftOut(const Joints& j, int animation, io::RigFile* out) {
-  if (animation < 0) return;
-  std::set<int> other_nodes;  // animated nodes that are not joints: one warning for them all
-  for (const GltfChannel& c : j.scene->animations[static_cast<size_t>(animation)].channels) {
-    if (std::find(j.nodes.begin(), j.nodes.end(), c.node) == j.nodes.end()) {
-      other_nodes.insert(c.node);
-    }
-  }
-  if (other_nodes.empty()) return;
+// "0, 1, 2 and 827 more".
+std::string NodeList(const std::set<int>& nodes) {
   std::string list;
   int listed = 0;
-  for (int node : other_nodes) {
+  for (int node : nodes) {
     if (listed++ < 3) list += (list.empty() ? "" : ", ") + std::to_string(node);
   }
-  if (other_nodes.size() > 3) list += " and " + std::to_string(other_nodes.size() - 3) + " more";
-  out->warnings.push_back("the animation of " + std::to_string(other_nodes.size()) +
-                          " nodes that are not joints of the first skin is left out (nodes " +
-                          list + ")");
+  if (nodes.size() > 3) list += " and " + std::to_string(nodes.size() - 3) + " more";
+  return list;
+}
+
+// The nodes above the joints that are not joints themselves.
+std::set<int> NodesAboveJoints(const Joints& j) {
+  std::set<int> above;
+  for (int node : j.nodes) {
+    for (int n = j.scene->nodes[static_cast<size_t>(node)].parent; n >= 0;
+         n = j.scene->nodes[static_cast<size_t>(n)].parent) {
+      if (std::find(j.nodes.begin(), j.nodes.end(), n) == j.nodes.end()) above.insert(n);
+    }
+  }
+  return above;
+}
+
+// The animated nodes that are not joints: those above the joints move the skin in the file but
+// not in the rig (a warning that says so), the others only move what the rig does not have.
+void WarnAboutWhatIsLeftOut(const Joints& j, int animation, io::RigFile* out) {
+  if (animation < 0) return;
+  const std::set<int> above = NodesAboveJoints(j);
+  std::set<int> moving_the_skin, others;
+  for (const GltfChannel& c : j.scene->animations[static_cast<size_t>(animation)].channels) {
+    if (std::find(j.nodes.begin(), j.nodes.end(), c.node) != j.nodes.end()) continue;
+    (above.count(c.node) ? moving_the_skin : others).insert(c.node);
+  }
+  if (!moving_the_skin.empty()) {
+    out->warnings.push_back("nodes above the chosen skin's joints are animated (nodes " +
+                            NodeList(moving_the_skin) +
+                            "): the rig keeps them at rest, so its motion differs from the file's");
+  }
+  if (!others.empty()) {
+    out->warnings.push_back("the animation of " + std::to_string(others.size()) +
+                            " nodes that are not joints of the chosen skin is left out (nodes " +
+                            NodeList(others) + ")");
+  }
 }
 
 }  // namespace
 
-Result<io::RigFile> GltfRig(const GltfScene& scene, int animation, std::string_view file) {
+std::vector<std::string> SkinNames(const GltfScene& scene) {
+  std::vector<std::string> names;
+  for (const io::GltfSkin& skin : scene.skins) names.push_back(skin.name);
+  return names;
+}
+
+std::vector<std::string> ClipNames(const GltfScene& scene) {
+  std::vector<std::string> names;
+  for (const io::GltfAnimation& a : scene.animations) names.push_back(a.name);
+  return names;
+}
+
+Result<io::RigFile> GltfRig(const GltfScene& scene, int skin, int animation,
+                            std::string_view file) {
   if (scene.skins.empty()) return MakeError(file, "", "no skin: there is no skeleton to pose");
-  const Joints joints = ReadJoints(scene);
+  assert(skin >= 0 && skin < static_cast<int>(scene.skins.size()) && "a skin of the scene");
+  const Joints joints = ReadJoints(scene, skin);
   Result<rig::Skeleton> skeleton = rig::Skeleton::Create(JointBones(joints), file);
   if (!skeleton.ok()) return skeleton.error();
   io::RigFile out;
@@ -428,20 +484,39 @@ Result<io::RigFile> GltfRig(const GltfScene& scene, int animation, std::string_v
   if (const size_t dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
   out.rig.name = name;
   out.rig.skeleton = std::move(skeleton).value();
-  out.clip.name = animation >= 0 && !scene.animations[static_cast<size_t>(animation)].name.empty()
-                      ? scene.animations[static_cast<size_t>(animation)].name
-                      : name;
-  AddJointTracks(joints, animation, &out);
-  AddMesh(scene, static_cast<int>(joints.nodes.size()), &out);
+  SetScaleAxes(joints, &out);
+  const int count = static_cast<int>(scene.animations.size());
+  for (int a = 0; a < std::max(count, 1); ++a) {
+    animation::Clip clip = JointClip(joints, out.rig.skeleton, a < count ? a : -1);
+    clip.name = a < count && !scene.animations[static_cast<size_t>(a)].name.empty()
+                    ? scene.animations[static_cast<size_t>(a)].name
+                    : count > 1 ? name + "_" + std::to_string(a) : name;
+    out.clips.push_back(std::move(clip));
+  }
+  out.clip_index = std::max(animation, 0);
+  out.clip = animation < 0 ? JointClip(joints, out.rig.skeleton, -1)
+                           : out.clips[static_cast<size_t>(out.clip_index)];
+  if (animation < 0) out.clip.name = out.clips.front().name;
+  out.skin_index = skin;
+  out.skin_name = scene.skins[static_cast<size_t>(skin)].name;
+  AddMesh(scene, skin, static_cast<int>(joints.nodes.size()), &out);
   WarnAboutWhatIsLeftOut(joints, animation, &out);
   for (std::string& warning : out.warnings) warning = std::string(file) + ": " + warning;
   return out;
 }
 
-Result<io::RigFile> ReadGltfRig(const std::string& path) {
+Result<io::RigFile> ReadGltfRig(const std::string& path, const io::RigFileChoice& choice) {
   Result<GltfScene> scene = io::ReadGltf(path);
   if (!scene.ok()) return scene.error();
-  return GltfRig(*scene, scene->animations.empty() ? -1 : 0, BaseName(path));
+  const std::string file(BaseName(path));
+  if (scene->skins.empty()) return MakeError(file, "", "no skin: there is no skeleton to pose");
+  const Result<int> skin = io::ChooseByIndexOrName("skin", choice.skin, SkinNames(*scene), file);
+  if (!skin.ok()) return skin.error();
+  Result<int> clip = scene->animations.empty() && choice.clip.empty()
+                         ? Result<int>(-1)
+                         : io::ChooseByIndexOrName("clip", choice.clip, ClipNames(*scene), file);
+  if (!clip.ok()) return clip.error();
+  return GltfRig(*scene, *skin, *clip, file);
 }
 
 }  // namespace marionette::gltf

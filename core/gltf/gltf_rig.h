@@ -3,14 +3,14 @@
 // gltf_evaluation.h).
 //
 // Rest space is the skin's mesh space (bind space); the rest pose is the bind pose.
-// Bones: the joints of the first skin, in its order, named after their nodes ("joint_<i>" when
+// Bones: the joints of the chosen skin (the first by default), in its order, named after their nodes ("joint_<i>" when
 // a node has no name or a name already taken); a bone's parent is its nearest ancestor node
 // that is a joint. A joint's bind frame is inverseBindMatrix⁻¹ (orthonormalised); its bone runs
 // from the joint to its first child joint (canonical x toward it, length the distance), and
 // canonical y is the first of the bind frame's z, x, y axes not within 25° of the bone. A joint
 // without a child joint continues its parent's direction at half its parent's length (a lone
 // root keeps its bind frame, length 0). Limits are free; weight column = joint index.
-// Mesh: every primitive of the nodes that use the first skin, in node order, in mesh space, with
+// Mesh: every primitive of the nodes that use the chosen skin, in node order, in mesh space, with
 // their JOINTS/WEIGHTS (renormalised; vertices whose weights sum to 0 stay at rest). Normals are
 // computed when a primitive has none. Meshes of other skins or without a skin are left out.
 // Motion (animation `animation`): each joint's node channels map to its bone's tracks by constant
@@ -34,11 +34,16 @@
 
 namespace marionette::gltf {
 
-// `animation`: an index into scene.animations, −1 for none. Errors name `file`: a scene without
-// a skin, or joints that do not form a valid skeleton.
-Result<io::RigFile> GltfRig(const io::GltfScene& scene, int animation, std::string_view file);
+// `skin`: an index into scene.skins (the rig's skeleton and mesh); `animation`: an index into
+// scene.animations, the clip opened (RigFile::clip and clip_index), −1 for the rest pose. Every
+// animation becomes one of RigFile::clips, in the file's order (named after it, or after the
+// file); a file without animations has one clip of the rest pose. Errors name `file`: a scene
+// without a skin, or joints that do not form a valid skeleton.
+Result<io::RigFile> GltfRig(const io::GltfScene& scene, int skin, int animation,
+                            std::string_view file);
 
-// io::ReadGltf then GltfRig with the first animation (if any).
-Result<io::RigFile> ReadGltfRig(const std::string& path);
+// io::ReadGltf then GltfRig with the chosen skin and clip (io::RigFileChoice: the first of each
+// by default). A choice the file lacks is an error listing what it has.
+Result<io::RigFile> ReadGltfRig(const std::string& path, const io::RigFileChoice& choice = {});
 
 }  // namespace marionette::gltf

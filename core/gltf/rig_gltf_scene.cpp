@@ -366,6 +366,11 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
 
 }  // namespace
 
+void AddClipAnimation(const rig::Rig& rig, const animation::Clip& clip,
+                      const animation::TimeRange& range, io::GltfScene* scene) {
+  AddAnimation(rig, clip, range, scene);
+}
+
 io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
                            const animation::TimeRange& range) {
   io::GltfScene scene;

@@ -38,4 +38,10 @@ namespace marionette::gltf {
 io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
                            const animation::TimeRange& range);
 
+// Appends `clip` (baked over `range` where it must be) as one more animation of *scene, a scene
+// RigGltfScene made for `rig`: how a document's other clips are exported. A clip without keys
+// adds nothing.
+void AddClipAnimation(const rig::Rig& rig, const animation::Clip& clip,
+                      const animation::TimeRange& range, io::GltfScene* scene);
+
 }  // namespace marionette::gltf

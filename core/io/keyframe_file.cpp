@@ -138,6 +138,39 @@ void WriteHandles(const KeyframeDocument& document, const rig::Skeleton& skeleto
   json->EndArray();
 }
 
+// `"member": {"index": i, "name": "..."}`.
+void WriteChoice(std::string_view member, const KeyframeChoice& choice, JsonWriter* json) {
+  json->Key(member).BeginObject().Key("index").Int(choice.index);
+  json->Key("name").String(choice.name).EndObject();
+}
+
+// "clip" and "skin" when the document names them, on one line.
+void WriteChoices(const KeyframeDocument& document, JsonWriter* json) {
+  if (!document.clip_choice && !document.skin_choice) return;
+  json->NewLine(1);
+  if (document.clip_choice) WriteChoice("clip", *document.clip_choice, json);
+  if (document.skin_choice) WriteChoice("skin", *document.skin_choice, json);
+}
+
+// "other_clips": [{"clip": {...}, "tracks": [...], ...}, ...] when there are any.
+void WriteOtherClips(const KeyframeDocument& document, const rig::Skeleton& skeleton,
+                     JsonWriter* json) {
+  if (document.other_clips.empty()) return;
+  json->NewLine(1).Key("other_clips").BeginArray();
+  for (const auto& [index, clip] : document.other_clips) {
+    json->NewLine(1).BeginObject();
+    WriteChoice("clip", {index, clip.name}, json);
+    KeyframeDocument other;
+    other.clip = clip;
+    WriteTracks(other, skeleton, json);
+    WriteRootTranslation(clip, json);
+    WriteVectorTracks("translations", clip.translations, skeleton, json);
+    WriteVectorTracks("scales", clip.scales, skeleton, json);
+    json->EndObject();
+  }
+  json->EndArray();
+}
+
 void WriteHeader(const KeyframeDocument& document, const rig::Skeleton& skeleton,
                  JsonWriter* json) {
   json->Key("format").String(kKeyframeFormat).Key("version").Int(kKeyframeVersion);
@@ -166,6 +199,8 @@ std::string WriteKeyframeText(const KeyframeDocument& document, const rig::Skele
   WriteRootTranslation(document.clip, &json);
   WriteVectorTracks("translations", document.clip.translations, skeleton, &json);
   WriteVectorTracks("scales", document.clip.scales, skeleton, &json);
+  WriteChoices(document, &json);
+  WriteOtherClips(document, skeleton, &json);
   WriteHandles(document, skeleton, &json);
   if (document.recovery) WriteKeyframeRecovery(*document.recovery, &json);
   json.EndObject();

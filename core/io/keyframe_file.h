@@ -11,6 +11,7 @@
 #include "core/animation/track.h"
 #include "core/base/result.h"
 #include "core/io/json_access.h"
+#include "core/io/keyframe_header.h"
 #include "core/io/keyframe_recovery.h"
 #include "core/rig/ik_handle_setup.h"
 #include "core/rig/skeleton.h"
@@ -23,6 +24,12 @@ struct KeyframeDocument {
   animation::TimeRange range;
   animation::Clip clip;  // tracks by skeleton index, keys in seconds and degrees
   std::vector<rig::IkHandleSetup> handles;
+  // Version 4: which of the rig file's clips `clip` is and which skin the rig was made of, by
+  // index and name (nothing: the first of each, as files that do not say).
+  std::optional<KeyframeChoice> clip_choice, skin_choice;
+  // Version 4: the rig file's other clips that were edited, by their index in the file (the rest
+  // are the rig file's own).
+  std::vector<std::pair<int, animation::Clip>> other_clips;
   // Recovery files only (written last; keyframe_recovery.h): the document the file keeps. Reading
   // a keyframe file leaves it empty.
   std::optional<KeyframeRecovery> recovery;

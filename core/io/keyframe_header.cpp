@@ -45,6 +45,22 @@ Result<int> CheckKeyframeHeader(const JsonValue& root) {
   return *version;
 }
 
+Result<std::optional<KeyframeChoice>> ReadKeyframeChoice(const JsonValue& root,
+                                                         std::string_view member) {
+  const std::optional<JsonValue> value = root.Find(member);
+  if (!value) return std::optional<KeyframeChoice>();
+  Result<JsonValue> index_value = value->Get("index");
+  if (!index_value.ok()) return index_value.error();
+  Result<int> index = index_value->Int();
+  if (!index.ok()) return index.error();
+  if (*index < 0) {
+    return index_value->ErrorAt("must be ≥ 0 (got " + std::to_string(*index) + ")");
+  }
+  Result<std::string> name = StringMember(*value, "name");
+  if (!name.ok()) return name.error();
+  return std::optional<KeyframeChoice>(KeyframeChoice{*index, std::move(name).value()});
+}
+
 Result<KeyframeRigReference> ReadKeyframeRigReference(const JsonValue& root) {
   Result<JsonValue> rig = root.Get("rig");
   if (!rig.ok()) return rig.error();

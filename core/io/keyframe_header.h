@@ -2,6 +2,7 @@
 // format/version check and the rig reference. Internal to core/io.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -21,6 +22,19 @@ inline constexpr int kOldestKeyframeVersion = 1;
 // version. Errors name the member ("version: version 5 is not supported (supported: versions 1
 // to 4)").
 Result<int> CheckKeyframeHeader(const JsonValue& root);
+
+// Which of a rig file's clips or skins (version 4's "clip" and "skin"): its index in the file and
+// its name.
+struct KeyframeChoice {
+  int index = 0;
+  std::string name;
+  bool operator==(const KeyframeChoice&) const = default;
+};
+
+// The optional `member` ("clip" or "skin") of `root`: {"index": an integer ≥ 0, "name": a
+// string}; nothing when absent. Errors name the place ("clip.index: must be ≥ 0 (got -1)").
+Result<std::optional<KeyframeChoice>> ReadKeyframeChoice(const JsonValue& root,
+                                                         std::string_view member);
 
 struct KeyframeRigReference {
   std::string path;         // as written: relative to the keyframe file's folder

@@ -436,6 +436,48 @@ void AddUnmatchedBonesWarning(std::string_view file, const rig::Skeleton& skelet
   warnings->push_back(MakeError(file, "", "rig bones without a track: " + list).message);
 }
 
+// A clip's parts in `object` (the document, or an element of "other_clips"): its tracks, root
+// translation, and translation and scale tracks.
+Result<animation::Clip> ReadClipParts(const JsonValue& object, int version, BoneMatcher* matcher) {
+  Result<animation::Clip> clip = ReadTracks(object, version, matcher);
+  if (!clip.ok()) return clip.error();
+  Result<std::vector<animation::TranslationKey>> translation = ReadRootTranslation(object);
+  if (!translation.ok()) return translation.error();
+  clip->root_translation = std::move(translation).value();
+  for (const auto& [member, tracks] :
+       {std::pair{"translations", &clip->translations}, std::pair{"scales", &clip->scales}}) {
+    const Status status = ReadVectorTrackList(object, member, version, matcher, tracks);
+    if (!status.ok()) return status.error();
+  }
+  return clip;
+}
+
+// Version 4's optional "clip", "skin" and "other_clips" (each {"index": i, "name": "...", and the
+// clip's parts}) into *document.
+Status ReadClipChoices(const JsonValue& root, int version, BoneMatcher* matcher,
+                       KeyframeDocument* document) {
+  for (const auto& [member, choice] : {std::pair{"clip", &document->clip_choice},
+                                       std::pair{"skin", &document->skin_choice}}) {
+    Result<std::optional<KeyframeChoice>> read = ReadKeyframeChoice(root, member);
+    if (!read.ok()) return read.error();
+    *choice = *read;
+  }
+  const std::optional<JsonValue> others = root.Find("other_clips");
+  if (!others) return Status::Ok();
+  Result<std::vector<JsonValue>> elements = others->Elements();
+  if (!elements.ok()) return elements.error();
+  for (const JsonValue& element : *elements) {
+    Result<std::optional<KeyframeChoice>> which = ReadKeyframeChoice(element, "clip");
+    if (!which.ok()) return which.error();
+    if (!*which) return element.ErrorAt("missing \"clip\"");
+    Result<animation::Clip> clip = ReadClipParts(element, version, matcher);
+    if (!clip.ok()) return clip.error();
+    clip->name = (*which)->name;
+    document->other_clips.emplace_back((*which)->index, std::move(clip).value());
+  }
+  return Status::Ok();
+}
+
 // Everything after the header: the parts of the document, matched to `skeleton`.
 Status ReadBody(const JsonValue& root, int version, std::string_view file,
                 const rig::Skeleton& skeleton, KeyframeLoad* load) {
@@ -449,16 +491,10 @@ Status ReadBody(const JsonValue& root, int version, std::string_view file,
     load->warnings.push_back(FingerprintWarning(root, reference->fingerprint, rig_fingerprint));
   }
   BoneMatcher matcher(skeleton, load->fingerprint_matches, &load->warnings);
-  Result<animation::Clip> clip = ReadTracks(root, version, &matcher);
+  Result<animation::Clip> clip = ReadClipParts(root, version, &matcher);
   if (!clip.ok()) return clip.error();
-  Result<std::vector<animation::TranslationKey>> translation = ReadRootTranslation(root);
-  if (!translation.ok()) return translation.error();
-  clip->root_translation = std::move(translation).value();
-  for (const auto& [member, tracks] :
-       {std::pair{"translations", &clip->translations}, std::pair{"scales", &clip->scales}}) {
-    const Status status = ReadVectorTrackList(root, member, version, &matcher, tracks);
-    if (!status.ok()) return status.error();
-  }
+  const Status choices = ReadClipChoices(root, version, &matcher, &load->document);
+  if (!choices.ok()) return choices.error();
   const int dropped_tracks = matcher.dropped();
   Result<std::vector<rig::IkHandleSetup>> handles = ReadHandles(root, version, &matcher);
   if (!handles.ok()) return handles.error();
@@ -466,7 +502,8 @@ Status ReadBody(const JsonValue& root, int version, std::string_view file,
   load->document.rig_path = std::move(reference->path);
   load->document.range = *range;
   load->document.clip = std::move(clip).value();
-  load->document.clip.name = ClipName(file);
+  load->document.clip.name =
+      load->document.clip_choice ? load->document.clip_choice->name : ClipName(file);
   load->document.handles = std::move(handles).value();
   return Status::Ok();
 }

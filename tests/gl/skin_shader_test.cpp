@@ -133,7 +133,7 @@ TEST_F(SkinShaderTest, DenseNegativeWeightsMatchTheCpuReference) {
 
 TEST_F(SkinShaderTest, DefaultCharacterMatchesTheCpuReference) {
   Result<io::RigFile> input =
-      edit::OpenRigFile(app::DefaultCharacterPath(), {.automatic_weights = true});
+      edit::OpenRigFile(app::DefaultCharacterPath(), {.automatic_weights = true, .choice = {}});
   ASSERT_TRUE(input.ok()) << input.error().message;
   ExpectGpuMatchesCpu(input->rig, Poses(*input, 4));
 }
@@ -143,7 +143,7 @@ TEST_F(SkinShaderTest, SeedRigsMatchTheCpuReference) {
     const std::string file = std::string("seed-rigs/") + name + ".json";
     MARIONETTE_REQUIRE_SHARED_DATA(file);
     Result<io::RigFile> input =
-        edit::OpenRigFile(testing::SharedDataPath(file), {.automatic_weights = true});
+        edit::OpenRigFile(testing::SharedDataPath(file), {.automatic_weights = true, .choice = {}});
     ASSERT_TRUE(input.ok()) << input.error().message;
     ExpectGpuMatchesCpu(input->rig, Poses(*input, 3));
   }

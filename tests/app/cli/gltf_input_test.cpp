@@ -74,8 +74,7 @@ TEST(GltfInput, InfoAndClipErrors) {
   const testing::CommandResult clip = testing::RunMarionette("eval " + path + " --clip walk -o -");
   EXPECT_EQ(clip.exit_code, 2);
   EXPECT_EQ(clip.err,
-            "marionette eval: SimpleSkin.gltf: --clip walk: no such animation (the file has: 0 "
-            "\"\")\n");
+            "marionette eval: SimpleSkin.gltf: no clip \"walk\" (the file has: 0 \"\")\n");
   const testing::CommandResult pose =
       testing::RunMarionette("eval " + path + " --pose p.json -o -");
   EXPECT_EQ(pose.exit_code, 2);
@@ -84,6 +83,46 @@ TEST(GltfInput, InfoAndClipErrors) {
 // The bad files the interchange must refuse (tests/data/gltf and tests/data/bvh, their README.md
 // says what is wrong with each), through every verb that reads them: exit 2 and one line that
 // names the file, before anything is written.
+// --clip and --skin in every verb: info describes the rig they make, export writes every clip,
+// eval's --skin keeps that skin's joints and meshes, and a choice the file lacks is one line
+// listing what it has (exit 2), in every verb.
+TEST(GltfInput, ClipAndSkinWorkInEveryVerb) {
+  const std::string fox = "gltf/Fox/Fox.glb",
+                    recursive = "gltf/RecursiveSkeletons/RecursiveSkeletons.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(fox);
+  MARIONETTE_REQUIRE_SHARED_DATA(recursive);
+  const std::string path = "'" + testing::SharedDataPath(fox) + "'";
+  const testing::CommandResult info = testing::RunMarionette("info " + path + " --clip Walk");
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("  clips: 3 (0 \"Survey\", 1 \"Walk\", 2 \"Run\"), clip 1 below\n"
+                          "  animation: 23 tracks"),
+            std::string::npos)
+      << info.out;
+  const std::string dir = testing::MakeTempDir("clip-and-skin");
+  const testing::CommandResult exported =
+      testing::RunMarionette("export " + path + " --clip Run -o '" + dir + "/fox.glb'");
+  EXPECT_EQ(exported.exit_code, 0) << exported.err;
+  const testing::CommandResult again = testing::RunMarionette("info '" + dir + "/fox.glb'");
+  EXPECT_NE(again.out.find("animations: 3\n    0 \"Survey\""), std::string::npos) << again.out;
+  const json skin5 =
+      Eval("'" + testing::SharedDataPath(recursive) + "' --skin 5 --time 0.5 --no-vertices");
+  EXPECT_EQ(skin5["bones"].size(), 10u);
+  for (const std::string verb : {"info", "eval", "export", "render", "ik", "weights"}) {
+    const std::string out = verb == "info"      ? ""
+                            : verb == "ik"      ? " --target b_Head_05=0,0,0 -o '" + dir + "/x'"
+                            : verb == "weights" ? " -o '" + dir + "/x.dmat'"
+                                                : " -o '" + dir + "/x.glb'";
+    const std::string clip = verb == "weights" ? " --skin 2" : " --clip Jump";
+    const testing::CommandResult bad = testing::RunMarionette(verb + " " + path + clip + out);
+    EXPECT_EQ(bad.exit_code, 2) << verb << ": " << bad.err;
+    EXPECT_NE(bad.err.find(verb == "weights" ? "Fox.glb: no skin \"2\" (the file has: 0 \"\")"
+                                             : "Fox.glb: no clip \"Jump\" (the file has: 0 "
+                                               "\"Survey\", 1 \"Walk\", 2 \"Run\")"),
+              std::string::npos)
+        << verb << ": " << bad.err;
+  }
+}
+
 TEST(GltfInput, EveryVerbRefusesTheBadFilesWithOneLineAndExit2) {
   const std::string data = std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/";
   const std::string out = testing::MakeTempDir("refused") + "/out.glb";

@@ -26,7 +26,7 @@ TEST(WeightsVerb, WritesTheBoneHeatWeightsOfTheDefaultCharacter) {
   const Result<Eigen::MatrixXd> written = io::ReadDmat(out);
   ASSERT_TRUE(written.ok()) << written.error().message;
 
-  Result<io::RigFile> loaded = edit::OpenRigFile(input, {.automatic_weights = true});
+  Result<io::RigFile> loaded = edit::OpenRigFile(input, {.automatic_weights = true, .choice = {}});
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const rig::Rig& rig = loaded->rig;
   const Result<rig::SkinWeights> expected = skinning::BoneHeatWeights(rig.mesh, rig.skeleton);

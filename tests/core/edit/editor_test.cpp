@@ -272,6 +272,37 @@ TEST(Editor, AutoKeyKeysAMovedBoneAndCancelLeavesNothing) {
   EXPECT_EQ(e.document().state().clip.tracks, before.clip.tracks);  // no rotation key
 }
 
+// Switching clips is one undo step: the range follows the clip, keys made on one clip stay with
+// it, and undo gives back the exact state.
+TEST(Editor, SwitchingClipsIsUndoableAndKeepsEachClipsKeys) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/Fox/Fox.glb");
+  Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("gltf/Fox/Fox.glb"));
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Editor e(std::move(opened->document));
+  EXPECT_EQ(e.clip_index(), 0);
+  const auto last_frame = [&] {
+    return static_cast<int>(std::ceil(e.document().state().clip.EndTime() * 24 - 1e-9));
+  };
+  EXPECT_EQ(e.document().state().range.end_frame, last_frame());  // Survey
+  const DocumentState survey = e.document().state();
+  EXPECT_FALSE(e.SwitchClip(0));
+  EXPECT_FALSE(e.SwitchClip(3));
+  ASSERT_TRUE(e.SwitchClip(2));
+  EXPECT_EQ(e.document().state().clip.name, "Run");
+  EXPECT_EQ(e.document().state().range.end_frame, last_frame());
+  EXPECT_LT(last_frame(), 30);  // Run: 1.1583 s
+  EXPECT_EQ(e.history().Labels().back(), "Switch to clip Run");
+  e.SetPlayhead(0.5);
+  ASSERT_TRUE(e.InsertKeys());
+  const animation::Clip run = e.document().state().clip;
+  ASSERT_TRUE(e.SwitchClip(0));
+  EXPECT_EQ(e.document().state().clip, survey.clip);
+  ASSERT_TRUE(e.SwitchClip(2));
+  EXPECT_EQ(e.document().state().clip, run);  // the key stayed with Run
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(e.Undo());
+  EXPECT_EQ(e.document().state(), survey);
+}
+
 TEST(Editor, CancelledDragLeavesNoStep) {
   Editor e(ArmDocument());
   e.BeginRotate(0);

@@ -5,6 +5,8 @@
 #include <fstream>
 
 #include "core/animation/sample_track.h"
+#include "core/edit/editor.h"
+#include "core/io/gltf_reader.h"
 #include "tests/support/test_data.h"
 
 namespace marionette::edit {
@@ -81,6 +83,52 @@ TEST(SaveDocument, ImportedRigsSaveAndReopenWithTheirQuaternionsAndRootMotion) {
     EXPECT_EQ(again->document->state().clip.root_translation, clip.root_translation) << input;
     EXPECT_EQ(again->document->state().range, opened->document->state().range) << input;
   }
+}
+
+// A document of several clips: it saves which clip and skin it edits and every other clip that
+// was edited, and reopens with them; the rig file's unedited clips are not written. Export
+// writes every clip.
+TEST(SaveDocument, AnotherClipsEditsAndTheEditedClipComeBack) {
+  MARIONETTE_REQUIRE_SHARED_DATA("gltf/Fox/Fox.glb");
+  Result<OpenedDocument> opened = OpenDocument(testing::SharedDataPath("gltf/Fox/Fox.glb"));
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Editor e(std::move(opened->document));
+  ASSERT_EQ(e.ClipNames(), (std::vector<std::string>{"Survey", "Walk", "Run"}));
+  const int head = e.document().rig().skeleton.FindBone("b_Head_05");
+  e.selection().bones = {head};
+  e.SetPlayhead(0.25);
+  ASSERT_TRUE(e.InsertKeys());  // a key on Survey
+  ASSERT_TRUE(e.SwitchClip(1));
+  e.SetPlayhead(0.5);
+  e.BeginRotate(head);
+  e.UpdateRotate(Vec3(10, 20, 30));
+  ASSERT_TRUE(e.CommitDrag());
+  ASSERT_TRUE(e.InsertKeys());  // a key on Walk, which is edited now
+  const std::string dir = testing::MakeTempDir("clips");
+  ASSERT_TRUE(SaveDocument(e.document(), dir + "/fox.keys.json").ok());
+  std::ifstream in(dir + "/fox.keys.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"clip\": {\"index\": 1, \"name\": \"Walk\"}"), std::string::npos);
+  EXPECT_NE(text.find("\"other_clips\""), std::string::npos);
+  EXPECT_EQ(text.find("\"name\": \"Run\""), std::string::npos) << "Run was not edited";
+  Result<OpenedDocument> again = OpenDocument(dir + "/fox.keys.json");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->document->state().clip_index, 1);
+  const std::vector<animation::Clip> reopened = again->document->AllClips(),
+                                     edited = e.document().AllClips();
+  ASSERT_EQ(reopened.size(), edited.size());
+  for (size_t c = 0; c < edited.size(); ++c) {
+    EXPECT_EQ(reopened[c].name, edited[c].name) << c;
+    EXPECT_EQ(reopened[c].tracks, edited[c].tracks) << c;
+    EXPECT_EQ(reopened[c].translations, edited[c].translations) << c;
+    EXPECT_EQ(reopened[c].scales, edited[c].scales) << c;
+    EXPECT_EQ(reopened[c].root_translation, edited[c].root_translation) << c;
+  }
+  ASSERT_TRUE(ExportDocument(e.document(), dir + "/fox.glb").ok());
+  Result<io::GltfScene> exported = io::ReadGltf(dir + "/fox.glb");
+  ASSERT_TRUE(exported.ok()) << exported.error().message;
+  ASSERT_EQ(exported->animations.size(), 3u);
+  EXPECT_EQ(exported->animations[1].name, "Walk");
 }
 
 TEST(SaveDocument, AFailedOpenLeavesTheOpenDocumentUntouched) {

@@ -48,7 +48,7 @@ TEST_P(GltfRigSamples, SkinsAsTheSpecificationSaysAtEveryTime) {
   Result<io::GltfScene> scene = io::ReadGltf(testing::SharedDataPath(path));
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   const int animation = GetParam().animation;
-  const Result<io::RigFile> rig = GltfRig(*scene, animation, GetParam().file);
+  const Result<io::RigFile> rig = GltfRig(*scene, 0, animation, GetParam().file);
   ASSERT_TRUE(rig.ok()) << rig.error().message;
   for (const std::string& warning : rig->warnings) std::printf("  warning: %s\n", warning.c_str());
   EXPECT_EQ(rig->warnings.size(), GetParam().warnings);
@@ -115,6 +115,63 @@ TEST(GltfRig, ScaleAndChildTranslationChannelsBecomeTheirBonesTracks) {
   EXPECT_EQ(j1->keys.size(), 4u) << "the LINEAR clip's rotation keys";
   EXPECT_EQ(rig->rig.skeleton.bone(1).parent, 0);
   EXPECT_NEAR(rig->rig.skeleton.bone(0).length, 1.0, 1e-6);  // J0 → J1 is 1 apart
+}
+
+// Every animation is a clip of the rig, in the file's order; the choice picks the one opened, by
+// index or name, and a choice the file lacks is an error listing what it has.
+TEST(GltfRig, EveryAnimationIsAClipAndTheChoicePicksOne) {
+  const std::string path = "gltf/Fox/Fox.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(path);
+  const Result<io::RigFile> walk = ReadGltfRig(testing::SharedDataPath(path), {"Walk", ""});
+  ASSERT_TRUE(walk.ok()) << walk.error().message;
+  ASSERT_EQ(walk->clips.size(), 3u);
+  EXPECT_EQ(walk->clips[0].name, "Survey");
+  EXPECT_EQ(walk->clips[2].name, "Run");
+  EXPECT_EQ(walk->clip_index, 1);
+  EXPECT_EQ(walk->clip, walk->clips[1]);
+  EXPECT_NEAR(walk->clip.EndTime(), 0.708333, 1e-6);
+  const Result<io::RigFile> run = ReadGltfRig(testing::SharedDataPath(path), {"2", "0"});
+  ASSERT_TRUE(run.ok());
+  EXPECT_EQ(run->clip.name, "Run");
+  const Result<io::RigFile> jump = ReadGltfRig(testing::SharedDataPath(path), {"Jump", ""});
+  ASSERT_FALSE(jump.ok());
+  EXPECT_EQ(jump.error().message,
+            "Fox.glb: no clip \"Jump\" (the file has: 0 \"Survey\", 1 \"Walk\", 2 \"Run\")");
+  EXPECT_FALSE(ReadGltfRig(testing::SharedDataPath(path), {"", "1"}).ok());
+}
+
+// RecursiveSkeletons has 84 skins: --skin picks the one that becomes the rig, with the meshes
+// that use it, and it skins as the specification says in the rest pose (the nodes above skin 5's
+// and 83's joints are animated, which the rig cannot follow: a warning says so).
+TEST(GltfRig, TheChosenSkinIsTheRig) {
+  const std::string path = "gltf/RecursiveSkeletons/RecursiveSkeletons.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(path);
+  Result<io::GltfScene> scene = io::ReadGltf(testing::SharedDataPath(path));
+  ASSERT_TRUE(scene.ok());
+  for (int skin : {0, 5, 83}) {
+    const Result<io::RigFile> animated = GltfRig(*scene, skin, 0, "RecursiveSkeletons.glb");
+    ASSERT_TRUE(animated.ok()) << animated.error().message;
+    EXPECT_EQ(animated->warnings.size(), skin == 0 ? 2u : 3u) << "skin " << skin;
+    const Result<io::RigFile> rig = GltfRig(*scene, skin, -1, "RecursiveSkeletons.glb");
+    ASSERT_TRUE(rig.ok()) << rig.error().message;
+    EXPECT_EQ(rig->skin_index, skin);
+    EXPECT_EQ(rig->rig.skeleton.size(),
+              static_cast<int>(scene->skins[static_cast<size_t>(skin)].joints.size()));
+    const MatX3d posed =
+        frame::EvaluateFrame(rig->rig, rig->clip, 0.0, {.skin = true}).positions.at(0);
+    const AffineList globals = GlobalTransforms(*scene, LocalTransforms(*scene, -1, 0.0));
+    Eigen::Index row = 0;
+    for (int n = 0; n < static_cast<int>(scene->nodes.size()); ++n) {
+      const io::GltfNode& node = scene->nodes[static_cast<size_t>(n)];
+      if (node.mesh < 0 || node.skin != skin) continue;
+      const MatX3d expected = PrimitivePositions(*scene, n, 0, globals);
+      EXPECT_LE((posed.middleRows(row, expected.rows()) - expected).cwiseAbs().maxCoeff(),
+                1e-6 * rig->rig.skeleton.RestSize())
+          << "skin " << skin;
+      row += expected.rows();
+    }
+    EXPECT_EQ(row, posed.rows()) << "skin " << skin;
+  }
 }
 
 TEST(GltfRig, AFileWithoutASkinIsAnError) {

@@ -236,7 +236,7 @@ TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
     const Result<io::GltfScene> source = io::ReadGltf(testing::SharedDataPath(file));
     ASSERT_TRUE(source.ok()) << source.error().message;
     for (int a = 0; a < static_cast<int>(source->animations.size()); ++a) {
-      const Result<io::RigFile> rig = GltfRig(*source, a, file);
+      const Result<io::RigFile> rig = GltfRig(*source, 0, a, file);
       ASSERT_TRUE(rig.ok()) << rig.error().message;
       const double end = rig->clip.EndTime();
       const std::string path = dir + "/clip.glb";
