@@ -147,7 +147,8 @@ int RunInfo(const InfoOptions& options) {
     std::cout << DescribeGltf(*scene, BaseName(path));
     return kExitOk;
   }
-  Result<io::RigFile> input = edit::OpenRigFile(path, {.automatic_weights = true, .choice = options.choice});
+  Result<io::RigFile> input =
+      edit::OpenRigFile(path, {.automatic_weights = true, .choice = options.choice});
   if (!input.ok()) return ReportError("info", input.error().message);
   for (const std::string& warning : input->warnings) Warn(warning);
   Describe(*input, std::cout);

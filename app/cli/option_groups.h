@@ -8,10 +8,9 @@
 #include <functional>
 #include <optional>
 #include <string>
-
-#include "core/io/rig_file.h"
 #include <vector>
 
+#include "core/io/rig_file.h"
 #include "core/skinning/skinning_method.h"
 
 namespace marionette::cli {

@@ -141,7 +141,8 @@ int Draw(const io::RigFile& input, const RenderOptions& options) {
 }
 
 int RunRender(const RenderOptions& options) {
-  Result<io::RigFile> input = edit::OpenRigFile(options.input, {.automatic_weights = true, .choice = options.choice});
+  Result<io::RigFile> input =
+      edit::OpenRigFile(options.input, {.automatic_weights = true, .choice = options.choice});
   if (input.ok() && !options.anim_file.empty()) {
     if (Status s = edit::ApplyKeyframeFile(options.anim_file, &*input); !s.ok()) input = s.error();
   }

@@ -11,7 +11,7 @@
 namespace marionette::edit {
 
 struct DocumentState {
-  animation::Clip clip;                     // keyframe tracks, one per keyed bone
+  animation::Clip clip;  // keyframe tracks, one per keyed bone
   // Every clip of the document in its file's order (a glTF file's animations), the edited one's
   // place (clip_index) holding an empty clip: `clip` is that one. Empty for a document of one
   // clip made without a file.

@@ -32,8 +32,8 @@ std::unique_ptr<Document> DocumentFromRigFile(io::RigFile file, std::vector<Vec3
     state.clip_index = file.clip_index;
     state.clips[static_cast<size_t>(state.clip_index)] = animation::Clip{};
   }
-  return std::make_unique<Document>(std::move(file.rig), std::move(state), file.path,
-                                    file.rig_path, std::move(source));
+  return std::make_unique<Document>(std::move(file.rig), std::move(state), file.path, file.rig_path,
+                                    std::move(source));
 }
 
 Status SaveDocument(const Document& document, const std::string& path) {

@@ -51,11 +51,11 @@ Result<io::RigFile> ReadRig(const std::string& path, const io::JsonDocument* see
   const io::RigFileKind kind = io::IsBvhPath(path)    ? io::RigFileKind::kBvhMotion
                                : io::IsGltfPath(path) ? io::RigFileKind::kGltf
                                                       : io::RigFileKind::kSeedRig;
-  Result<io::RigFile> file =
-      kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
-      : kind == io::RigFileKind::kGltf    ? gltf::ReadGltfRig(path, options.choice)
-      : seed_json                         ? io::ReadSeedRig(*seed_json, path)
-                                          : io::ReadSeedRig(path);
+  Result<io::RigFile> file = kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
+                             : kind == io::RigFileKind::kGltf
+                                 ? gltf::ReadGltfRig(path, options.choice)
+                             : seed_json ? io::ReadSeedRig(*seed_json, path)
+                                         : io::ReadSeedRig(path);
   if (!file.ok()) return file.error();
   file->path = file->rig_path = path;
   file->kind = kind;
@@ -96,8 +96,8 @@ Result<io::RigFile> OpenKeys(const std::string& path, std::optional<io::JsonDocu
   if (!keys.ok()) return keys.error();
   // The rig opens with the skin and clip the keys were made on; a clip asked for is shown after.
   OpenRigFileOptions rig_options = options;
-  for (const auto& [member, choice] : {std::pair{"clip", &rig_options.choice.clip},
-                                       std::pair{"skin", &rig_options.choice.skin}}) {
+  for (const auto& [member, choice] :
+       {std::pair{"clip", &rig_options.choice.clip}, std::pair{"skin", &rig_options.choice.skin}}) {
     Result<std::optional<io::KeyframeChoice>> recorded =
         io::ReadKeyframeChoice(keys->json.root(), member);
     if (!recorded.ok()) return recorded.error();
@@ -111,8 +111,7 @@ Result<io::RigFile> OpenKeys(const std::string& path, std::optional<io::JsonDocu
   if (!options.choice.clip.empty()) {
     std::vector<std::string> names;
     for (const animation::Clip& clip : file->clips) names.push_back(clip.name);
-    Result<int> shown =
-        io::ChooseByIndexOrName("clip", options.choice.clip, names, BaseName(path));
+    Result<int> shown = io::ChooseByIndexOrName("clip", options.choice.clip, names, BaseName(path));
     if (!shown.ok()) return shown.error();
     file->clip_index = *shown;
     file->clip = file->clips[static_cast<size_t>(*shown)];

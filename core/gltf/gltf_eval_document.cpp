@@ -8,11 +8,12 @@ namespace marionette::gltf {
 io::EvalDocument GltfEvalDocument(const io::GltfScene& scene, const std::string& input_name,
                                   int animation, const std::vector<double>& times, int stride,
                                   bool with_vertices, int skin) {
-  return frame::EvalDocumentOf(GltfFrameSource(scene, animation, skin), {.input = input_name,
-                                                                   .times = times,
-                                                                   .stride = stride,
-                                                                   .with_vertices = with_vertices,
-                                                                   .frame = {}});
+  return frame::EvalDocumentOf(GltfFrameSource(scene, animation, skin),
+                               {.input = input_name,
+                                .times = times,
+                                .stride = stride,
+                                .with_vertices = with_vertices,
+                                .frame = {}});
 }
 
 }  // namespace marionette::gltf

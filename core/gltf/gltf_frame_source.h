@@ -7,9 +7,9 @@
 //   node index, then its primitives in order (name =
 //   the mesh's name, node and primitive set);
 // - a frame: bone transforms = global(joint) · inverseBindMatrix of the first skin (by index)
-//   listing the joint, or of the chosen skin; tips = the joints' world positions; positions = every primitive's vertices
-//   in world space (PrimitivePositions). Frame::xzx stays empty, and skinning is always glTF's
-//   linear blend.
+//   listing the joint, or of the chosen skin; tips = the joints' world positions; positions = every
+//   primitive's vertices in world space (PrimitivePositions). Frame::xzx stays empty, and skinning
+//   is always glTF's linear blend.
 #pragma once
 
 #include <vector>

@@ -325,8 +325,7 @@ std::string NodeName(const GltfScene& scene, int node) {
 // Each bone's scale axes from its joint's maps, into out->rig.skeleton; a warning for each joint
 // whose maps are not similarities.
 void SetScaleAxes(const Joints& j, io::RigFile* out) {
-  std::vector<rig::Bone> bones(out->rig.skeleton.bones().begin(),
-                               out->rig.skeleton.bones().end());
+  std::vector<rig::Bone> bones(out->rig.skeleton.bones().begin(), out->rig.skeleton.bones().end());
   for (int i = 0; i < static_cast<int>(j.nodes.size()); ++i) {
     const JointMaps m = MapsOf(j, out->rig.skeleton, i);
     bones[static_cast<size_t>(out->rig.skeleton.FromSourceIndex(i))].scale_axes = m.rd.conjugate();
@@ -490,7 +489,8 @@ Result<io::RigFile> GltfRig(const GltfScene& scene, int skin, int animation,
     animation::Clip clip = JointClip(joints, out.rig.skeleton, a < count ? a : -1);
     clip.name = a < count && !scene.animations[static_cast<size_t>(a)].name.empty()
                     ? scene.animations[static_cast<size_t>(a)].name
-                    : count > 1 ? name + "_" + std::to_string(a) : name;
+                : count > 1 ? name + "_" + std::to_string(a)
+                            : name;
     out.clips.push_back(std::move(clip));
   }
   out.clip_index = std::max(animation, 0);

@@ -3,18 +3,18 @@
 // gltf_evaluation.h).
 //
 // Rest space is the skin's mesh space (bind space); the rest pose is the bind pose.
-// Bones: the joints of the chosen skin (the first by default), in its order, named after their nodes ("joint_<i>" when
-// a node has no name or a name already taken); a bone's parent is its nearest ancestor node
-// that is a joint. A joint's bind frame is inverseBindMatrix⁻¹ (orthonormalised); its bone runs
-// from the joint to its first child joint (canonical x toward it, length the distance), and
-// canonical y is the first of the bind frame's z, x, y axes not within 25° of the bone. A joint
-// without a child joint continues its parent's direction at half its parent's length (a lone
-// root keeps its bind frame, length 0). Limits are free; weight column = joint index.
-// Mesh: every primitive of the nodes that use the chosen skin, in node order, in mesh space, with
-// their JOINTS/WEIGHTS (renormalised; vertices whose weights sum to 0 stay at rest). Normals are
-// computed when a primitive has none. Meshes of other skins or without a skin are left out.
-// Motion (animation `animation`): each joint's node channels map to its bone's tracks by constant
-// maps (the nodes between joints, the bind matrices and the bone's frame): rotation to a
+// Bones: the joints of the chosen skin (the first by default), in its order, named after their
+// nodes ("joint_<i>" when a node has no name or a name already taken); a bone's parent is its
+// nearest ancestor node that is a joint. A joint's bind frame is inverseBindMatrix⁻¹
+// (orthonormalised); its bone runs from the joint to its first child joint (canonical x toward it,
+// length the distance), and canonical y is the first of the bind frame's z, x, y axes not within
+// 25° of the bone. A joint without a child joint continues its parent's direction at half its
+// parent's length (a lone root keeps its bind frame, length 0). Limits are free; weight column =
+// joint index. Mesh: every primitive of the nodes that use the chosen skin, in node order, in mesh
+// space, with their JOINTS/WEIGHTS (renormalised; vertices whose weights sum to 0 stay at rest).
+// Normals are computed when a primitive has none. Meshes of other skins or without a skin are left
+// out. Motion (animation `animation`): each joint's node channels map to its bone's tracks by
+// constant maps (the nodes between joints, the bind matrices and the bone's frame): rotation to a
 // quaternion track (animation::Track::quaternion) with keys a · k · b, translation to a
 // translation track c + σ·A·t and scale to a scale track σ'·s along the bone's scale axes
 // (rig::Bone::scale_axes), tangents mapped likewise. The maps are affine in the channels' values,

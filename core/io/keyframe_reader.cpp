@@ -456,8 +456,8 @@ Result<animation::Clip> ReadClipParts(const JsonValue& object, int version, Bone
 // clip's parts}) into *document.
 Status ReadClipChoices(const JsonValue& root, int version, BoneMatcher* matcher,
                        KeyframeDocument* document) {
-  for (const auto& [member, choice] : {std::pair{"clip", &document->clip_choice},
-                                       std::pair{"skin", &document->skin_choice}}) {
+  for (const auto& [member, choice] :
+       {std::pair{"clip", &document->clip_choice}, std::pair{"skin", &document->skin_choice}}) {
     Result<std::optional<KeyframeChoice>> read = ReadKeyframeChoice(root, member);
     if (!read.ok()) return read.error();
     *choice = *read;

@@ -37,8 +37,8 @@ Result<int> ChooseByIndexOrName(std::string_view what, const std::string& choice
     list += (i ? ", " : "") + std::to_string(i) + " \"" + names[static_cast<size_t>(i)] + "\"";
   }
   return MakeError(file, "",
-                   "no " + std::string(what) + " \"" + choice + "\" (the file has: " +
-                       (count ? list : "none") + ")");
+                   "no " + std::string(what) + " \"" + choice +
+                       "\" (the file has: " + (count ? list : "none") + ")");
 }
 
 }  // namespace marionette::io

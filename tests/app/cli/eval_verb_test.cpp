@@ -194,7 +194,8 @@ TEST(EvalVerb, EveryRigFollowsThePlainWeightedSum) {
   }
   std::mt19937 rng(29);
   for (const std::string& input : inputs) {
-    Result<io::RigFile> loaded = edit::OpenRigFile(input, {.automatic_weights = true, .choice = {}});
+    Result<io::RigFile> loaded =
+        edit::OpenRigFile(input, {.automatic_weights = true, .choice = {}});
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     const rig::Rig& rig = loaded->rig;
     std::vector<Vec3> xzx(static_cast<size_t>(rig.skeleton.size()));

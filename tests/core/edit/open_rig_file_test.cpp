@@ -98,7 +98,8 @@ TEST(OpenRigFile, AutomaticWeightsOnlyWhenAskedFor) {
   ASSERT_TRUE(bare.ok()) << bare.error().message;
   EXPECT_TRUE(bare->rig.weights.empty());
   ASSERT_EQ(bare->warnings.size(), 1u);
-  const Result<io::RigFile> weighted = OpenRigFile(beast, {.automatic_weights = true, .choice = {}});
+  const Result<io::RigFile> weighted =
+      OpenRigFile(beast, {.automatic_weights = true, .choice = {}});
   ASSERT_TRUE(weighted.ok()) << weighted.error().message;
   EXPECT_EQ(weighted->rig.weights.vertex_count(), bare->rig.mesh.vertices.rows());
   ASSERT_EQ(weighted->warnings.size(), 2u);
