@@ -60,6 +60,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: a shared library, not header-only
+find_package(assimp 5.2 REQUIRED)  # Debian's libassimp-dev: the FBX import (core/io/fbx_scene.h)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

@@ -2,9 +2,10 @@
 file(GLOB_RECURSE MARIONETTE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(marionette_core STATIC ${MARIONETTE_CORE_SOURCES})
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR})
-# tinygltf is private: only the glTF reader in core/io uses it; core/io/gltf_reader.h hides it.
+# tinygltf and assimp are private: only the glTF reader and the FBX scene in core/io use them;
+# core/io/gltf_reader.h and core/io/fbx_scene.h hide them.
 target_link_libraries(marionette_core PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF assimp::assimp)
 target_compile_options(marionette_core PRIVATE ${MARIONETTE_WARNINGS})
 marionette_precompile(marionette_core)
 # No code reads errno after a math function; without the errno path sqrt vectorises (the float

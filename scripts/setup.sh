@@ -8,6 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config                           # toolchain
   libeigen3-dev nlohmann-json3-dev libtinygltf-dev           # core
+  libassimp-dev                                              # FBX import (core/io/fbx_scene.h)
   libglfw3-dev libglm-dev libgl-dev                          # editor window
   libimgui-dev libstb-dev python3-glad                       # Dear ImGui, glad generator
   libcli11-dev                                               # command line (app/cli)

@@ -5,8 +5,10 @@
 #include <utility>
 
 #include "core/base/error_location.h"
+#include "core/gltf/fbx_rig.h"
 #include "core/gltf/gltf_rig.h"
 #include "core/io/bvh_rig.h"
+#include "core/io/fbx_scene.h"
 #include "core/io/file_kind.h"
 #include "core/io/json_writer.h"
 #include "core/io/keyframe_file.h"
@@ -23,11 +25,13 @@ std::optional<Error> CheckFile(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return MakeError(BaseName(path), "", "file not found");
   const std::string extension = fs::path(path).extension().string();
-  if (extension == ".json" || io::IsBvhPath(path) || io::IsGltfPath(path)) return std::nullopt;
+  if (extension == ".json" || io::IsBvhPath(path) || io::IsGltfPath(path) || io::IsFbxPath(path)) {
+    return std::nullopt;
+  }
   return MakeError(BaseName(path), "",
                    "unsupported file type \"" + extension +
-                       "\" (expected a seed rig .json, a BVH .bvh, glTF .gltf/.glb or a keyframe "
-                       "file .keys.json)");
+                       "\" (expected a seed rig .json, a BVH .bvh, glTF .gltf/.glb, FBX .fbx or a "
+                       "keyframe file .keys.json)");
 }
 
 // A file of one skin and one clip: the choice must name them ("", "0" or the name); its clip
@@ -50,16 +54,18 @@ Result<io::RigFile> ReadRig(const std::string& path, const io::JsonDocument* see
                             const OpenRigFileOptions& options) {
   const io::RigFileKind kind = io::IsBvhPath(path)    ? io::RigFileKind::kBvhMotion
                                : io::IsGltfPath(path) ? io::RigFileKind::kGltf
+                               : io::IsFbxPath(path)  ? io::RigFileKind::kFbx
                                                       : io::RigFileKind::kSeedRig;
-  Result<io::RigFile> file = kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
-                             : kind == io::RigFileKind::kGltf
-                                 ? gltf::ReadGltfRig(path, options.choice)
-                             : seed_json ? io::ReadSeedRig(*seed_json, path)
-                                         : io::ReadSeedRig(path);
+  Result<io::RigFile> file =
+      kind == io::RigFileKind::kBvhMotion ? io::ReadBvhRig(path)
+      : kind == io::RigFileKind::kGltf    ? gltf::ReadGltfRig(path, options.choice)
+      : kind == io::RigFileKind::kFbx     ? gltf::ReadFbxRig(path, options.choice)
+      : seed_json                         ? io::ReadSeedRig(*seed_json, path)
+                                          : io::ReadSeedRig(path);
   if (!file.ok()) return file.error();
   file->path = file->rig_path = path;
   file->kind = kind;
-  if (kind != io::RigFileKind::kGltf) {
+  if (kind != io::RigFileKind::kGltf && kind != io::RigFileKind::kFbx) {
     const Status chosen = ChooseTheOnlyOnes(options.choice, &*file);
     if (!chosen.ok()) return chosen.error();
   }

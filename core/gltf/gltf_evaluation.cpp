@@ -104,7 +104,7 @@ MatX3d PrimitivePositions(const io::GltfScene& scene, int node, int primitive,
       continue;
     }
     Eigen::Matrix4d blended = Eigen::Matrix4d::Zero();
-    for (int k = 0; k < 8; ++k) {
+    for (Eigen::Index k = 0; k < p.weights.cols(); ++k) {
       const double w = p.weights(v, k) / total;
       if (w != 0) blended += w * joints[static_cast<size_t>(p.joints(v, k))].matrix();
     }

@@ -212,8 +212,8 @@ void SplitSimilarity(const Mat3& l, double* sigma, Quat* r, bool* similar) {
   }
 }
 
-JointMaps MapsOf(const Joints& j, const rig::Skeleton& skeleton, int i) {
-  const rig::Bone& bone = skeleton.bone(skeleton.FromSourceIndex(i));
+// Joint i's maps onto `bone`, its bone.
+JointMaps MapsOf(const Joints& j, const rig::Bone& bone, int i) {
   const int p = j.parents[static_cast<size_t>(i)];
   const Affine parent_bind = p < 0 ? Affine::Identity() : j.binds[static_cast<size_t>(p)];
   const Affine before = bone.rest_T.inverse() * parent_bind * j.betweens[static_cast<size_t>(i)];
@@ -322,22 +322,20 @@ std::string NodeName(const GltfScene& scene, int node) {
   return "node " + std::to_string(node) + (name.empty() ? "" : " \"" + name + "\"");
 }
 
-// Each bone's scale axes from its joint's maps, into out->rig.skeleton; a warning for each joint
+// Each bone's scale axes from its joint's maps (bones in joint order); a warning for each joint
 // whose maps are not similarities.
-void SetScaleAxes(const Joints& j, io::RigFile* out) {
-  std::vector<rig::Bone> bones(out->rig.skeleton.bones().begin(), out->rig.skeleton.bones().end());
+void SetScaleAxes(const Joints& j, std::vector<rig::Bone>* bones,
+                  std::vector<std::string>* warnings) {
   for (int i = 0; i < static_cast<int>(j.nodes.size()); ++i) {
-    const JointMaps m = MapsOf(j, out->rig.skeleton, i);
-    bones[static_cast<size_t>(out->rig.skeleton.FromSourceIndex(i))].scale_axes = m.rd.conjugate();
+    rig::Bone& bone = (*bones)[static_cast<size_t>(i)];
+    const JointMaps m = MapsOf(j, bone, i);
+    bone.scale_axes = m.rd.conjugate();
     if (!m.similar) {
-      out->warnings.push_back("joint " + NodeName(*j.scene, j.nodes[static_cast<size_t>(i)]) +
-                              ": its bind matrix or the nodes above it scale unevenly or shear, "
-                              "which a bone cannot hold; its motion is approximated");
+      warnings->push_back("joint " + NodeName(*j.scene, j.nodes[static_cast<size_t>(i)]) +
+                          ": its bind matrix or the nodes above it scale unevenly or shear, "
+                          "which a bone cannot hold; its motion is approximated");
     }
   }
-  Result<rig::Skeleton> axes = rig::Skeleton::Create(std::move(bones), "");
-  assert(axes.ok() && "scale axes leave a skeleton valid");
-  out->rig.skeleton = std::move(axes).value();
 }
 
 // Every joint's rotation, translation and scale tracks of `animation` (−1: the rest pose) on
@@ -349,7 +347,7 @@ animation::Clip JointClip(const Joints& j, const rig::Skeleton& skeleton, int an
   const double tolerance = 1e-7 * skeleton.RestSize();
   for (int i = 0; i < static_cast<int>(j.nodes.size()); ++i) {
     const int bone = skeleton.FromSourceIndex(i);
-    const JointMaps m = MapsOf(j, skeleton, i);
+    const JointMaps m = MapsOf(j, skeleton.bone(bone), i);
     if (auto track = RotationTrack(j, m, bone, animation, i)) {
       clip.tracks.push_back(std::move(*track));
     }
@@ -369,9 +367,11 @@ animation::Clip JointClip(const Joints& j, const rig::Skeleton& skeleton, int an
   return clip;
 }
 
-// Appends one primitive (mesh space) with its influences over 8 slots (bones as skeleton indices).
+// Appends one primitive (mesh space) with its influences over `slots` slots (bones as skeleton
+// indices).
 void AppendPrimitive(const io::GltfPrimitive& p, const rig::Skeleton& skeleton, int joint_count,
-                     rig::Mesh* mesh, std::vector<int32_t>* bones, std::vector<double>* weights) {
+                     Eigen::Index slots, rig::Mesh* mesh, std::vector<int32_t>* bones,
+                     std::vector<double>* weights) {
   const Eigen::Index first = mesh->vertices.rows(), n = p.positions.rows();
   mesh->vertices.conservativeResize(first + n, 3);
   mesh->vertices.bottomRows(n) = p.positions;
@@ -382,8 +382,9 @@ void AppendPrimitive(const io::GltfPrimitive& p, const rig::Skeleton& skeleton, 
   mesh->triangles.conservativeResize(faces + p.triangles.rows(), 3);
   mesh->triangles.bottomRows(p.triangles.rows()) = p.triangles.array() + static_cast<int>(first);
   for (Eigen::Index v = 0; v < n; ++v) {
-    for (int k = 0; k < 8; ++k) {
-      const bool used = p.joints.rows() == n && p.joints(v, k) < joint_count && p.weights(v, k) > 0;
+    for (Eigen::Index k = 0; k < slots; ++k) {
+      const bool used = k < p.joints.cols() && p.joints.rows() == n &&
+                        p.joints(v, k) < joint_count && p.weights(v, k) > 0;
       bones->push_back(used ? skeleton.FromSourceIndex(p.joints(v, k)) : 0);
       weights->push_back(used ? p.weights(v, k) : 0.0);
     }
@@ -395,6 +396,13 @@ void AddMesh(const GltfScene& scene, int skin, int joint_count, io::RigFile* out
   std::vector<int32_t> bones;
   std::vector<double> weights;
   bool others = false;
+  Eigen::Index slots = 8;  // glTF's; an FBX scene's vertices may have more influences
+  for (const io::GltfNode& node : scene.nodes) {
+    if (node.mesh < 0 || node.skin != skin) continue;
+    for (const io::GltfPrimitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+      slots = std::max(slots, p.joints.cols());
+    }
+  }
   for (const io::GltfNode& node : scene.nodes) {
     if (node.mesh < 0) continue;
     if (node.skin != skin) {
@@ -402,13 +410,13 @@ void AddMesh(const GltfScene& scene, int skin, int joint_count, io::RigFile* out
       continue;
     }
     for (const io::GltfPrimitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
-      AppendPrimitive(p, out->rig.skeleton, joint_count, &out->rig.mesh, &bones, &weights);
+      AppendPrimitive(p, out->rig.skeleton, joint_count, slots, &out->rig.mesh, &bones, &weights);
     }
   }
   if (others) out->warnings.push_back("meshes without the chosen skin are left out");
   if (out->rig.mesh.vertex_count() == 0) return;
-  out->rig.weights = rig::SkinWeights::FromSparse(out->rig.mesh.vertex_count(), 8, std::move(bones),
-                                                  std::move(weights));
+  out->rig.weights = rig::SkinWeights::FromSparse(
+      out->rig.mesh.vertex_count(), static_cast<int>(slots), std::move(bones), std::move(weights));
 }
 
 // One warning for the animated nodes that are not joints (their motion is left out).
@@ -476,14 +484,15 @@ Result<io::RigFile> GltfRig(const GltfScene& scene, int skin, int animation,
   if (scene.skins.empty()) return MakeError(file, "", "no skin: there is no skeleton to pose");
   assert(skin >= 0 && skin < static_cast<int>(scene.skins.size()) && "a skin of the scene");
   const Joints joints = ReadJoints(scene, skin);
-  Result<rig::Skeleton> skeleton = rig::Skeleton::Create(JointBones(joints), file);
-  if (!skeleton.ok()) return skeleton.error();
   io::RigFile out;
+  std::vector<rig::Bone> bones = JointBones(joints);
+  SetScaleAxes(joints, &bones, &out.warnings);
+  Result<rig::Skeleton> skeleton = rig::Skeleton::Create(std::move(bones), file);
+  if (!skeleton.ok()) return skeleton.error();
   std::string name(BaseName(file));
   if (const size_t dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
   out.rig.name = name;
   out.rig.skeleton = std::move(skeleton).value();
-  SetScaleAxes(joints, &out);
   const int count = static_cast<int>(scene.animations.size());
   for (int a = 0; a < std::max(count, 1); ++a) {
     animation::Clip clip = JointClip(joints, out.rig.skeleton, a < count ? a : -1);
@@ -505,18 +514,22 @@ Result<io::RigFile> GltfRig(const GltfScene& scene, int skin, int animation,
   return out;
 }
 
+Result<io::RigFile> ChosenGltfRig(const GltfScene& scene, const io::RigFileChoice& choice,
+                                  std::string_view file) {
+  if (scene.skins.empty()) return MakeError(file, "", "no skin: there is no skeleton to pose");
+  const Result<int> skin = io::ChooseByIndexOrName("skin", choice.skin, SkinNames(scene), file);
+  if (!skin.ok()) return skin.error();
+  Result<int> clip = scene.animations.empty() && choice.clip.empty()
+                         ? Result<int>(-1)
+                         : io::ChooseByIndexOrName("clip", choice.clip, ClipNames(scene), file);
+  if (!clip.ok()) return clip.error();
+  return GltfRig(scene, *skin, *clip, file);
+}
+
 Result<io::RigFile> ReadGltfRig(const std::string& path, const io::RigFileChoice& choice) {
   Result<GltfScene> scene = io::ReadGltf(path);
   if (!scene.ok()) return scene.error();
-  const std::string file(BaseName(path));
-  if (scene->skins.empty()) return MakeError(file, "", "no skin: there is no skeleton to pose");
-  const Result<int> skin = io::ChooseByIndexOrName("skin", choice.skin, SkinNames(*scene), file);
-  if (!skin.ok()) return skin.error();
-  Result<int> clip = scene->animations.empty() && choice.clip.empty()
-                         ? Result<int>(-1)
-                         : io::ChooseByIndexOrName("clip", choice.clip, ClipNames(*scene), file);
-  if (!clip.ok()) return clip.error();
-  return GltfRig(*scene, *skin, *clip, file);
+  return ChosenGltfRig(*scene, choice, BaseName(path));
 }
 
 }  // namespace marionette::gltf

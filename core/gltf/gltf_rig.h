@@ -42,6 +42,11 @@ namespace marionette::gltf {
 Result<io::RigFile> GltfRig(const io::GltfScene& scene, int skin, int animation,
                             std::string_view file);
 
+// GltfRig with the skin and clip `choice` names (the first of each by default); a choice the
+// scene lacks is an error listing what it has.
+Result<io::RigFile> ChosenGltfRig(const io::GltfScene& scene, const io::RigFileChoice& choice,
+                                  std::string_view file);
+
 // io::ReadGltf then GltfRig with the chosen skin and clip (io::RigFileChoice: the first of each
 // by default). A choice the file lacks is an error listing what it has.
 Result<io::RigFile> ReadGltfRig(const std::string& path, const io::RigFileChoice& choice = {});

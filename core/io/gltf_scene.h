@@ -34,8 +34,10 @@ struct GltfPrimitive {
   MatX3d normals;                                                 // #V by 3 or 0 rows
   Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uvs;  // TEXCOORD_0, #V by 2 or 0 rows
   MatX3i triangles;  // #F by 3 (mode TRIANGLES; non-indexed primitives get 0, 1, 2, ...)
-  Eigen::Matrix<int, Eigen::Dynamic, 8, Eigen::RowMajor> joints;      // #V by 8 or 0 rows
-  Eigen::Matrix<double, Eigen::Dynamic, 8, Eigen::RowMajor> weights;  // #V by 8 or 0 rows
+  // #V by K or 0 rows: K = 8 slots from a glTF file (JOINTS_0/1, WEIGHTS_0/1); an FBX scene's
+  // vertices may have more influences (fbx_scene.h).
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joints;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights;
 };
 
 struct GltfMesh {

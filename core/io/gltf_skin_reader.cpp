@@ -83,7 +83,7 @@ Result<GltfSkin> ReadSkin(const tinygltf::Model& model, size_t index, std::strin
 std::string CheckPrimitiveJoints(const GltfPrimitive& primitive, int joint_count,
                                  const std::string& primitive_place) {
   for (Eigen::Index v = 0; v < primitive.joints.rows(); ++v) {
-    for (int slot = 0; slot < 8; ++slot) {
+    for (int slot = 0; slot < static_cast<int>(primitive.joints.cols()); ++slot) {
       const int joint = primitive.joints(v, slot);
       if (joint >= joint_count) {
         return "vertex " + std::to_string(v) + " of " + primitive_place + " uses joint " +

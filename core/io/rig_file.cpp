@@ -14,6 +14,8 @@ std::string_view RigFileKindName(RigFileKind kind) {
       return "BVH motion";
     case RigFileKind::kGltf:
       return "glTF rig";
+    case RigFileKind::kFbx:
+      return "FBX rig";
     case RigFileKind::kKeyframeFile:
       return "keyframe file";
   }

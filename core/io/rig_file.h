@@ -15,9 +15,10 @@
 
 namespace marionette::io {
 
-enum class RigFileKind { kSeedRig, kBvhMotion, kGltf, kKeyframeFile };
+enum class RigFileKind { kSeedRig, kBvhMotion, kGltf, kKeyframeFile, kFbx };
 
-// "seed rig", "BVH motion", "glTF rig" or "keyframe file", as `marionette info` names them.
+// "seed rig", "BVH motion", "glTF rig", "keyframe file" or "FBX rig", as `marionette info` names
+// them.
 std::string_view RigFileKindName(RigFileKind kind);
 
 // Which skin and clip a file opens with, each by index ("1") or by name ("Walk"); "" = the first.

@@ -129,7 +129,8 @@ TEST(GltfInput, EveryVerbRefusesTheBadFilesWithOneLineAndExit2) {
   for (const std::string name :
        {"gltf/truncated.glb", "gltf/accessor_out_of_bounds.gltf", "gltf/joints_out_of_range.gltf",
         "gltf/node_cycle.gltf", "gltf/nan_animation_key.gltf", "gltf/missing_bin.gltf",
-        "bvh/wrong_channel_count.bvh", "bvh/nan_key.bvh", "bvh/truncated.bvh"}) {
+        "bvh/wrong_channel_count.bvh", "bvh/nan_key.bvh", "bvh/truncated.bvh",
+        "fbx/truncated_binary.fbx", "fbx/truncated_ascii.fbx", "fbx/not_fbx.fbx"}) {
     const std::string file = "'" + data + name + "'";
     for (const std::string& command :
          {"info " + file, "eval " + file + " -o -", "export " + file + " -o '" + out + "'",

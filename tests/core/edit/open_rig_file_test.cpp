@@ -44,7 +44,7 @@ TEST(OpenRigFile, AMissingFileOrAnUnknownKindIsOneClearError) {
   ASSERT_FALSE(obj.ok());
   EXPECT_EQ(obj.error().message,
             "foo.obj: unsupported file type \".obj\" (expected a seed rig .json, a BVH .bvh, glTF "
-            ".gltf/.glb or a keyframe file .keys.json)");
+            ".gltf/.glb, FBX .fbx or a keyframe file .keys.json)");
 }
 
 // A keyframe file without keys that names `rig_path` as its rig.

@@ -14,6 +14,7 @@
 #include "core/gltf/gltf_evaluation.h"
 #include "core/gltf/gltf_rig.h"
 #include "core/io/bvh_rig.h"
+#include "core/io/fbx_scene.h"
 #include "core/io/gltf_reader.h"
 #include "core/io/gltf_writer.h"
 #include "core/io/seed_rig_reader.h"
@@ -261,6 +262,46 @@ TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
                   static_cast<int>(exported->animations[0].channels.size()), worst, worst / extent,
                   extent);
       EXPECT_LE(worst, 1e-6 * extent) << file << " clip " << a;
+    }
+  }
+}
+
+// FBX characters, clip by clip: imported (assimp, units and axes converted), exported as .glb and
+// evaluated by the specification at 10 random times, against the FBX's own evaluation (its
+// scene's, io::ReadFbxScene) at the same times.
+TEST(RigGltfScene, FbxCharactersComeBackAsTheirFilesEvaluateThem) {
+  const std::vector<std::string> files = {"fbx/ufbx/maya_game_sausage_7500_ascii_wiggle.fbx",
+                                          "fbx/assimp/huesitos.fbx",
+                                          "fbx/assimp/animation_with_skeleton.fbx"};
+  std::mt19937 rng(23);
+  const std::string dir = testing::MakeTempDir("fbx-round-trip");
+  for (const std::string& file : files) {
+    MARIONETTE_REQUIRE_SHARED_DATA(file);
+    std::vector<std::string> warnings;
+    const Result<io::GltfScene> source = io::ReadFbxScene(testing::SharedDataPath(file), &warnings);
+    ASSERT_TRUE(source.ok()) << source.error().message;
+    for (int a = 0; a < static_cast<int>(source->animations.size()); ++a) {
+      const Result<io::RigFile> rig = GltfRig(*source, 0, a, file);
+      ASSERT_TRUE(rig.ok()) << rig.error().message;
+      const double end = rig->clip.EndTime();
+      const animation::TimeRange range{24.0, 0, static_cast<int>(std::ceil(end * 24))};
+      ASSERT_TRUE(io::WriteGltf(RigGltfScene(rig->rig, rig->clip, range), dir + "/c.glb").ok());
+      const Result<io::GltfScene> exported = io::ReadGltf(dir + "/c.glb");
+      ASSERT_TRUE(exported.ok()) << exported.error().message;
+      const MatX3d& rest = rig->rig.mesh.vertices;
+      const double extent = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+      std::uniform_real_distribution<double> time(0, end);
+      double worst = 0;
+      for (int k = 0; k < 10; ++k) {
+        const double t = time(rng);
+        const MatX3d want = SpecificationPositions(*source, a, t);
+        const MatX3d got = SpecificationPositions(*exported, 0, t);
+        ASSERT_EQ(got.rows(), want.rows()) << file;
+        worst = std::max(worst, (got - want).rowwise().norm().maxCoeff());
+      }
+      std::printf("%s clip %d: worst %.3g (%.3g x extent %.4g)\n", file.c_str(), a, worst,
+                  worst / extent, extent);
+      EXPECT_LE(worst, 1e-4 * extent) << file;
     }
   }
 }
