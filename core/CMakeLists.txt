@@ -3,9 +3,12 @@ file(GLOB_RECURSE MARIONETTE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOUR
 add_library(marionette_core STATIC ${MARIONETTE_CORE_SOURCES})
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR})
 # tinygltf and assimp are private: only the glTF reader and the FBX scene in core/io use them;
-# core/io/gltf_reader.h and core/io/fbx_scene.h hide them.
+# core/io/gltf_reader.h and core/io/fbx_scene.h hide them. stb (stb_image, stb_image_write) is
+# private to core/image.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MARIONETTE_CORE_STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(marionette_core PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF assimp::assimp)
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF assimp::assimp PkgConfig::MARIONETTE_CORE_STB)
 target_compile_options(marionette_core PRIVATE ${MARIONETTE_WARNINGS})
 marionette_precompile(marionette_core)
 # No code reads errno after a math function; without the errno path sqrt vectorises (the float

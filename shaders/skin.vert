@@ -20,6 +20,7 @@ layout(location = MARIONETTE_BONES0_LOCATION) in ivec4 a_bones0;  // u_fixed_inf
 layout(location = MARIONETTE_BONES1_LOCATION) in ivec4 a_bones1;
 layout(location = MARIONETTE_WEIGHTS0_LOCATION) in vec4 a_weights0;
 layout(location = MARIONETTE_WEIGHTS1_LOCATION) in vec4 a_weights1;
+layout(location = MARIONETTE_UV_LOCATION) in vec2 a_uv;  // texture coordinates, glTF's
 
 uniform samplerBuffer u_bone_rows;              // 3 texels per bone: rows of T_i (rest -> posed)
 uniform samplerBuffer u_influences;             // 1 texel per influence: (bone, weight)
@@ -31,6 +32,7 @@ uniform bool u_fixed_influences;  // the influences are in the attribute slots (
 out vec3 v_position;  // posed space (captured by transform feedback in tests)
 out vec3 v_normal;    // posed space, unit
 out float v_heat;     // weight of u_heat_bone, 0..1
+out vec2 v_uv;        // a_uv, for the base colour texture
 
 // Influence k of the buffer path: (bone index, weight).
 vec2 Influence(int k) { return texelFetch(u_influences, a_influences.x + k).xy; }
@@ -116,6 +118,7 @@ bool BlendDualQuaternions(out vec3 position, out vec3 normal) {
 #endif
 
 void main() {
+  v_uv = a_uv;
   v_heat = 0.0;
   for (int k = 0; u_heat_bone >= 0 && k < a_influences.y; ++k) {  // the heat map only
     vec2 influence = Influence(k);

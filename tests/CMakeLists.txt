@@ -52,7 +52,7 @@ if(MARIONETTE_BUILD_APP)
     add_executable(marionette_app_tests ${MARIONETTE_APP_TESTS}
       ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/support/png_image.cpp)
+      ${CMAKE_CURRENT_SOURCE_DIR}/support/png_image.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp)
     target_include_directories(marionette_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(marionette_app_tests PRIVATE marionette_app_lib GTest::gtest GTest::gmock
       GTest::gtest_main nlohmann_json::nlohmann_json)

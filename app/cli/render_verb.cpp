@@ -13,6 +13,7 @@
 #include "app/render/scene_renderer.h"
 #include "core/edit/open_rig_file.h"
 #include "core/frame/evaluate_frame.h"
+#include "core/image/encode_png.h"
 #include "core/kinematics/transformed_tips.h"
 #include "core/skinning/skin_mesh.h"
 #include "core/view/orbit_camera.h"
@@ -32,7 +33,7 @@ struct RenderOptions {
   int width = 1280, height = 800;  // pixels
   double yaw = 25, pitch = 12;     // degrees (core/view/orbit_camera.h)
   std::optional<double> distance;  // metres; none: framed to fit
-  bool bones = false, wireframe = false, grid = true;
+  bool bones = false, wireframe = false, grid = true, textures = true;
   std::string heat_bone;
   skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
 };
@@ -101,6 +102,7 @@ render::SceneFrame MakeFrame(const io::RigFile& input, const RenderOptions& opti
   frame.transforms = transforms;
   frame.grid = options.grid;
   frame.wireframe = options.wireframe;
+  frame.textured = options.textures;
   frame.heat_bone = options.heat_bone.empty() ? -1 : input.rig.skeleton.FindBone(options.heat_bone);
   frame.skinning = options.skinning;
   if (options.bones) frame.bones = render::BoneDrawings(input.rig.skeleton, transforms, {}, -1);
@@ -135,7 +137,7 @@ int Draw(const io::RigFile& input, const RenderOptions& options) {
   }
   target.Bind();
   (*renderer)->Draw(MakeFrame(input, options, posed));
-  const std::string png = render::EncodePng(options.width, options.height, target.ReadRgba());
+  const std::string png = image::EncodePng(options.width, options.height, target.ReadRgba());
   if (png.empty()) return ReportError("render", "PNG encoding failed", kExitFailure);
   return WriteOutput("render", options.output, png);
 }
@@ -175,6 +177,9 @@ void AddRenderOptions(CLI::App* verb, RenderOptions* options) {
   verb->add_option("--heat", options->heat_bone,
                    "colour the mesh by BONE's skin weight (blue 0 .. red 1)")
       ->type_name("BONE");
+  verb->add_flag_callback(
+      "--plain", [options] { options->textures = false; },
+      "shade the mesh plain, without its materials' colours and textures");
   verb->add_flag_callback(
       "--no-grid", [options] { options->grid = false; }, "leave out the ground grid");
   AddSkinning(verb, &options->skinning, "linear blend (default) or dual-quaternion skinning");

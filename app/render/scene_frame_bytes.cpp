@@ -41,6 +41,7 @@ struct FrameFields {
   AffineList transforms;
   bool grid, grid_image, mesh, wireframe;
   int heat_bone;
+  bool textured;
   skinning::SkinningMethod skinning;
   Color mesh_color;
   std::vector<Ghost> ghosts;
@@ -90,7 +91,9 @@ void AppendSceneFrameBytes(const SceneFrame& frame, std::string* bytes) {
   PutMatrix(frame.camera.eye, bytes);
   for (const int v : {frame.x, frame.y, frame.width, frame.height, frame.heat_bone}) Put(v, bytes);
   PutTransforms(frame.transforms, bytes);
-  for (const bool b : {frame.grid, frame.grid_image, frame.mesh, frame.wireframe}) Put(b, bytes);
+  for (const bool b : {frame.grid, frame.grid_image, frame.mesh, frame.wireframe, frame.textured}) {
+    Put(b, bytes);
+  }
   Put(frame.skinning, bytes);
   PutMatrix(frame.mesh_color, bytes);
   Put(frame.ghosts.size(), bytes);

@@ -105,6 +105,8 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const rig::Rig& rig
   renderer->bone_count_ = rig.skeleton.size();
   if (rig.has_mesh()) {
     renderer->mesh_ = std::make_unique<SkinnedMeshGpu>(rig.mesh, rig.weights, rig.skeleton.size());
+    renderer->materials_ = rig.materials;
+    renderer->textures_ = std::make_unique<MaterialTextures>(rig.textures);
     renderer->skin_ = skinning::PackSkin(rig.mesh.vertices, MatX3d(0, 3), rig.weights);
   }
   renderer->grid_ = std::make_unique<ColoredGeometry>();
@@ -155,7 +157,8 @@ void SceneRenderer::Draw(const SceneFrame& frame, const PixelRect* within) {
   if (frame.mesh && mesh_ != nullptr) {
     const AffineList rest(static_cast<size_t>(bone_count_), Affine::Identity());
     const AffineList& pose = frame.transforms.empty() ? rest : frame.transforms;
-    DrawSurface(frame, pose, frame.mesh_color, frame.heat_bone);
+    DrawSurface(frame, pose, frame.mesh_color, frame.heat_bone,
+                frame.textured && frame.heat_bone < 0 && !materials_.empty());
     if (frame.wireframe) {
       glEnable(GL_POLYGON_OFFSET_LINE);
       glPolygonOffset(-1.0F, -1.0F);
@@ -181,7 +184,7 @@ void SceneRenderer::Draw(const SceneFrame& frame, const PixelRect* within) {
 }
 
 void SceneRenderer::DrawSurface(const SceneFrame& frame, const AffineList& transforms,
-                                const Color& color, int heat_bone) {
+                                const Color& color, int heat_bone, bool materials) {
   const GlProgram& surface = surfaces_[static_cast<size_t>(frame.skinning)];
   glUseProgram(surface.id());
   SetViewProjection(surface, frame.camera);
@@ -191,10 +194,32 @@ void SceneRenderer::DrawSurface(const SceneFrame& frame, const AffineList& trans
               static_cast<float>(frame.camera.eye.y()), static_cast<float>(frame.camera.eye.z()));
   glUniform3f(surface.Uniform("u_base_color"), color[0], color[1], color[2]);
   glUniform1f(surface.Uniform("u_alpha"), color[3]);
+  glUniform1i(surface.Uniform("u_textured"), 0);
+  glUniform1i(surface.Uniform("u_base_color_texture"), skinning::shader_abi::kBaseColorTextureUnit);
   mesh_->SetBoneTransforms(transforms);
   mesh_->Bind();
-  mesh_->DrawTriangles();
+  if (!materials) {
+    mesh_->DrawTriangles();
+  } else {
+    mesh_->DrawTriangles([&](int m) { UseMaterial(surface, m, color); });
+    glActiveTexture(GL_TEXTURE0 + skinning::shader_abi::kBaseColorTextureUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+  }
   glBindVertexArray(0);
+}
+
+void SceneRenderer::UseMaterial(const GlProgram& surface, int m, const Color& plain) const {
+  const bool known = m >= 0 && static_cast<size_t>(m) < materials_.size();
+  const Eigen::Vector4d base = known ? materials_[static_cast<size_t>(m)].base_color
+                                     : Eigen::Vector4d(plain[0], plain[1], plain[2], 1.0);
+  glUniform3f(surface.Uniform("u_base_color"), static_cast<float>(base[0]),
+              static_cast<float>(base[1]), static_cast<float>(base[2]));
+  const GLuint texture = known ? textures_->texture(materials_[static_cast<size_t>(m)].texture) : 0;
+  glUniform1i(surface.Uniform("u_textured"), texture != 0 ? 1 : 0);
+  glActiveTexture(GL_TEXTURE0 + skinning::shader_abi::kBaseColorTextureUnit);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glActiveTexture(GL_TEXTURE0);
 }
 
 void SceneRenderer::DrawOverlays(const SceneFrame& frame) {

@@ -1,8 +1,8 @@
-// Draws one frame of the 3D view: the ground grid, the GPU-skinned mesh (shaded, wireframe or a
-// bone's weight heat map), onion-skin ghosts, bones, IK handles, a motion trail and gizmo lines
-// (the rotation rings). The same
-// renderer serves the editor's viewport and `marionette render`. Needs a current OpenGL 3.3 core
-// context; all positions are posed space (metres).
+// Draws one frame of the 3D view: the ground grid, the GPU-skinned mesh (shaded plain or with its
+// materials' base colours and textures, wireframe or a bone's weight heat map), onion-skin ghosts,
+// bones, IK handles, a motion trail and gizmo lines (the rotation rings). The same renderer serves
+// the editor's viewport and `marionette render`. Needs a current OpenGL 3.3 core context; all
+// positions are posed space (metres).
 #pragma once
 
 #include <memory>
@@ -12,6 +12,7 @@
 #include "app/render/colored_geometry.h"
 #include "app/render/gl_program.h"
 #include "app/render/grid_image.h"
+#include "app/render/material_textures.h"
 #include "app/render/screen_rect.h"
 #include "app/render/skinned_mesh_gpu.h"
 #include "core/base/affine_f.h"
@@ -65,6 +66,8 @@ struct SceneFrame {
   bool mesh = true;
   bool wireframe = false;  // wires over the shaded mesh
   int heat_bone = -1;      // ≥ 0: colour the mesh by this bone's weight
+  // The materials' base colours and textures (false: every triangle in mesh_color, plain).
+  bool textured = true;
   // How the mesh, its heat map and its ghosts follow the bones.
   skinning::SkinningMethod skinning = skinning::SkinningMethod::kLinearBlend;
   Color mesh_color{0.74F, 0.66F, 0.58F, 1.0F};
@@ -99,8 +102,12 @@ class SceneRenderer {
 
  private:
   SceneRenderer() = default;
+  // The mesh under `transforms` in `color` (or the heat map of `heat_bone`); with `materials`,
+  // each triangle in its material's base colour and texture (mesh_color where it has none).
   void DrawSurface(const SceneFrame& frame, const AffineList& transforms, const Color& color,
-                   int heat_bone);
+                   int heat_bone, bool materials = false);
+  // Sets u_base_color, u_textured and the bound texture for material `m` (−1 or unknown: `plain`).
+  void UseMaterial(const GlProgram& surface, int m, const Color& plain) const;
   void DrawOverlays(const SceneFrame& frame);
   // The box (posed space) of the mesh under `transforms` (#bones), skinned by `method`.
   Eigen::AlignedBox3d MeshBox(const AffineList& transforms, skinning::SkinningMethod method);
@@ -110,6 +117,8 @@ class SceneRenderer {
   GlProgram surfaces_[2];  // the mesh's program, by skinning::SkinningMethod (LBS, DQS)
   GlProgram lines_;
   std::unique_ptr<SkinnedMeshGpu> mesh_;
+  std::vector<rig::Material> materials_;
+  std::unique_ptr<MaterialTextures> textures_;
   std::unique_ptr<ColoredGeometry> grid_;
   std::unique_ptr<GridImage> grid_image_;
   std::unique_ptr<ColoredGeometry> overlay_;

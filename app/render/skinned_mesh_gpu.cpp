@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,7 @@ namespace marionette::render {
 namespace abi = skinning::shader_abi;
 namespace {
 
-constexpr int kFloatsPerVertex = 14;  // position 3, normal 3, attribute-slot weights 8
+constexpr int kFloatsPerVertex = 16;  // position 3, normal 3, attribute-slot weights 8, uv 2
 constexpr int kIntsPerVertex = 10;    // influence offset and count, attribute-slot bones 8
 
 const void* Offset(size_t floats) { return reinterpret_cast<const void*>(floats * sizeof(float)); }
@@ -101,17 +102,41 @@ SkinnedMeshGpu::~SkinnedMeshGpu() {
   glDeleteVertexArrays(1, &vertex_array_);
 }
 
+std::vector<int> SkinnedMeshGpu::MaterialOrder(const rig::Mesh& mesh) {
+  std::vector<int> order(static_cast<size_t>(triangle_count_));
+  std::iota(order.begin(), order.end(), 0);
+  const std::vector<int>& materials = mesh.triangle_materials;
+  const bool has_materials = materials.size() == order.size();
+  const auto material = [&](int f) {
+    return has_materials ? materials[static_cast<size_t>(f)] : -1;
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return material(a) < material(b); });
+  parts_.clear();
+  for (int i = 0; i < triangle_count_; ++i) {
+    const int m = material(order[static_cast<size_t>(i)]);
+    if (parts_.empty() || parts_.back().material != m) parts_.push_back({m, i, 0});
+    ++parts_.back().count;
+  }
+  return order;
+}
+
 void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeights& weights) {
   const size_t n = static_cast<size_t>(vertex_count_);
   std::vector<float> floats(n * kFloatsPerVertex, 0.0F);
   std::vector<int32_t> ranges(n * kIntsPerVertex, 0);  // per vertex: offset, count, 8 bones
   const bool has_normals = mesh.normals.rows() == mesh.vertices.rows();
+  const bool has_uvs = mesh.uvs.rows() == mesh.vertices.rows();
   for (size_t v = 0; v < n; ++v) {
     float* f = &floats[v * kFloatsPerVertex];
     for (int c = 0; c < 3; ++c) {
       f[c] = static_cast<float>(mesh.vertices(static_cast<Eigen::Index>(v), c));
       f[3 + c] =
           has_normals ? static_cast<float>(mesh.normals(static_cast<Eigen::Index>(v), c)) : 0.0F;
+    }
+    if (has_uvs) {
+      f[14] = static_cast<float>(mesh.uvs(static_cast<Eigen::Index>(v), 0));
+      f[15] = static_cast<float>(mesh.uvs(static_cast<Eigen::Index>(v), 1));
     }
     if (weights.empty()) continue;
     int32_t* r = &ranges[v * kIntsPerVertex];
@@ -122,9 +147,11 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
       f[6 + k] = static_cast<float>(weights.weights(static_cast<int>(v))[static_cast<size_t>(k)]);
     }
   }
-  std::vector<uint32_t> indices(static_cast<size_t>(triangle_count_) * 3);
-  for (size_t i = 0; i < indices.size(); ++i) {
-    indices[i] = static_cast<uint32_t>(mesh.triangles.data()[i]);
+  const std::vector<int> order = MaterialOrder(mesh);
+  std::vector<uint32_t> indices;
+  indices.reserve(static_cast<size_t>(triangle_count_) * 3);
+  for (int f : order) {
+    for (int k = 0; k < 3; ++k) indices.push_back(static_cast<uint32_t>(mesh.triangles(f, k)));
   }
   glBindVertexArray(vertex_array_);
   glBindBuffer(GL_ARRAY_BUFFER, float_buffer_);
@@ -134,6 +161,7 @@ void SkinnedMeshGpu::UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeig
   FloatAttribute(abi::kNormalLocation, 3, 3);
   FloatAttribute(abi::kWeights0Location, 4, 6);
   FloatAttribute(abi::kWeights1Location, 4, 10);
+  FloatAttribute(abi::kUvLocation, 2, 14);
   glBindBuffer(GL_ARRAY_BUFFER, range_buffer_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ranges.size() * sizeof(int32_t)),
                ranges.data(), GL_STATIC_DRAW);
@@ -202,7 +230,7 @@ void SkinnedMeshGpu::Bind() const {
   glActiveTexture(GL_TEXTURE0);
 }
 
-void SkinnedMeshGpu::DrawTriangles() const {
+void SkinnedMeshGpu::DrawTriangles(const std::function<void(int material)>& use_material) const {
   // Skinning keeps the rest mesh's topology, so a closed rest surface stays closed when posed.
   if (culls_back_faces()) {
     glEnable(GL_CULL_FACE);
@@ -210,11 +238,21 @@ void SkinnedMeshGpu::DrawTriangles() const {
     glCullFace(GL_BACK);
   }
   const int part = flush_interval_ > 0 ? flush_interval_ : triangle_count_;
-  for (int first = 0; first < triangle_count_; first += part) {
-    if (first > 0) glFlush();
-    const int count = std::min(part, triangle_count_ - first);
-    const uintptr_t offset = static_cast<uintptr_t>(first) * 3 * sizeof(GLuint);  // bytes
-    glDrawElements(GL_TRIANGLES, count * 3, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
+  int drawn = 0;  // triangles drawn since the last flush
+  for (const MaterialPart& range : parts_) {
+    if (use_material) use_material(range.material);
+    for (int first = range.first; first < range.first + range.count;) {
+      if (drawn >= part) {
+        glFlush();
+        drawn = 0;
+      }
+      const int count = std::min({part - drawn, range.first + range.count - first});
+      const uintptr_t offset = static_cast<uintptr_t>(first) * 3 * sizeof(GLuint);  // bytes
+      glDrawElements(GL_TRIANGLES, count * 3, GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(offset));
+      first += count;
+      drawn += count;
+    }
   }
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);

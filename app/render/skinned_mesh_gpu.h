@@ -6,6 +6,7 @@
 
 #include <glad/gl.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ namespace marionette::render {
 
 class SkinnedMeshGpu {
  public:
-  // Uploads `mesh` (positions, normals, triangles; float on the GPU) and `weights` (#V entries,
+  // Uploads `mesh` (positions, normals, texture coordinates, triangles ordered by material; float
+  // on the GPU) and `weights` (#V entries,
   // or empty: every vertex stays at rest) for a skeleton of `bone_count` bones.
   // `attribute_influences`: false keeps a mesh with few influences in the buffer path too (tests
   // check the two paths agree).
@@ -52,8 +54,12 @@ class SkinnedMeshGpu {
   void Bind() const;
   // Draws the triangles (after Bind); those facing away from the eye are skipped when the rest
   // mesh is a closed surface (geometry::ClosedSurfaceFacing), where they can never show, and no
-  // bone transform mirrors (a negative determinant turns its triangles' winding over).
-  void DrawTriangles() const;
+  // bone transform mirrors (a negative determinant turns its triangles' winding over). The
+  // triangles go material by material (Mesh::triangle_materials; −1 for none), and
+  // `use_material`, when set, is called before each material's (to bind its texture).
+  void DrawTriangles(const std::function<void(int material)>& use_material = nullptr) const;
+  // The materials the mesh's triangles use, in drawing order.
+  int material_count() const { return static_cast<int>(parts_.size()); }
   // Draws the triangles in parts of `triangles` each, flushed one by one (0: one draw call). A
   // software rasteriser (Mesa llvmpipe) then rasterises each part on its threads while this thread
   // shades the next part's vertices, instead of after all of them (docs/PERFORMANCE.md).
@@ -71,6 +77,15 @@ class SkinnedMeshGpu {
 
  private:
   void UploadAttributes(const rig::Mesh& mesh, const rig::SkinWeights& weights);
+  // The triangles' order on the GPU (by material, stable) and parts_ from it.
+  std::vector<int> MaterialOrder(const rig::Mesh& mesh);
+
+  struct MaterialPart {
+    int material;  // index into the rig's materials, −1 for none
+    int first;     // first triangle in drawing order
+    int count;
+  };
+  std::vector<MaterialPart> parts_;
 
   int vertex_count_ = 0;
   int triangle_count_ = 0;
@@ -83,7 +98,7 @@ class SkinnedMeshGpu {
   int bone_uploads_ = 0;
   GLuint vertex_array_ = 0;
   enum Texture { kBoneTexture = 0, kInfluenceTexture = 1, kDualQuaternionTexture = 2 };
-  GLuint float_buffer_ = 0;  // per vertex: position, normal, weights0, weights1 (14 floats)
+  GLuint float_buffer_ = 0;  // per vertex: position, normal, weights0, weights1, uv (16 floats)
   GLuint range_buffer_ = 0;  // per vertex: influence offset and count, bones0, bones1 (10 ints)
   GLuint index_buffer_ = 0;  // #F × 3 unsigned ints
   // Texture buffer storage and textures: #bones × 3 RGBA32F texels (bone rows), #influences RG32F

@@ -36,6 +36,7 @@ enum class Action {
   // View
   kFrameSelection,
   kToggleWireframe,
+  kToggleTextures,
   kToggleHeatMap,
   kToggleOnionSkin,
   kToggleMotionTrail,

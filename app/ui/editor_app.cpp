@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 
 #include "app/render/scene_frame_bytes.h"
 #include "app/ui/draw_data_bytes.h"
@@ -415,6 +416,9 @@ void EditorApp::DispatchView(Action action) {
     case Action::kFrameSelection:
       viewport_->FrameSelection(*editor_);
       break;
+    case Action::kToggleTextures:
+      view_.textures = !view_.textures;
+      break;
     case Action::kToggleWireframe:
       view_.wireframe = !view_.wireframe;
       break;
@@ -509,9 +513,16 @@ void EditorApp::Quit() {
 }
 
 FileOutcome EditorApp::ExportTo(const std::string& path) {
-  const Status exported = edit::ExportDocument(editor_->document(), path);
+  edit::ExportReport report;
+  const Status exported = edit::ExportDocument(editor_->document(), path, std::nullopt, &report);
   if (!exported.ok()) return {false, exported.error().message};
-  return {};
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "Exported %s: %d keys (a key at every frame would be %d), within %.3g of the "
+                "motion here at any time (tolerance %.3g).",
+                std::filesystem::path(path).filename().string().c_str(), report.keys,
+                report.frame_keys, report.worst, report.tolerance);
+  return {true, line};
 }
 
 void EditorApp::ChoosePath(PathPurpose purpose, const std::string& folder,

@@ -150,6 +150,7 @@ void SkinningMenu(edit::Editor* editor) {
 void ViewMenu(edit::Editor* editor, ViewOptions* view, MenuChoice* choice) {
   if (!ImGui::BeginMenu("View")) return;
   Item("Frame Selection", "F", Action::kFrameSelection, choice);
+  ImGui::MenuItem("Textures", "Alt+X", &view->textures);
   ImGui::MenuItem("Wireframe", "Alt+Z", &view->wireframe);
   ImGui::MenuItem("Weight Heat Map", "Alt+W", &view->heat_map);
   ImGui::MenuItem("Onion Skin", "Alt+O", &view->onion_skin);

@@ -9,7 +9,7 @@
 namespace marionette::app {
 namespace {
 
-constexpr std::array<Shortcut, 45> kShortcuts = {{
+constexpr std::array<Shortcut, 46> kShortcuts = {{
     {"I", "insert keys for the selected bones (all without a selection)", Action::kInsertKey},
     {"Alt+I", "delete the keys at the current frame", Action::kDeleteKey},
     {"Space", "play / pause", Action::kPlayPause},
@@ -31,6 +31,8 @@ constexpr std::array<Shortcut, 45> kShortcuts = {{
     {"[ / ]", "select the parent / first child", Action::kSelectParent},
     {"F", "frame the selection (everything without one)", Action::kFrameSelection},
     {"Alt+Z", "wireframe on / off", Action::kToggleWireframe},
+    {"Alt+X", "textures (the materials' colours and images) / plain shading",
+     Action::kToggleTextures},
     {"Alt+W", "weight heat map of the active bone on / off", Action::kToggleHeatMap},
     {"Alt+O", "onion skin on / off", Action::kToggleOnionSkin},
     {"Alt+T", "motion trail on / off", Action::kToggleMotionTrail},
@@ -65,7 +67,7 @@ constexpr std::array<Shortcut, 45> kShortcuts = {{
     {"Wheel (graph editor)", "zoom the values (Ctrl+wheel: time)", Action::kNone},
 }};
 
-constexpr std::array<KeyBinding, 34> kBindings = {{
+constexpr std::array<KeyBinding, 35> kBindings = {{
     {GLFW_KEY_I, false, false, false, Action::kInsertKey},
     {GLFW_KEY_I, false, false, true, Action::kDeleteKey},
     {GLFW_KEY_SPACE, false, false, false, Action::kPlayPause},
@@ -92,6 +94,7 @@ constexpr std::array<KeyBinding, 34> kBindings = {{
     {GLFW_KEY_RIGHT_BRACKET, false, false, false, Action::kSelectChild},
     {GLFW_KEY_F, false, false, false, Action::kFrameSelection},
     {GLFW_KEY_Z, false, false, true, Action::kToggleWireframe},
+    {GLFW_KEY_X, false, false, true, Action::kToggleTextures},
     {GLFW_KEY_W, false, false, true, Action::kToggleHeatMap},
     {GLFW_KEY_O, false, false, true, Action::kToggleOnionSkin},
     {GLFW_KEY_T, false, false, true, Action::kToggleMotionTrail},

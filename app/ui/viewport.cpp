@@ -289,6 +289,7 @@ render::SceneFrame Viewport::Scene(const edit::Editor& editor, const ViewOptions
   frame.grid = options.grid;
   frame.grid_image = true;  // the window is single-sampled
   frame.wireframe = options.wireframe;
+  frame.textured = options.textures;
   const int active = editor.selection().active_bone();
   frame.heat_bone = options.heat_map ? active : -1;
   frame.skinning = editor.skinning;

@@ -37,6 +37,7 @@ namespace marionette::app {
 
 struct ViewOptions {
   bool wireframe = false;
+  bool textures = true;      // the materials' colours and textures (false: plain shading)
   bool heat_map = false;     // the active bone's weights
   bool onion_skin = false;   // ghosts at the previous and next keys
   bool motion_trail = true;  // the active bone's tip over the range

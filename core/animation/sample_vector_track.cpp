@@ -49,6 +49,34 @@ void SampleTracks(const std::vector<VectorTrack>& tracks, double t, int bone_cou
 
 }  // namespace
 
+std::optional<std::vector<VectorKey>> AsCubicSplineKeys(std::span<const VectorKey> keys) {
+  std::vector<VectorKey> out(keys.begin(), keys.end());
+  for (size_t k = 0; k + 1 < keys.size(); ++k) {
+    const VectorKey &a = keys[k], &b = keys[k + 1];
+    switch (a.interpolation) {
+      case Interpolation::kStep:
+        return std::nullopt;
+      case Interpolation::kLinear:
+        out[k].out_tangent = out[k + 1].in_tangent = (b.value - a.value) / (b.time - a.time);
+        break;
+      case Interpolation::kCubicSpline:
+        out[k].out_tangent = a.out_tangent;
+        out[k + 1].in_tangent = b.in_tangent;
+        break;
+      case Interpolation::kCatmullRom:
+      case Interpolation::kBezier:
+        out[k].out_tangent = VectorTangent(keys, k);
+        out[k + 1].in_tangent = VectorTangent(keys, k + 1);
+        break;
+    }
+  }
+  for (VectorKey& key : out) key.interpolation = Interpolation::kCubicSpline;
+  if (out.size() == 1) out[0].in_tangent = out[0].out_tangent = Vec3::Zero();
+  out.front().in_tangent = Vec3::Zero();  // before the first key and after the last: clamped
+  out.back().out_tangent = Vec3::Zero();
+  return out;
+}
+
 Vec3 SampleVectorKeys(std::span<const VectorKey> keys, double t) {
   assert(!keys.empty() && "a vector track has keys");
   if (!(t > keys.front().time)) return keys.front().value;  // also catches NaN t

@@ -5,6 +5,7 @@
 // Catmull-Rom on each component (DESIGN §2's tangents; kBezier samples as Catmull-Rom).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,12 @@ namespace marionette::animation {
 
 // The value of `keys` (strictly increasing times, at least one) at time t.
 Vec3 SampleVectorKeys(std::span<const VectorKey> keys, double t);
+
+// The same curve as keys that all use glTF's cubic spline (kCubicSpline): each segment's tangents
+// are what it samples with (Catmull-Rom's, a linear segment's slope at both ends, a cubic
+// spline's own), so SampleVectorKeys gives the same values at every time (to rounding). nullopt
+// when a segment other than the last key's steps, which a cubic cannot hold.
+std::optional<std::vector<VectorKey>> AsCubicSplineKeys(std::span<const VectorKey> keys);
 
 // The clip's bone translations at t into *translations: #bones entries (zero for a bone without
 // a translation track), or empty when the clip has no translation track.

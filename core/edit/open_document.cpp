@@ -58,16 +58,72 @@ Status SaveDocument(const Document& document, const std::string& path) {
   return io::SaveKeyframeFile(path, keys, document.rig().skeleton);
 }
 
-Status ExportDocument(const Document& document, const std::string& path) {
+namespace {
+
+// The document as a glTF scene, every clip an animation, baked by `bake`; *clips and *ranges
+// get the clips and their ranges, in the scene's order of animations.
+io::GltfScene DocumentScene(const Document& document, const gltf::BakeOptions& bake,
+                            std::vector<animation::Clip>* clips,
+                            std::vector<animation::TimeRange>* ranges) {
   const DocumentState& state = document.state();
-  const std::vector<animation::Clip> clips = document.AllClips();
+  const std::vector<animation::Clip> all = document.AllClips();
   io::GltfScene scene = gltf::RigGltfScene(document.rig(), {}, state.range);
-  for (size_t c = 0; c < clips.size(); ++c) {
-    const bool edited = static_cast<int>(c) == state.clip_index || clips.size() == 1;
-    gltf::AddClipAnimation(document.rig(), clips[c],
-                           edited ? state.range : ClipRange(clips[c], state.range.fps), &scene);
+  for (size_t c = 0; c < all.size(); ++c) {
+    const bool edited = static_cast<int>(c) == state.clip_index || all.size() == 1;
+    const animation::TimeRange range = edited ? state.range : ClipRange(all[c], state.range.fps);
+    const size_t before = scene.animations.size();
+    gltf::AddClipAnimation(document.rig(), all[c], range, &scene, bake);
+    if (scene.animations.size() == before) continue;
+    clips->push_back(all[c]);
+    ranges->push_back(range);
   }
-  return io::WriteGltf(scene, path);
+  return scene;
+}
+
+int KeyCount(const io::GltfScene& scene) {
+  int keys = 0;
+  for (const io::GltfAnimation& a : scene.animations) {
+    for (const io::GltfChannel& c : a.channels) keys += static_cast<int>(c.times.size());
+  }
+  return keys;
+}
+
+// The worst bone error of each animation at 8 times inside every frame of its range.
+double WorstError(const Document& document, const io::GltfScene& scene,
+                  const std::vector<animation::Clip>& clips,
+                  const std::vector<animation::TimeRange>& ranges) {
+  double worst = 0;
+  for (size_t a = 0; a < clips.size(); ++a) {
+    std::vector<double> times;
+    const animation::TimeRange& r = ranges[a];
+    for (int f = std::max(0, r.start_frame); f <= r.end_frame; ++f) {
+      for (int k = 0; k < 8; ++k) times.push_back((f + k / 8.0) / r.fps);
+    }
+    worst = std::max(worst, gltf::ExportedBoneError(document.rig(), clips[a], scene,
+                                                    static_cast<int>(a), times));
+  }
+  return worst;
+}
+
+}  // namespace
+
+Status ExportDocument(const Document& document, const std::string& path,
+                      std::optional<double> tolerance, ExportReport* report) {
+  const double t = tolerance ? *tolerance : 1e-5 * document.rig().skeleton.RestSize();
+  gltf::BakeOptions bake;
+  if (t > 0) bake.tolerance = t;
+  std::vector<animation::Clip> clips;
+  std::vector<animation::TimeRange> ranges;
+  const io::GltfScene scene = DocumentScene(document, bake, &clips, &ranges);
+  const Status written = io::WriteGltf(scene, path);
+  if (!written.ok() || report == nullptr) return written;
+  std::vector<animation::Clip> unused_clips;
+  std::vector<animation::TimeRange> unused_ranges;
+  report->keys = KeyCount(scene);
+  report->frame_keys = KeyCount(DocumentScene(document, {}, &unused_clips, &unused_ranges));
+  report->worst = WorstError(document, scene, clips, ranges);
+  report->tolerance = t;
+  return written;
 }
 
 Result<OpenedDocument> OpenDocument(const std::string& path, const io::RigFileChoice& choice) {

@@ -9,6 +9,7 @@
 
 #include "core/base/error_location.h"
 #include "core/gltf/gltf_evaluation.h"
+#include "core/gltf/rig_materials.h"
 #include "core/io/gltf_reader.h"
 #include "core/rig/make_bone.h"
 
@@ -381,6 +382,14 @@ void AppendPrimitive(const io::GltfPrimitive& p, const rig::Skeleton& skeleton, 
   const Eigen::Index faces = mesh->triangles.rows();
   mesh->triangles.conservativeResize(faces + p.triangles.rows(), 3);
   mesh->triangles.bottomRows(p.triangles.rows()) = p.triangles.array() + static_cast<int>(first);
+  mesh->uvs.conservativeResize(first + n, 2);
+  if (p.uvs.rows() == n) {
+    mesh->uvs.bottomRows(n) = p.uvs;
+  } else {
+    mesh->uvs.bottomRows(n).setZero();
+  }
+  mesh->triangle_materials.insert(mesh->triangle_materials.end(),
+                                  static_cast<size_t>(p.triangles.rows()), p.material);
   for (Eigen::Index v = 0; v < n; ++v) {
     for (Eigen::Index k = 0; k < slots; ++k) {
       const bool used = k < p.joints.cols() && p.joints.rows() == n &&
@@ -389,6 +398,31 @@ void AppendPrimitive(const io::GltfPrimitive& p, const rig::Skeleton& skeleton, 
       weights->push_back(used ? p.weights(v, k) : 0.0);
     }
   }
+}
+
+// The scene's materials and textures as the rig's; texture coordinates are kept only when some
+// primitive of the skin's meshes has them (the others' are zeros), and a textured material on
+// a primitive without them is a warning.
+void AddMaterials(const GltfScene& scene, int skin, io::RigFile* out) {
+  bool any_uvs = false, textured_without_uvs = false;
+  RigMaterials materials = ReadRigMaterials(scene, &out->warnings);
+  for (const io::GltfNode& node : scene.nodes) {
+    if (node.mesh < 0 || node.skin != skin) continue;
+    for (const io::GltfPrimitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+      any_uvs = any_uvs || p.uvs.rows() > 0;
+      textured_without_uvs = textured_without_uvs ||
+                             (p.uvs.rows() == 0 && p.material >= 0 &&
+                              materials.materials[static_cast<size_t>(p.material)].texture >= 0);
+    }
+  }
+  if (!any_uvs) out->rig.mesh.uvs.resize(0, 2);
+  if (textured_without_uvs) {
+    out->warnings.push_back(
+        "a textured material is on a mesh without texture coordinates (TEXCOORD_0): it is drawn "
+        "in one texel's colour");
+  }
+  out->rig.materials = std::move(materials.materials);
+  out->rig.textures = std::move(materials.textures);
 }
 
 // The primitives of every node that uses skin `skin`, as the rig's mesh and weights.
@@ -415,6 +449,7 @@ void AddMesh(const GltfScene& scene, int skin, int joint_count, io::RigFile* out
   }
   if (others) out->warnings.push_back("meshes without the chosen skin are left out");
   if (out->rig.mesh.vertex_count() == 0) return;
+  AddMaterials(scene, skin, out);
   out->rig.weights = rig::SkinWeights::FromSparse(
       out->rig.mesh.vertex_count(), static_cast<int>(slots), std::move(bones), std::move(weights));
 }

@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "core/animation/adaptive_keys.h"
+#include "core/animation/sample_track.h"
+#include "core/animation/sample_vector_track.h"
 #include "core/base/parallel_for.h"
 #include "core/frame/evaluate_frame.h"
+#include "core/gltf/gltf_evaluation.h"
+#include "core/image/encode_png.h"
 #include "core/kinematics/euler_angles_to_transform.h"
 
 namespace marionette::gltf {
@@ -92,6 +98,7 @@ io::GltfPrimitive MeshPrimitive(const rig::Rig& rig) {
   primitive.positions = rig.mesh.vertices;
   primitive.triangles = rig.mesh.triangles;
   primitive.normals = rig.mesh.normals;
+  primitive.uvs = rig.mesh.uvs;
   for (Eigen::Index v = 0; v < primitive.normals.rows(); ++v) {
     if (primitive.normals.row(v).squaredNorm() == 0) primitive.normals.row(v) << 0, 1, 0;
   }
@@ -116,10 +123,119 @@ void AddSkin(const rig::Rig& rig, io::GltfScene* scene) {
   scene->skins.push_back(std::move(skin));
 }
 
+// The part of `whole` made of the triangles of material `material` (of `materials`, #F), with
+// only the vertices they use, in their order in `whole`.
+io::GltfPrimitive MaterialPart(const io::GltfPrimitive& whole, const std::vector<int>& materials,
+                               int material) {
+  std::vector<int> renumbered(static_cast<size_t>(whole.positions.rows()), -1);
+  std::vector<int> kept_triangles;
+  for (Eigen::Index f = 0; f < whole.triangles.rows(); ++f) {
+    if (materials[static_cast<size_t>(f)] != material) continue;
+    kept_triangles.push_back(static_cast<int>(f));
+    for (int k = 0; k < 3; ++k) renumbered[static_cast<size_t>(whole.triangles(f, k))] = 0;
+  }
+  std::vector<int> kept_vertices;
+  for (size_t v = 0; v < renumbered.size(); ++v) {
+    if (renumbered[v] < 0) continue;
+    renumbered[v] = static_cast<int>(kept_vertices.size());
+    kept_vertices.push_back(static_cast<int>(v));
+  }
+  io::GltfPrimitive part;
+  part.material = material;
+  const auto rows = [&](const auto& m) -> std::decay_t<decltype(m)> {
+    if (m.rows() == 0) return m;
+    return m(kept_vertices, Eigen::all);
+  };
+  part.positions = rows(whole.positions);
+  part.normals = rows(whole.normals);
+  part.uvs = rows(whole.uvs);
+  part.joints = rows(whole.joints);
+  part.weights = rows(whole.weights);
+  part.triangles.resize(static_cast<Eigen::Index>(kept_triangles.size()), 3);
+  for (size_t t = 0; t < kept_triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      part.triangles(static_cast<Eigen::Index>(t), k) =
+          renumbered[static_cast<size_t>(whole.triangles(kept_triangles[t], k))];
+    }
+  }
+  return part;
+}
+
+// The rig's mesh as glTF primitives: one per material its triangles use, in the order the
+// triangles first use them (one in all when they all use one, or have none). A mesh imported
+// from primitives of their own vertices comes back as those primitives, vertex for vertex.
+std::vector<io::GltfPrimitive> MeshPrimitives(const rig::Rig& rig) {
+  io::GltfPrimitive whole = MeshPrimitive(rig);
+  const std::vector<int>& materials = rig.mesh.triangle_materials;
+  std::vector<int> used;
+  for (int m : materials) {
+    if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
+  }
+  if (materials.size() != static_cast<size_t>(rig.mesh.triangle_count()) || used.size() <= 1) {
+    whole.material = used.size() == 1 ? used.front() : -1;
+    return {std::move(whole)};
+  }
+  std::vector<io::GltfPrimitive> parts;
+  for (int material : used) parts.push_back(MaterialPart(whole, materials, material));
+  return parts;
+}
+
+// The MIME type glTF allows for `bytes` (a PNG or JPEG file's signature), "" for any other.
+std::string GltfMimeType(const std::vector<uint8_t>& bytes) {
+  if (bytes.size() >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' &&
+      bytes[3] == 'G') {
+    return "image/png";
+  }
+  if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
+    return "image/jpeg";
+  }
+  return "";
+}
+
+// A texture as a glTF image: its bytes as they came when they are PNG or JPEG, else its pixels
+// encoded as PNG; nullopt when it has neither (it could not be decoded).
+std::optional<io::GltfImage> ExportedImage(const rig::Texture& texture) {
+  io::GltfImage out;
+  out.name = texture.name;
+  out.mime_type = GltfMimeType(texture.encoded);
+  if (!out.mime_type.empty()) {
+    out.bytes = texture.encoded;
+    return out;
+  }
+  if (texture.image.empty()) return std::nullopt;
+  const std::string png =
+      image::EncodePng(texture.image.width, texture.image.height, texture.image.pixels);
+  if (png.empty()) return std::nullopt;
+  out.mime_type = "image/png";
+  out.bytes.assign(png.begin(), png.end());
+  return out;
+}
+
+void AddMaterials(const rig::Rig& rig, io::GltfScene* scene) {
+  std::vector<int> image_of_texture;
+  for (const std::shared_ptr<const rig::Texture>& texture : rig.textures) {
+    std::optional<io::GltfImage> image = ExportedImage(*texture);
+    image_of_texture.push_back(image ? static_cast<int>(scene->images.size()) : -1);
+    if (image) scene->images.push_back(std::move(*image));
+  }
+  for (const rig::Material& source : rig.materials) {
+    io::GltfMaterial material;
+    material.name = source.name;
+    material.base_color = source.base_color;
+    if (source.texture >= 0)
+      material.base_color_image = image_of_texture[static_cast<size_t>(source.texture)];
+    scene->materials.push_back(std::move(material));
+  }
+}
+
 void AddMesh(const rig::Rig& rig, io::GltfScene* scene) {
+  AddMaterials(rig, scene);
   io::GltfMesh mesh;
   mesh.name = rig.name;
-  mesh.primitives.push_back(MeshPrimitive(rig));
+  mesh.primitives = MeshPrimitives(rig);
+  for (io::GltfPrimitive& p : mesh.primitives) {
+    if (p.material >= static_cast<int>(scene->materials.size())) p.material = -1;
+  }
   scene->meshes.push_back(std::move(mesh));
   io::GltfNode node;
   node.name = rig.name;
@@ -284,13 +400,94 @@ io::GltfChannel BakedVector(const rig::Skeleton& skeleton, const NodeMaps& m, in
   return channel;
 }
 
+// The rotation of `bone` with keys placed adaptively from the frames (`times`): slerp between
+// them stays within `tolerance` of the track's rotation, measured as the angle (radians) times
+// `reach` (the farthest a point the bone moves can be from its joint).
+io::GltfChannel AdaptiveRotation(const animation::Track& track, const NodeMaps& m, int bone,
+                                 const std::vector<double>& times, double tolerance, double reach) {
+  animation::AdaptiveCurve curve;
+  curve.value = [&](double t) {
+    const Quat r = track.quaternion
+                       ? animation::SampleTrackRotation(track, t)
+                       : Quat(kinematics::EulerAnglesToRotation(animation::SampleTrack(track, t)));
+    return Eigen::VectorXd((m.left * r * m.right).normalized().coeffs());
+  };
+  const auto quat = [](const Eigen::VectorXd& v) { return Quat(v[3], v[0], v[1], v[2]); };
+  curve.lerp = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
+    return Eigen::VectorXd(quat(a).slerp(s, quat(b)).coeffs());
+  };
+  curve.error = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return quat(a).angularDistance(quat(b)) * reach;
+  };
+  // Fitted to 80 % of the bone's share: the checks are 8 a segment, not every time.
+  const animation::AdaptiveKeys keys = animation::FitAdaptiveKeys(times, curve, 0.8 * tolerance);
+  io::GltfChannel channel = EmptyChannel(bone, io::GltfPath::kRotation, keys.times, 4);
+  Quat previous = Quat::Identity();
+  for (size_t k = 0; k < keys.times.size(); ++k) {
+    Quat q = quat(keys.values[k]);
+    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
+    channel.values.row(static_cast<Eigen::Index>(k)) = q.coeffs().transpose();
+    previous = q;
+  }
+  return channel;
+}
+
+// The farthest a point that bone i moves (its tip, the vertices it weights and, folded up, its
+// descendants' points) is from its joint at rest: what turns an angle into a distance.
+std::vector<double> Reaches(const rig::Rig& rig) {
+  const rig::Skeleton& s = rig.skeleton;
+  std::vector<double> reach(static_cast<size_t>(s.size()), 0.0);
+  const auto head = [&](int i) { return s.bone(i).rest_T.translation(); };
+  if (rig.has_mesh() && rig.has_weights()) {
+    for (int v = 0; v < rig.weights.vertex_count(); ++v) {
+      const Vec3 p = rig.mesh.vertices.row(v).transpose();
+      const std::span<const int32_t> bones = rig.weights.bones(v);
+      for (int32_t b : bones) {
+        double& r = reach[static_cast<size_t>(b)];
+        r = std::max(r, (p - head(b)).norm());
+      }
+    }
+  }
+  for (int i = s.size() - 1; i >= 0; --i) {  // children after parents: fold up
+    const rig::Bone& b = s.bone(i);
+    double& r = reach[static_cast<size_t>(i)];
+    r = std::max(r, (b.rest_T * Vec3(b.length, 0, 0) - head(i)).norm());
+    for (int child : s.Children(i)) {
+      r = std::max(r, (head(child) - head(i)).norm() + reach[static_cast<size_t>(child)]);
+    }
+  }
+  return reach;
+}
+
+// For each bone, the most bones on one root-to-leaf chain through it: the errors of the bones
+// on a chain add up at its end, so a bone's share of the tolerance is 1 / this.
+std::vector<int> ChainLengths(const rig::Skeleton& s) {
+  const size_t n = static_cast<size_t>(s.size());
+  std::vector<int> depth(n, 1), height(n, 1), length(n);
+  for (int i = 0; i < s.size(); ++i) {  // parents before children
+    const int p = s.bone(i).parent;
+    if (p >= 0) depth[static_cast<size_t>(i)] = depth[static_cast<size_t>(p)] + 1;
+  }
+  for (int i = s.size() - 1; i >= 0; --i) {
+    const int p = s.bone(i).parent;
+    if (p >= 0) {
+      height[static_cast<size_t>(p)] =
+          std::max(height[static_cast<size_t>(p)], height[static_cast<size_t>(i)] + 1);
+    }
+  }
+  for (size_t i = 0; i < n; ++i) length[i] = depth[i] + height[i] - 1;
+  return length;
+}
+
 // What the animation needs per bone: its channels, key for key where glTF holds the track's
-// keys, else baked at the frames.
+// keys, else baked at the frames (or adaptively, with a tolerance: budget > 0).
 struct BoneChannels {
   const animation::Track* rotation = nullptr;
   const animation::VectorTrack* translation = nullptr;
   const animation::VectorTrack* scale = nullptr;
   bool root_moves = false;  // a root under the clip's root translation
+  double budget = 0;        // > 0: the adaptive bake's tolerance for this bone's rotation
+  double reach = 0;         // Reaches
 };
 
 std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
@@ -305,29 +502,43 @@ std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
                                     return QuaternionInterpolation(k.interpolation);
                                   })
                        : std::nullopt;
-    out.push_back(i ? QuaternionChannel(*c.rotation, m, *i)
-                    : BakedRotation(m, bone, times, frames));
+    out.push_back(i              ? QuaternionChannel(*c.rotation, m, *i)
+                  : c.budget > 0 ? AdaptiveRotation(*c.rotation, m, bone, times, c.budget, c.reach)
+                                 : BakedRotation(m, bone, times, frames));
   }
   const auto vector_interpolation = [](const animation::VectorKey& k) {
     return VectorInterpolation(k.interpolation);
   };
+  // Key for key as they are, else as the cubic spline that is the same curve, else baked.
+  const auto keyed = [&](const animation::VectorTrack& track,
+                         bool scale) -> std::optional<io::GltfChannel> {
+    if (const auto i = Writable(track.keys, vector_interpolation)) {
+      return VectorChannel(track, m, scale, *i);
+    }
+    if (track.keys.empty() || track.keys.front().time < 0) return std::nullopt;
+    std::optional<std::vector<animation::VectorKey>> cubic =
+        animation::AsCubicSplineKeys(track.keys);
+    if (!cubic) return std::nullopt;
+    return VectorChannel({track.bone, std::move(*cubic)}, m, scale,
+                         io::GltfInterpolation::kCubicSpline);
+  };
   if (c.translation != nullptr || c.root_moves) {
-    const auto i = c.translation != nullptr && !c.root_moves
-                       ? Writable(c.translation->keys, vector_interpolation)
-                       : std::nullopt;
-    out.push_back(i ? VectorChannel(*c.translation, m, false, *i)
-                    : BakedVector(skeleton, m, bone, false, times, frames));
+    std::optional<io::GltfChannel> channel =
+        c.translation != nullptr && !c.root_moves ? keyed(*c.translation, false) : std::nullopt;
+    out.push_back(channel ? std::move(*channel)
+                          : BakedVector(skeleton, m, bone, false, times, frames));
   }
   if (c.scale != nullptr) {
-    const auto i = Writable(c.scale->keys, vector_interpolation);
-    out.push_back(i ? VectorChannel(*c.scale, m, true, *i)
-                    : BakedVector(skeleton, m, bone, true, times, frames));
+    std::optional<io::GltfChannel> channel = keyed(*c.scale, true);
+    out.push_back(channel ? std::move(*channel)
+                          : BakedVector(skeleton, m, bone, true, times, frames));
   }
   return out;
 }
 
 void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
-                  const animation::TimeRange& range, io::GltfScene* scene) {
+                  const animation::TimeRange& range, const BakeOptions& bake,
+                  io::GltfScene* scene) {
   const std::vector<double> times = BakeTimes(range);
   if (times.empty()) return;
   // Frames split by sample, then channels by bone, over threads (ParallelFor): each writes its
@@ -340,6 +551,8 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
     }
   });
   const int n = rig.skeleton.size();
+  const std::vector<double> reaches = bake.tolerance ? Reaches(rig) : std::vector<double>();
+  const std::vector<int> chains = bake.tolerance ? ChainLengths(rig.skeleton) : std::vector<int>();
   std::vector<BoneChannels> bones(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     BoneChannels& c = bones[static_cast<size_t>(i)];
@@ -348,6 +561,10 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
     c.translation = clip.FindTranslation(i);
     c.scale = clip.FindScale(i);
     c.root_moves = rig.skeleton.bone(i).parent < 0 && !clip.root_translation.empty();
+    if (bake.tolerance) {
+      c.budget = *bake.tolerance / chains[static_cast<size_t>(i)];
+      c.reach = std::max(reaches[static_cast<size_t>(i)], 1e-12);
+    }
   }
   std::vector<std::vector<io::GltfChannel>> channels(static_cast<size_t>(n));
   ParallelFor(n, kBonesPerChunk, [&](int begin, int end) {
@@ -367,17 +584,38 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
 }  // namespace
 
 void AddClipAnimation(const rig::Rig& rig, const animation::Clip& clip,
-                      const animation::TimeRange& range, io::GltfScene* scene) {
-  AddAnimation(rig, clip, range, scene);
+                      const animation::TimeRange& range, io::GltfScene* scene,
+                      const BakeOptions& bake) {
+  AddAnimation(rig, clip, range, bake, scene);
+}
+
+double ExportedBoneError(const rig::Rig& rig, const animation::Clip& clip,
+                         const io::GltfScene& scene, int animation,
+                         const std::vector<double>& times) {
+  double worst = 0;
+  for (double t : times) {
+    const frame::Frame f = frame::EvaluateFrame(rig, clip, t);
+    const AffineList globals = GlobalTransforms(scene, LocalTransforms(scene, animation, t));
+    for (int i = 0; i < rig.skeleton.size(); ++i) {
+      const rig::Bone& b = rig.skeleton.bone(i);
+      const Affine want =
+          f.transforms[static_cast<size_t>(i)] * b.rest_T * ScaleAxes(rig.skeleton, i);
+      const Affine& got = globals[static_cast<size_t>(i)];
+      const Vec3 x = ScaleAxes(rig.skeleton, i).conjugate() * Vec3(b.length, 0, 0);
+      worst = std::max(
+          {worst, (want.translation() - got.translation()).norm(), (want * x - got * x).norm()});
+    }
+  }
+  return worst;
 }
 
 io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
-                           const animation::TimeRange& range) {
+                           const animation::TimeRange& range, const BakeOptions& bake) {
   io::GltfScene scene;
   AddBoneNodes(rig.skeleton, &scene);
   AddSkin(rig, &scene);
   if (rig.has_mesh()) AddMesh(rig, &scene);
-  AddAnimation(rig, clip, range, &scene);
+  AddAnimation(rig, clip, range, bake, &scene);
   return scene;
 }
 

@@ -28,6 +28,9 @@
 // animation.
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include "core/animation/time_range.h"
 #include "core/animation/track.h"
 #include "core/io/gltf_scene.h"
@@ -35,13 +38,32 @@
 
 namespace marionette::gltf {
 
+// How the rotation tracks that glTF cannot hold key for key (twist-bend-twist angles, mixed
+// interpolations) are baked: at every frame of the range (no tolerance), or from there with keys
+// placed adaptively (animation::FitAdaptiveKeys, LINEAR slerp) so that every point the rig
+// moves stays within `tolerance` (rest-space units) of Marionette's evaluation at any time: each
+// bone's angle error (radians) times its reach (the farthest its tip, the vertices it weights and
+// its descendants' points are from its joint at rest) is kept within tolerance / (the most bones
+// on one root-to-leaf chain through it), checked at 8 times inside every segment.
+struct BakeOptions {
+  std::optional<double> tolerance;
+};
+
 io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
-                           const animation::TimeRange& range);
+                           const animation::TimeRange& range, const BakeOptions& bake = {});
 
 // Appends `clip` (baked over `range` where it must be) as one more animation of *scene, a scene
 // RigGltfScene made for `rig`: how a document's other clips are exported. A clip without keys
 // adds nothing.
 void AddClipAnimation(const rig::Rig& rig, const animation::Clip& clip,
-                      const animation::TimeRange& range, io::GltfScene* scene);
+                      const animation::TimeRange& range, io::GltfScene* scene,
+                      const BakeOptions& bake = {});
+
+// The largest distance (rest-space units) between a bone's head or tip as `scene`'s animation
+// `animation` places it (the glTF evaluation) and as Marionette's evaluation of `clip` does, at
+// `times` (seconds).
+double ExportedBoneError(const rig::Rig& rig, const animation::Clip& clip,
+                         const io::GltfScene& scene, int animation,
+                         const std::vector<double>& times);
 
 }  // namespace marionette::gltf

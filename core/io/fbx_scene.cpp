@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <utility>
 
 #include "core/base/error_location.h"
+#include "core/io/read_file_bytes.h"
 
 namespace marionette::io {
 namespace {
@@ -292,6 +294,7 @@ void AddMeshes(const aiScene& ai, const Basis& c, const std::map<const aiNode*, 
       GltfMesh out;
       out.name = mesh.mName.C_Str();
       out.primitives.push_back(MeshPrimitive(mesh, c, place));
+      out.primitives.back().material = static_cast<int>(mesh.mMaterialIndex);
       scene->nodes[static_cast<size_t>(holder)].mesh = static_cast<int>(scene->meshes.size());
       Binds binds;
       for (unsigned b = 0; b < mesh.mNumBones; ++b) {
@@ -397,6 +400,69 @@ bool IsFbxPath(const std::string& path) {
   return tail == ".fbx";
 }
 
+namespace {
+
+// The bytes of texture `reference` (a material's texture path): an embedded texture ("*0" or
+// a name assimp knows), else a file tried as written relative to the FBX's folder and then by its
+// name alone in that folder (FBX files often hold the absolute path of the machine they were
+// made on).
+GltfImage FbxImage(const aiScene& ai, const std::string& reference, const std::string& folder) {
+  GltfImage image;
+  std::string path = reference;
+  std::replace(path.begin(), path.end(), '\\', '/');
+  image.name = std::filesystem::path(path).filename().string();
+  if (const aiTexture* embedded = ai.GetEmbeddedTexture(reference.c_str())) {
+    if (embedded->mHeight != 0) {
+      image.problem = "an uncompressed embedded texture is not read";
+      return image;
+    }
+    const auto* bytes = reinterpret_cast<const uint8_t*>(embedded->pcData);
+    image.bytes.assign(bytes, bytes + embedded->mWidth);
+    return image;
+  }
+  image.uri = path;
+  for (const std::filesystem::path& candidate :
+       {std::filesystem::path(folder) / path, std::filesystem::path(folder) / image.name}) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(candidate, ec)) continue;
+    const Result<std::string> bytes = ReadFileBytes(candidate.string());
+    if (!bytes.ok()) continue;
+    image.bytes.assign(bytes->begin(), bytes->end());
+    return image;
+  }
+  image.problem = "cannot read " + path + " (looked in " + folder + ")";
+  return image;
+}
+
+// Every assimp material's base colour (BASE_COLOR, else the diffuse colour; white where a
+// texture is connected, which FBX's diffuse colour does not multiply) and the image of its base
+// colour or diffuse texture.
+void AddMaterials(const aiScene& ai, const std::string& folder, GltfScene* scene) {
+  std::map<std::string, int> images;
+  for (unsigned m = 0; m < ai.mNumMaterials; ++m) {
+    const aiMaterial& source = *ai.mMaterials[m];
+    GltfMaterial material;
+    material.name = source.GetName().C_Str();
+    aiColor4D color(1, 1, 1, 1);
+    if (source.Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS ||
+        source.Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
+      material.base_color << color.r, color.g, color.b, color.a;
+    }
+    aiString texture;
+    if (source.GetTexture(aiTextureType_BASE_COLOR, 0, &texture) == AI_SUCCESS ||
+        source.GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) {
+      const auto [it, added] =
+          images.emplace(texture.C_Str(), static_cast<int>(scene->images.size()));
+      if (added) scene->images.push_back(FbxImage(ai, texture.C_Str(), folder));
+      material.base_color_image = it->second;
+      material.base_color.head<3>().setOnes();
+    }
+    scene->materials.push_back(std::move(material));
+  }
+}
+
+}  // namespace
+
 Result<GltfScene> ReadFbxScene(const std::string& path, std::vector<std::string>* warnings,
                                FbxConversion* conversion) {
   const std::string file(BaseName(path));
@@ -418,6 +484,8 @@ Result<GltfScene> ReadFbxScene(const std::string& path, std::vector<std::string>
   AddNodes(ai->mRootNode, -1, c, &scene, &names, &index);
   AddMeshes(*ai, c, index, names, &scene);
   AddAnimations(*ai, c, names, &scene);
+  std::error_code ec;
+  AddMaterials(*ai, std::filesystem::absolute(path, ec).parent_path().string(), &scene);
   for (const GltfNode& node : scene.nodes) {
     if (node.has_matrix) {
       warnings->push_back(file + ": node \"" + node.name +

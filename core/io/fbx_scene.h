@@ -12,6 +12,9 @@
 // - skins: the weighted bones' nodes as joints, inverseBindMatrix = the bone's offset matrix
 //   (mesh space -> bone space at bind), plus every animated node between them and the scene's
 //   root, bound as it rests, so that the rig follows what moves the bones;
+// - materials: each assimp material's base colour (or diffuse colour) and the image of its base
+//   colour or diffuse texture: embedded, or a file found beside the FBX (as written, then by
+//   its name alone); an image that is not found keeps a problem, and the import warns;
 // - animations: every animation stack, each node channel's position, rotation and scale keys as
 //   LINEAR glTF channels (assimp samples FBX curves at their keys), times in seconds
 //   (ticks / ticks per second; 24 per second when the file says none).

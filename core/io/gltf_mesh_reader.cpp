@@ -190,6 +190,7 @@ Result<GltfPrimitive> ReadPrimitive(const PrimitiveSource& source) {
   const Status sets = CheckInfluenceSets(source);
   if (!sets.ok()) return sets.error();
   GltfPrimitive primitive;
+  primitive.material = source.primitive.material;  // checked by CheckGltfPrimitiveMaterials
   const Status data = ReadVertexData(source, &primitive);
   if (!data.ok()) return data.error();
   return primitive;

@@ -50,9 +50,14 @@ bool ReadWholeFileBytes(std::vector<unsigned char>* out, std::string* err, const
   return true;
 }
 
-bool IgnoreImage(tinygltf::Image* /*image*/, const int /*index*/, std::string* /*err*/,
-                 std::string* /*warn*/, int /*width*/, int /*height*/,
-                 const unsigned char* /*bytes*/, int /*size*/, void* /*user*/) {
+// Keeps an image's encoded bytes in image->image, undecoded (image::DecodeImage decodes the ones
+// a material uses, and a bad one is a warning there, not a failed load).
+bool KeepEncodedImage(tinygltf::Image* image, const int /*index*/, std::string* /*err*/,
+                      std::string* /*warn*/, int /*width*/, int /*height*/,
+                      const unsigned char* bytes, int size, void* /*user*/) {
+  image->image.assign(bytes, bytes + std::max(size, 0));
+  image->width = image->height = -1;
+  image->as_is = true;
   return true;
 }
 
@@ -175,7 +180,7 @@ std::string AbsoluteFolder(const std::string& path) {
 Result<tinygltf::Model> Parse(std::string_view bytes, bool binary, FileAccess* access,
                               std::string_view file) {
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&IgnoreImage, nullptr);
+  loader.SetImageLoader(&KeepEncodedImage, nullptr);
   loader.SetFsCallbacks({&FileExistsInFolder, &KeepPath, &ReadWholeFileBytes, nullptr, access});
   tinygltf::Model model;
   std::string err;

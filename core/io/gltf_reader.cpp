@@ -4,6 +4,7 @@
 
 #include "core/base/error_location.h"
 #include "core/io/gltf_animation_reader.h"
+#include "core/io/gltf_material_reader.h"
 #include "core/io/gltf_mesh_reader.h"
 #include "core/io/gltf_model_loader.h"
 #include "core/io/gltf_node_reader.h"
@@ -29,9 +30,13 @@ Result<GltfScene> SceneFromModel(const tinygltf::Model& model, std::string_view 
   Error error;
   if (!Take(ReadGltfNodes(model, file), &scene.nodes, &error) ||
       !Take(ReadGltfMeshes(model, file), &scene.meshes, &error) ||
-      !Take(ReadGltfSkins(model, file), &scene.skins, &error)) {
+      !Take(ReadGltfSkins(model, file), &scene.skins, &error) ||
+      !Take(ReadGltfMaterials(model, file), &scene.materials, &error)) {
     return error;
   }
+  const Status materials = CheckGltfPrimitiveMaterials(model, file);
+  if (!materials.ok()) return materials.error();
+  scene.images = ReadGltfImages(model);
   const Status joints = CheckGltfSkinnedJoints(scene, file);
   if (!joints.ok()) return joints.error();
   if (!Take(ReadGltfAnimations(model, file), &scene.animations, &error) ||

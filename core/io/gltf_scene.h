@@ -1,9 +1,11 @@
 // A glTF 2.0 asset as Marionette reads it (core/io/gltf_reader.h): the node hierarchy, mesh
-// primitives with their skinning attributes, skins and animations, with every accessor already
+// primitives with their skinning attributes, skins, materials' base colours with their images and
+// animations, with every accessor already
 // decoded and validated. Spaces: node transforms are local (parent node space); mesh attributes
 // are in the mesh's own space; glTF units are metres, +y up. Indices are into this struct's arrays.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,11 +40,32 @@ struct GltfPrimitive {
   // vertices may have more influences (fbx_scene.h).
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joints;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights;
+  int material = -1;  // index into GltfScene::materials, −1 for none
 };
 
 struct GltfMesh {
   std::string name;
   std::vector<GltfPrimitive> primitives;
+};
+
+// An image as the file holds it: its encoded bytes (from a buffer view, a data URI or a file
+// beside the asset), not decoded. `bytes` is empty when they could not be read; `problem` says
+// why ("cannot read Texture.png").
+struct GltfImage {
+  std::string name;       // the image's name, else its URI's file name, else ""
+  std::string uri;        // "" for buffer views and data URIs
+  std::string mime_type;  // "" when the file gives none
+  std::vector<uint8_t> bytes;
+  std::string problem;
+};
+
+// The base colour of a metallic-roughness material (the rest is not drawn): the factor (linear
+// RGBA) times the image sampled at TEXCOORD_<texcoord>, when there is one.
+struct GltfMaterial {
+  std::string name;
+  Eigen::Vector4d base_color = Eigen::Vector4d::Ones();
+  int base_color_image = -1;  // index into GltfScene::images (through the texture), −1 for none
+  int texcoord = 0;           // the set of texture coordinates it samples
 };
 
 struct GltfSkin {
@@ -85,6 +108,8 @@ struct GltfScene {
   std::vector<GltfNode> nodes;
   std::vector<GltfMesh> meshes;
   std::vector<GltfSkin> skins;
+  std::vector<GltfMaterial> materials;
+  std::vector<GltfImage> images;
   std::vector<GltfAnimation> animations;
   std::vector<int> scene_roots;  // the default scene's root nodes (all roots without a scene)
 };

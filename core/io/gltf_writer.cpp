@@ -31,6 +31,9 @@ class ModelBuilder {
     return static_cast<int>(model_->accessors.size()) - 1;
   }
 
+  // Bytes in a view of their own (an image's), without a target. Returns the view's index.
+  int AddBytes(const std::vector<uint8_t>& bytes) { return AddView(bytes.data(), bytes.size(), 0); }
+
   template <typename T>
   int AddIntegers(const std::vector<T>& values, int component_type, int type, size_t count,
                   int target) {
@@ -137,6 +140,7 @@ tinygltf::Primitive WritePrimitive(const GltfPrimitive& p, ModelBuilder* b) {
                                                 TINYGLTF_TARGET_ARRAY_BUFFER, false);
   }
   AddSkinAttributes(p, b, &out);
+  out.material = p.material;
   if (p.triangles.rows() == 0) return out;  // no faces: no indices (an accessor needs count ≥ 1)
   std::vector<uint32_t> indices;
   for (Eigen::Index f = 0; f < p.triangles.rows(); ++f) {
@@ -205,6 +209,34 @@ tinygltf::Animation WriteAnimation(const GltfAnimation& animation, ModelBuilder*
   return out;
 }
 
+// Each image in a buffer view of its own (GLB's BIN chunk, or the .gltf's data URI buffer), with a
+// texture that samples it (the default sampler: linear, repeat).
+void AddImages(const GltfScene& scene, ModelBuilder* b, tinygltf::Model* model) {
+  for (const GltfImage& image : scene.images) {
+    tinygltf::Image out;
+    out.name = image.name;
+    out.mimeType = image.mime_type;
+    out.bufferView = b->AddBytes(image.bytes);
+    model->images.push_back(out);
+    tinygltf::Texture texture;
+    texture.source = static_cast<int>(model->images.size()) - 1;
+    model->textures.push_back(texture);
+  }
+}
+
+// A material of the base colour only: a dielectric (metallic 0), fully rough.
+tinygltf::Material WriteMaterial(const GltfMaterial& material) {
+  tinygltf::Material out;
+  out.name = material.name;
+  out.pbrMetallicRoughness.baseColorFactor.assign(material.base_color.data(),
+                                                  material.base_color.data() + 4);
+  out.pbrMetallicRoughness.baseColorTexture.index = material.base_color_image;
+  out.pbrMetallicRoughness.baseColorTexture.texCoord = 0;
+  out.pbrMetallicRoughness.metallicFactor = 0;
+  out.pbrMetallicRoughness.roughnessFactor = 1;
+  return out;
+}
+
 tinygltf::Model Model(const GltfScene& scene) {
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -219,6 +251,8 @@ tinygltf::Model Model(const GltfScene& scene) {
     model.meshes.push_back(out);
   }
   for (const GltfSkin& skin : scene.skins) model.skins.push_back(WriteSkin(skin, &builder));
+  AddImages(scene, &builder, &model);
+  for (const GltfMaterial& m : scene.materials) model.materials.push_back(WriteMaterial(m));
   for (const GltfAnimation& a : scene.animations) {
     model.animations.push_back(WriteAnimation(a, &builder));
   }

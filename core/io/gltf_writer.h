@@ -7,7 +7,10 @@
 // POSITION and animation inputs carry min/max as the specification requires. JOINTS_1/WEIGHTS_1
 // are written only when a vertex uses slots 5–8. Node transforms are written as TRS (a node with
 // has_matrix as its matrix). Weights are renormalised in float so they sum to 1 there too. The
-// default scene lists scene_roots, or every root node when scene_roots is empty.
+// default scene lists scene_roots, or every root node when scene_roots is empty. Each image's
+// bytes go into a bufferView of their own with their MIME type, sampled by one texture (default
+// sampler); materials carry the base colour (factor and texture) and are written as dielectrics
+// (metallic 0, roughness 1).
 #pragma once
 
 #include <string>

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
 #include "core/base/math_types.h"
 #include "core/base/result.h"
@@ -12,6 +13,11 @@ struct Mesh {
   MatX3d vertices;   // #V by 3, rest space
   MatX3i triangles;  // #F by 3, indices into vertices, counter-clockwise = front
   MatX3d normals;    // #V by 3, unit length (zero for vertices on no triangle)
+  // Texture coordinates (glTF's: (0, 0) the image's top-left corner, (1, 1) its bottom-right),
+  // #V by 2, or 0 rows when the mesh has none.
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uvs;
+  // The material of each triangle (#F, index into Rig::materials, −1 for none), or empty: none.
+  std::vector<int> triangle_materials;
 
   int vertex_count() const { return static_cast<int>(vertices.rows()); }
   int triangle_count() const { return static_cast<int>(triangles.rows()); }

@@ -11,6 +11,8 @@
 //              meshes with at most kMaxAttributeInfluences per vertex (u_fixed_influences;
 //              unused slots bone 0, weight 0), which read no buffer (measured faster,
 //              docs/PERFORMANCE.md)
+//   uv         vec2   float: texture coordinates, glTF's ((0, 0) the image's top-left corner;
+//              zeros when the mesh has none)
 // Texture buffers (one serves meshes and skeletons of any size, no uniform block limit):
 //   bone rows   GL_RGBA32F, 3 texels per bone: the rows of T_i's top 3x4 (rest space -> posed
 //               space), texel 3i + r = row r of bone i's matrix;
@@ -32,12 +34,14 @@ inline constexpr int kBones0Location = 3;
 inline constexpr int kBones1Location = 4;
 inline constexpr int kWeights0Location = 5;
 inline constexpr int kWeights1Location = 6;
+inline constexpr int kUvLocation = 7;
 inline constexpr int kMaxAttributeInfluences = 8;
 inline constexpr int kTexelsPerBone = 3;
 inline constexpr int kTexelsPerDualQuaternion = 2;
 inline constexpr int kBoneTextureUnit = 0;            // texture unit of the bone rows
 inline constexpr int kInfluenceTextureUnit = 1;       // texture unit of the influences
 inline constexpr int kDualQuaternionTextureUnit = 2;  // texture unit of the dual quaternions
+inline constexpr int kBaseColorTextureUnit = 3;       // a material's base colour (sampler2D)
 inline constexpr int kLinearBlendSkinning = 0;
 inline constexpr int kDualQuaternionSkinning = 1;
 

@@ -1,6 +1,9 @@
 #include "tests/support/gltf_scenes.h"
 
 #include <cmath>
+#include <string>
+
+#include "core/image/encode_png.h"
 
 namespace marionette::testing {
 
@@ -44,6 +47,48 @@ io::GltfScene TwoJointScene() {
   turn.values.resize(2, 4);
   turn.values << 0, 0, 0, 1, 0, 0, std::sqrt(0.5), std::sqrt(0.5);
   scene.animations.push_back({"turn", {turn}});
+  return scene;
+}
+
+const std::vector<uint8_t> kQuadTexels = {255, 0, 0,   255, 0,   255, 0,   255,
+                                          0,   0, 255, 255, 255, 255, 255, 255};
+
+io::GltfScene TexturedQuadScene() {
+  io::GltfScene scene;
+  scene.nodes.resize(2);
+  scene.nodes[0].name = "root";
+  scene.nodes[1].name = "quad";
+  scene.nodes[1].mesh = 0;
+  scene.nodes[1].skin = 0;
+  scene.scene_roots = {0, 1};
+  io::GltfSkin skin;
+  skin.joints = {0};
+  skin.inverse_bind_matrices = {Eigen::Matrix4d::Identity()};
+  scene.skins.push_back(skin);
+  io::GltfPrimitive p;
+  p.positions.resize(4, 3);
+  p.positions << -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0;
+  p.normals.resize(4, 3);
+  p.normals.rowwise() = Vec3(0, 0, 1).transpose();
+  p.uvs.resize(4, 2);
+  p.uvs << 0, 1, 1, 1, 1, 0, 0, 0;
+  p.triangles.resize(2, 3);
+  p.triangles << 0, 1, 2, 0, 2, 3;
+  p.joints.setZero(4, 8);
+  p.weights.setZero(4, 8);
+  p.weights.col(0).setOnes();
+  p.material = 0;
+  scene.meshes.push_back({"quad", {p}});
+  io::GltfMaterial material;
+  material.name = "checker";
+  material.base_color_image = 0;
+  scene.materials.push_back(material);
+  io::GltfImage image;
+  image.name = "checker";
+  image.mime_type = "image/png";
+  const std::string png = image::EncodePng(2, 2, kQuadTexels);
+  image.bytes.assign(png.begin(), png.end());
+  scene.images.push_back(image);
   return scene;
 }
 

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 #include "app/ui/default_character_path.h"
@@ -42,13 +43,22 @@ json Validate(const std::string& path) {
   return json::parse(out, nullptr, false);
 }
 
-// Exports `input` to `file` in a new folder and returns the output path ("" on failure).
-std::string Export(const std::string& input, const std::string& file) {
+// Exports `input` to `file` in a new folder and returns the output path ("" on failure). Standard
+// error is the one line of the report: the keys and the worst error, within the tolerance.
+std::string Export(const std::string& input, const std::string& file,
+                   const std::string& options = "") {
   const std::string out = testing::MakeTempDir("export") + "/" + file;
   const testing::CommandResult result =
-      testing::RunMarionette("export " + Quoted(input) + " -o " + Quoted(out));
+      testing::RunMarionette("export " + Quoted(input) + " -o " + Quoted(out) + " " + options);
   EXPECT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_EQ(result.err, "");
+  static const std::regex report(
+      "marionette export: ([0-9]+) keys \\(a bake at every frame: ([0-9]+)\\), worst error "
+      "([-+0-9.e]+) \\(tolerance ([-+0-9.e]+)\\)\n");
+  std::smatch parts;
+  EXPECT_TRUE(std::regex_match(result.err, parts, report)) << result.err;
+  if (parts.size() == 5) {
+    EXPECT_LE(std::stod(parts[3]), std::stod(parts[4])) << result.err;
+  }
   return result.exit_code == 0 ? out : "";
 }
 
@@ -117,6 +127,44 @@ TEST(ExportVerb, AGltfCharacterComesOutAsItsRig) {
   EXPECT_NE(info.out.find("skins: 1 (19 joints)"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("370 vertices"), std::string::npos) << info.out;
   ExpectValid(out);
+}
+
+// The textured Fox keeps its texture, texture coordinates and three clips, and FBX characters
+// (assimp) come out as valid glTF too.
+TEST(ExportVerb, TexturedAndFbxCharactersPassTheValidator) {
+  const std::string fox = "gltf/Fox/Fox.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(fox);
+  const std::string out = Export(testing::SharedDataPath(fox), "fox.glb");
+  ASSERT_FALSE(out.empty());
+  const testing::CommandResult info = testing::RunMarionette("info " + Quoted(out));
+  EXPECT_NE(info.out.find("\"Walk\""), std::string::npos) << info.out;
+  ExpectValid(out);
+  for (const std::string file :
+       {"fbx/ufbx/maya_game_sausage_7500_ascii_wiggle.fbx", "fbx/assimp/huesitos.fbx",
+        "fbx/ufbx/maya_skinned_pivot_7700_ascii.fbx",
+        "fbx/ufbx/blender_293_half_skinned_7400_binary.fbx"}) {
+    if (!testing::HasSharedData(file)) continue;
+    const std::string glb = Export(testing::SharedDataPath(file), "fbx.glb");
+    ASSERT_FALSE(glb.empty()) << file;
+    ExpectValid(glb);
+  }
+}
+
+// --tolerance 0 is a key at every frame; a bad tolerance is bad usage.
+TEST(ExportVerb, ToleranceZeroBakesEveryFrameAndABadOneExits2) {
+  MARIONETTE_REQUIRE_SHARED_DATA("seed-rigs/robot-arm.json");
+  const std::string input = Quoted(testing::SharedDataPath("seed-rigs/robot-arm.json"));
+  const std::string out = testing::MakeTempDir("export") + "/arm.glb";
+  const testing::CommandResult zero =
+      testing::RunMarionette("export " + input + " -o " + Quoted(out) + " --tolerance 0");
+  ASSERT_EQ(zero.exit_code, 0) << zero.err;
+  EXPECT_NE(zero.err.find("marionette export: 725 keys (a bake at every frame: 725)"),
+            std::string::npos)
+      << zero.err;
+  const testing::CommandResult bad =
+      testing::RunMarionette("export " + input + " -o " + Quoted(out) + " --tolerance -1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--tolerance -1: not a finite number"), std::string::npos) << bad.err;
 }
 
 TEST(ExportVerb, AnOutputThatCannotBeWrittenExits1) {

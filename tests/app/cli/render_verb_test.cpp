@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +12,8 @@
 #include <vector>
 
 #include "app/ui/default_character_path.h"
+#include "core/io/gltf_writer.h"
+#include "tests/support/gltf_scenes.h"
 #include "tests/support/png_image.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
@@ -96,6 +100,59 @@ TEST(RenderVerb, ADifferentPoseGivesADifferentImage) {
   std::printf("the wave at 1.4 s changes %.1f%% of the pixels\n",
               100.0 * changed / (rest.width * rest.height));
   EXPECT_EQ(rest.rgb, again.rgb);  // and the same pose draws the same image
+}
+
+// The RGB of pixel (x, y), row 0 at the top.
+std::array<int, 3> Pixel(const Image& image, int x, int y) {
+  const size_t p = (static_cast<size_t>(y) * static_cast<size_t>(image.width) + x) * 3;
+  return {image.rgb[p], image.rgb[p + 1], image.rgb[p + 2]};
+}
+
+// The textured quad seen face on: each quarter shows its texel's colour (lit, so darker, but the
+// hue is the texel's); --plain draws all four in the one plain (clay) colour.
+TEST(RenderVerb, ATexturedMeshIsDrawnWithItsTextureAndPlainOnRequest) {
+  if (!HasDisplay()) GTEST_SKIP() << "no display (scripts/test.sh starts Xvfb)";
+  const std::string dir = testing::MakeTempDir("render");
+  ASSERT_TRUE(io::WriteGltf(testing::TexturedQuadScene(), dir + "/quad.glb").ok());
+  const auto render = [&](const std::string& options) {
+    const std::string out = dir + "/quad.png";
+    const testing::CommandResult result = testing::RunMarionette(
+        "render '" + dir + "/quad.glb' --size 200x200 --camera 0,0 --no-grid " + options + " -o '" +
+        out + "'");
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return ReadPng(out);
+  };
+  const Image textured = render("");
+  ASSERT_EQ(textured.width, 200);
+  // Framed to fit its bounding sphere (radius √2), the quad spans about 70% of the view: the
+  // quarters' centres are about 35 pixels from the image's centre; 30 stays inside them.
+  const std::array<int, 3> red = Pixel(textured, 70, 70), green = Pixel(textured, 130, 70),
+                           blue = Pixel(textured, 70, 130), white = Pixel(textured, 130, 130);
+  std::printf("red %d %d %d, green %d %d %d, blue %d %d %d, white %d %d %d\n", red[0], red[1],
+              red[2], green[0], green[1], green[2], blue[0], blue[1], blue[2], white[0], white[1],
+              white[2]);
+  // Each quarter's texel channel bright, the others dark (measured 232, 62, 62 and alike: the
+  // bilinear filter blends in a few percent of the neighbouring texels, which the display gamma
+  // lifts).
+  const auto expect_hue = [](const std::array<int, 3>& pixel, int channel) {
+    for (int c = 0; c < 3; ++c) {
+      if (c == channel) {
+        EXPECT_GT(pixel[c], 180);
+      } else {
+        EXPECT_LT(pixel[c], 100);
+      }
+    }
+  };
+  expect_hue(red, 0);
+  expect_hue(green, 1);
+  expect_hue(blue, 2);
+  EXPECT_GT(std::min({white[0], white[1], white[2]}), 100);
+  const Image plain = render("--plain");
+  const std::array<int, 3> a = Pixel(plain, 70, 70), b = Pixel(plain, 130, 130);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(a[c], b[c], 12);  // one colour (the light's direction to the eye varies a little)
+  }
+  EXPECT_GT(a[1], red[1] + 50);  // not the red texel
 }
 
 TEST(RenderVerb, WithoutADisplaySaysItNeedsOne) {

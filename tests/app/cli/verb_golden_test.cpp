@@ -155,10 +155,19 @@ std::string WithoutHashes(const std::string& text) {
   return std::regex_replace(text, hashed, ": (hashed)");
 }
 
-// `actual` equals `golden` except that numbers may differ by 1e-9 of their size (or 1e-12).
+// A verbatim stream's size left out: "--- NAME (N bytes)" (a number printed with one digit more
+// or less, which rounding on another instruction set gives, changes it).
+std::string WithoutSizes(const std::string& text) {
+  static const std::regex size("(\n--- [^\n]*)\\([0-9]+ bytes\\)");
+  return std::regex_replace("\n" + text, size, "$1(sized)").substr(1);
+}
+
+// `actual` equals `golden` except that numbers may differ by 1e-9 of their size (or 1e-12), and
+// so the streams' sizes.
 void ExpectSameUpToRounding(const std::string& actual, const std::string& golden) {
   static const std::regex number("-?[0-9]+(\\.[0-9]+)?([eE][-+]?[0-9]+)?");
-  const std::string a = WithoutHashes(actual), g = WithoutHashes(golden);
+  const std::string a = WithoutSizes(WithoutHashes(actual)),
+                    g = WithoutSizes(WithoutHashes(golden));
   EXPECT_EQ(std::regex_replace(a, number, "#"), std::regex_replace(g, number, "#"));
   std::sregex_iterator next_a(a.begin(), a.end(), number), next_g(g.begin(), g.end(), number);
   for (const std::sregex_iterator end; next_a != end && next_g != end; ++next_a, ++next_g) {

@@ -42,6 +42,30 @@ TEST(SampleVectorKeys, CatmullRomUsesTheLecturesTangents) {
   EXPECT_NEAR((v - expected).norm(), 0, 1e-15);
 }
 
+// Catmull-Rom, linear and cubic segments in one track, at uneven times, become glTF cubic-spline
+// keys that sample the same curve everywhere, before, between and after the keys; a step cannot.
+TEST(AsCubicSplineKeys, MixedSegmentsGiveTheSameCurve) {
+  const std::vector<VectorKey> keys = {
+      {0.0, Vec3(0, 1, 2), Interpolation::kCatmullRom},
+      {0.3, Vec3(1, -1, 0.5), Interpolation::kCatmullRom},
+      {1.0, Vec3(2, 0, 0), Interpolation::kLinear},
+      {1.25, Vec3(-1, 3, 1), Interpolation::kCubicSpline, Vec3(5, 5, 5), Vec3(1, -2, 0.5)},
+      {2.0, Vec3(0, 0, 0), Interpolation::kBezier, Vec3(3, 0, -1), Vec3::Zero()},
+      {2.1, Vec3(1, 1, 1), Interpolation::kStep}};
+  const std::optional<std::vector<VectorKey>> cubic = AsCubicSplineKeys(keys);
+  ASSERT_TRUE(cubic.has_value());
+  ASSERT_EQ(cubic->size(), keys.size());
+  double worst = 0;
+  for (double t = -0.5; t <= 2.6; t += 0.001) {
+    for (const VectorKey& key : *cubic) EXPECT_EQ(key.interpolation, Interpolation::kCubicSpline);
+    worst = std::max(worst, (SampleVectorKeys(*cubic, t) - SampleVectorKeys(keys, t)).norm());
+  }
+  EXPECT_LE(worst, 1e-12);
+  std::vector<VectorKey> stepped = keys;
+  stepped[1].interpolation = Interpolation::kStep;
+  EXPECT_FALSE(AsCubicSplineKeys(stepped).has_value());
+}
+
 TEST(SampleClipTranslations, BonesWithoutATrackStayAtRestAndNoTrackGivesNone) {
   Clip clip;
   std::vector<Vec3> values;

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 
 #include "core/animation/sample_track.h"
+#include "core/character/default_character.h"
 #include "core/edit/editor.h"
+#include "core/gltf/rig_gltf_scene.h"
 #include "core/io/gltf_reader.h"
 #include "tests/support/test_data.h"
 
@@ -129,6 +132,63 @@ TEST(SaveDocument, AnotherClipsEditsAndTheEditedClipComeBack) {
   ASSERT_TRUE(exported.ok()) << exported.error().message;
   ASSERT_EQ(exported->animations.size(), 3u);
   EXPECT_EQ(exported->animations[1].name, "Walk");
+}
+
+// export --tolerance: a seed rig, the default character's wave, a BVH and an FBX exported with
+// the default tolerance (1e-5 × the rig's size) stay within it at 1,000 random times (every
+// bone's head and tip, the glTF evaluation against Marionette's), with the key counts next to a
+// bake at every frame.
+TEST(ExportDocument, TheExportedMotionIsWithinTheToleranceAtAnyTime) {
+  std::vector<std::unique_ptr<Document>> documents;
+  if (testing::HasSharedData("seed-rigs/robot-arm.json")) {
+    documents.push_back(
+        std::move(OpenDocument(testing::SharedDataPath("seed-rigs/robot-arm.json"))->document));
+  }
+  Result<character::DefaultCharacter> character = character::MakeDefaultCharacter(0.04);
+  ASSERT_TRUE(character.ok()) << character.error().message;
+  DocumentState wave;
+  wave.clip = character->clip;
+  wave.range = ClipRange(wave.clip, 24);
+  documents.push_back(std::make_unique<Document>(character->rig, wave, "wave.keys.json"));
+  documents.push_back(std::move(
+      OpenDocument(std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/valid.bvh")->document));
+  if (testing::HasSharedData("fbx/assimp/huesitos.fbx")) {
+    documents.push_back(
+        std::move(OpenDocument(testing::SharedDataPath("fbx/assimp/huesitos.fbx"))->document));
+  }
+  const std::string dir = testing::MakeTempDir("tolerance");
+  std::mt19937 rng(29);
+  for (const std::unique_ptr<Document>& document : documents) {
+    ExportReport report;
+    ASSERT_TRUE(ExportDocument(*document, dir + "/x.glb", std::nullopt, &report).ok());
+    Result<io::GltfScene> scene = io::ReadGltf(dir + "/x.glb");
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    const animation::TimeRange& range = document->state().range;
+    std::uniform_real_distribution<double> time(std::max(0, range.start_frame) / range.fps,
+                                                range.end_frame / range.fps);
+    std::vector<double> times;
+    for (int i = 0; i < 1000; ++i) times.push_back(time(rng));
+    const double worst =
+        gltf::ExportedBoneError(document->rig(), document->state().clip, *scene, 0, times);
+    // The same at a key every frame (--tolerance 0), for comparison.
+    ExportReport frames;
+    ASSERT_TRUE(ExportDocument(*document, dir + "/f.glb", 0.0, &frames).ok());
+    Result<io::GltfScene> baked = io::ReadGltf(dir + "/f.glb");
+    ASSERT_TRUE(baked.ok()) << baked.error().message;
+    const double frame_worst =
+        gltf::ExportedBoneError(document->rig(), document->state().clip, *baked, 0, times);
+    std::printf(
+        "%s: %d keys (a bake at every frame: %d), worst %.3g at 1000 random times, "
+        "%.3g at the checks (tolerance %.3g); a key at every frame: worst %.3g "
+        "(%.3g x the size)\n",
+        document->rig().name.c_str(), report.keys, report.frame_keys, worst, report.worst,
+        report.tolerance, frame_worst, frame_worst / document->rig().skeleton.RestSize());
+    EXPECT_EQ(frames.keys, frames.frame_keys);
+    // Written as float32: the file's rounding (about 1e-7 of the size) comes on top.
+    EXPECT_LE(worst, report.tolerance + 2e-7 * document->rig().skeleton.RestSize())
+        << document->rig().name;
+    EXPECT_LE(report.worst, report.tolerance) << document->rig().name;
+  }
 }
 
 TEST(SaveDocument, AFailedOpenLeavesTheOpenDocumentUntouched) {

@@ -20,6 +20,7 @@
 #include "core/io/seed_rig_reader.h"
 #include "core/kinematics/forward_kinematics.h"
 #include "core/skinning/linear_blend_skinning.h"
+#include "tests/support/gltf_scenes.h"
 #include "tests/support/rig_builders.h"
 #include "tests/support/test_data.h"
 
@@ -222,6 +223,66 @@ MatX3d SpecificationPositions(const io::GltfScene& scene, int animation, double 
 // Every shared glTF sample with a skin, clip by clip: imported into the rig model, exported
 // (written and read back: float32) and evaluated by the specification at 10 random times within
 // and beyond the clip's keys, against the specification's evaluation of the original file.
+// Opened and exported again, a textured character keeps its texture coordinates (as floats), its
+// materials and its texture's bytes exactly; a mesh of two materials comes back as two primitives,
+// vertex for vertex.
+TEST(RigGltfScene, TexturesMaterialsAndTextureCoordinatesComeBack) {
+  const std::string fox_path = "gltf/Fox/Fox.glb";
+  MARIONETTE_REQUIRE_SHARED_DATA(fox_path);
+  const Result<io::RigFile> fox = ReadGltfRig(testing::SharedDataPath(fox_path));
+  ASSERT_TRUE(fox.ok()) << fox.error().message;
+  const std::string path = testing::MakeTempDir("textures") + "/fox.glb";
+  ASSERT_TRUE(io::WriteGltf(RigGltfScene(fox->rig, fox->clip, {24.0, 0, 24}), path).ok());
+  const Result<io::RigFile> back = ReadGltfRig(path);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->rig.mesh.uvs, fox->rig.mesh.uvs);
+  ASSERT_EQ(back->rig.textures.size(), 1u);
+  EXPECT_EQ(back->rig.textures[0]->encoded, fox->rig.textures[0]->encoded);
+  EXPECT_EQ(back->rig.textures[0]->image.pixels, fox->rig.textures[0]->image.pixels);
+  ASSERT_EQ(back->rig.materials.size(), 1u);
+  EXPECT_EQ(back->rig.materials[0].name, "fox_material");
+  EXPECT_EQ(back->rig.mesh.triangle_materials, fox->rig.mesh.triangle_materials);
+
+  // Two materials: the quad cut into its two triangles, each a primitive of its own three
+  // vertices, the second on a plain red material.
+  io::GltfScene two = testing::TexturedQuadScene();
+  const io::GltfPrimitive whole = two.meshes[0].primitives[0];
+  two.meshes[0].primitives.clear();
+  for (const std::vector<int>& corners : {std::vector<int>{0, 2, 3}, std::vector<int>{0, 1, 2}}) {
+    io::GltfPrimitive half;
+    half.positions = whole.positions(corners, Eigen::all);
+    half.normals = whole.normals(corners, Eigen::all);
+    half.uvs = whole.uvs(corners, Eigen::all);
+    half.joints = whole.joints(corners, Eigen::all);
+    half.weights = whole.weights(corners, Eigen::all);
+    half.triangles.resize(1, 3);
+    half.triangles << 0, 1, 2;
+    half.material = static_cast<int>(two.meshes[0].primitives.size());
+    two.meshes[0].primitives.push_back(half);
+  }
+  io::GltfMaterial red;
+  red.name = "red";
+  red.base_color << 1, 0, 0, 1;
+  two.materials.push_back(red);
+  const Result<io::RigFile> quad = GltfRig(two, 0, -1, "two.glb");
+  ASSERT_TRUE(quad.ok()) << quad.error().message;
+  EXPECT_EQ(quad->rig.mesh.triangle_materials, (std::vector<int>{0, 1}));
+  const io::GltfScene exported = RigGltfScene(quad->rig, quad->clip, {24.0, 0, 0});
+  ASSERT_EQ(exported.meshes[0].primitives.size(), 2u);
+  for (int p = 0; p < 2; ++p) {
+    const io::GltfPrimitive& want = two.meshes[0].primitives[static_cast<size_t>(p)];
+    const io::GltfPrimitive& got = exported.meshes[0].primitives[static_cast<size_t>(p)];
+    EXPECT_EQ(got.material, p);
+    EXPECT_EQ(got.positions, want.positions);
+    EXPECT_EQ(got.uvs, want.uvs);
+    EXPECT_EQ(got.triangles, want.triangles);
+  }
+  ASSERT_EQ(exported.materials.size(), 2u);
+  EXPECT_EQ(exported.materials[1].base_color, red.base_color);
+  EXPECT_EQ(exported.materials[0].base_color_image, 0);
+  EXPECT_EQ(exported.images[0].bytes, two.images[0].bytes);
+}
+
 TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
   const std::vector<std::string> files = {"gltf/Fox/Fox.glb",
                                           "gltf/RecursiveSkeletons/RecursiveSkeletons.glb",

@@ -135,7 +135,7 @@ TEST_F(SeedRigWriterTest, IkTuningRoundTrips) {
   EXPECT_FALSE(json["bones"][0].contains("stiffness"));
   EXPECT_FALSE(json["bones"][0].contains("preferred_xzx"));
   const std::string path = dir_ + "/tuned.json";
-  ASSERT_TRUE(WriteSeedRig(rig::Rig{"tuned", skeleton, {}, {}}, {}, path).ok());
+  ASSERT_TRUE(WriteSeedRig(rig::Rig{"tuned", skeleton, {}, {}, {}, {}}, {}, path).ok());
   const Result<RigFile> seed = ReadSeedRig(path);
   ASSERT_TRUE(seed.ok()) << seed.error().message;
   EXPECT_EQ(seed->rig.skeleton.bone(0).stiffness, Vec3::Zero());

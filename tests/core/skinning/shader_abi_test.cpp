@@ -34,12 +34,14 @@ TEST(ShaderAbi, GlslIncludeMirrorsTheHeader) {
       {"MARIONETTE_BONES1_LOCATION", kBones1Location},
       {"MARIONETTE_WEIGHTS0_LOCATION", kWeights0Location},
       {"MARIONETTE_WEIGHTS1_LOCATION", kWeights1Location},
+      {"MARIONETTE_UV_LOCATION", kUvLocation},
       {"MARIONETTE_MAX_ATTRIBUTE_INFLUENCES", kMaxAttributeInfluences},
       {"MARIONETTE_TEXELS_PER_BONE", kTexelsPerBone},
       {"MARIONETTE_TEXELS_PER_DUAL_QUATERNION", kTexelsPerDualQuaternion},
       {"MARIONETTE_BONE_TEXTURE_UNIT", kBoneTextureUnit},
       {"MARIONETTE_INFLUENCE_TEXTURE_UNIT", kInfluenceTextureUnit},
       {"MARIONETTE_DUAL_QUATERNION_TEXTURE_UNIT", kDualQuaternionTextureUnit},
+      {"MARIONETTE_BASE_COLOR_TEXTURE_UNIT", kBaseColorTextureUnit},
       {"MARIONETTE_LINEAR_BLEND_SKINNING", kLinearBlendSkinning},
       {"MARIONETTE_DUAL_QUATERNION_SKINNING", kDualQuaternionSkinning},
   };
@@ -50,6 +52,9 @@ TEST(ShaderAbi, TextureUnitsAndMethodsAreDistinct) {
   EXPECT_NE(kBoneTextureUnit, kInfluenceTextureUnit);
   EXPECT_NE(kBoneTextureUnit, kDualQuaternionTextureUnit);
   EXPECT_NE(kInfluenceTextureUnit, kDualQuaternionTextureUnit);
+  for (int unit : {kBoneTextureUnit, kInfluenceTextureUnit, kDualQuaternionTextureUnit}) {
+    EXPECT_NE(unit, kBaseColorTextureUnit);
+  }
   EXPECT_NE(kLinearBlendSkinning, kDualQuaternionSkinning);
   EXPECT_EQ(kTexelsPerBone, 3);            // the rows of a 3x4 matrix
   EXPECT_EQ(kTexelsPerDualQuaternion, 2);  // real and dual parts
