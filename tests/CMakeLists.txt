@@ -12,7 +12,10 @@ add_executable(marionette_core_tests ${MARIONETTE_CORE_TESTS}
   ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/rig_builders.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/gltf_scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/dense_rig.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/shared_rigs.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/float_contract.cpp
-  ${MARIONETTE_IK_SOAK_SUPPORT})
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/textured_fbx.cpp ${MARIONETTE_IK_SOAK_SUPPORT})
+# tests/support/textured_fbx.cpp calls assimp, which reaches this program through marionette_core's
+# own link (after tinygltf). Named here, it came before tinygltf on the link line, and loading a
+# glTF file with images then crashed in the freeing of tinygltf's model.
 target_include_directories(marionette_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(marionette_core_tests PRIVATE marionette_core GTest::gtest GTest::gmock GTest::gtest_main
   nlohmann_json::nlohmann_json)

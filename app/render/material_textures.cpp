@@ -27,8 +27,12 @@ GLuint Upload(const image::RgbaImage& image) {
 
 MaterialTextures::MaterialTextures(
     const std::vector<std::shared_ptr<const rig::Texture>>& textures) {
+  GLint largest = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
   for (const std::shared_ptr<const rig::Texture>& texture : textures) {
-    names_.push_back(texture != nullptr && !texture->image.empty() ? Upload(texture->image) : 0);
+    const bool fits = texture != nullptr && !texture->image.empty() &&
+                      texture->image.width <= largest && texture->image.height <= largest;
+    names_.push_back(fits ? Upload(texture->image) : 0);
   }
 }
 

@@ -14,7 +14,8 @@ namespace marionette::render {
 
 class MaterialTextures {
  public:
-  // Uploads every texture that has pixels (an undecodable one has none and gets no texture).
+  // Uploads every texture that has pixels and fits GL_MAX_TEXTURE_SIZE (an undecodable one has
+  // none and gets no texture: its material is drawn plain).
   explicit MaterialTextures(const std::vector<std::shared_ptr<const rig::Texture>>& textures);
   ~MaterialTextures();
   MaterialTextures(const MaterialTextures&) = delete;

@@ -142,6 +142,9 @@ void EditorApp::DropListed(const std::string& recovery_path) {
 AutosaveNote EditorApp::AutosaveStatus() const {
   const edit::AutosaveStats stats = autosave_->stats();
   if (!stats.last_error.empty()) return {"Autosave failed: " + stats.last_error, true};
+  if (!export_note_.empty() && export_revision_ == editor_->document().revision()) {
+    return {export_note_, false};  // until the document changes
+  }
   if (stats.writes == 0 || !editor_->dirty()) return {};
   const std::time_t t = std::chrono::system_clock::to_time_t(stats.last_written);
   std::tm local{};
@@ -516,13 +519,14 @@ FileOutcome EditorApp::ExportTo(const std::string& path) {
   edit::ExportReport report;
   const Status exported = edit::ExportDocument(editor_->document(), path, std::nullopt, &report);
   if (!exported.ok()) return {false, exported.error().message};
-  char line[200];
-  std::snprintf(line, sizeof line,
-                "Exported %s: %d keys (a key at every frame would be %d), within %.3g of the "
-                "motion here at any time (tolerance %.3g).",
-                std::filesystem::path(path).filename().string().c_str(), report.keys,
-                report.frame_keys, report.worst, report.tolerance);
-  return {true, line};
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "exported %s: %d keys, worst error %.2g at 8 times a frame (tolerance %.2g)",
+                std::filesystem::path(path).filename().string().c_str(), report.keys, report.worst,
+                report.tolerance);
+  export_note_ = note;
+  export_revision_ = editor_->document().revision();
+  return {};
 }
 
 void EditorApp::ChoosePath(PathPurpose purpose, const std::string& folder,

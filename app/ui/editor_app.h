@@ -128,6 +128,9 @@ class EditorApp : private FileFlowHost {
   bool unsaved_open_ = false;  // the prompt's popup is up
   bool show_shortcuts_ = false, show_about_ = false;
   bool quit_ = false;
+  // The last export's report for the status bar, shown while the document is at its revision.
+  std::string export_note_;
+  uint64_t export_revision_ = 0;
   bool frame_on_first_draw_ = true;
   double smoothed_frame_ms_ = 0;
   FrameChange frame_change_;        // skips frames that would draw what is on screen

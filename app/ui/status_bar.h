@@ -1,6 +1,6 @@
 // The status bar along the window's bottom: frame time, the last IK solve, the skinning (with
 // DQS's warning when bones scale or shear), the file, whether it has unsaved changes, and the last
-// autosave.
+// autosave or export.
 #pragma once
 
 #include <string>
@@ -10,7 +10,9 @@
 
 namespace marionette::app {
 
-// What autosave last did, for the status bar: "autosaved 17:42:10", or a failure to warn of.
+// What autosave or an export last did, for the status bar: "autosaved 17:42:10", "exported
+// fox.glb: 2655 keys, worst error 1.5e-13 at 8 times a frame (tolerance 0.0014)", or a failure to
+// warn of.
 struct AutosaveNote {
   std::string text;  // "" = nothing to show
   bool failed = false;

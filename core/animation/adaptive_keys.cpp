@@ -34,27 +34,19 @@ double SegmentError(double a, const Eigen::VectorXd& va, double b, const Eigen::
   return worst;
 }
 
-// Splits every segment at its worst inner check until each is within tolerance (or shorter than
-// 2 min_segment); the checks made go into *pool.
-void Insert(const AdaptiveCurve& curve, double tolerance, int checks, double min_segment,
-            std::vector<Check>* pool, AdaptiveKeys* keys) {
-  for (size_t k = 0; k + 1 < keys->times.size();) {
-    const double a = keys->times[k], b = keys->times[k + 1];
-    const Check* worst = nullptr;
-    std::vector<Check> local;
-    const double e = b - a < 2 * min_segment
-                         ? 0
-                         : SegmentError(a, keys->values[k], b, keys->values[k + 1], curve, checks,
-                                        &local, &worst);
-    if (e > tolerance && worst != nullptr) {
-      const Check split = *worst;
-      keys->times.insert(keys->times.begin() + static_cast<long>(k) + 1, split.t);
-      keys->values.insert(keys->values.begin() + static_cast<long>(k) + 1, split.exact);
-    } else {
-      ++k;
-    }
-    pool->insert(pool->end(), local.begin(), local.end());
-  }
+// Splits the segment a → b at its worst inner check, and the halves in turn, while it strays
+// beyond tolerance (down to segments of 2 min_segment); every check made goes into *pool.
+void Split(const Check& a, const Check& b, const AdaptiveCurve& curve, double tolerance, int checks,
+           double min_segment, std::vector<Check>* pool) {
+  if (b.t - a.t < 2 * min_segment) return;
+  std::vector<Check> local;
+  const Check* worst = nullptr;
+  const double e = SegmentError(a.t, a.exact, b.t, b.exact, curve, checks, &local, &worst);
+  const Check middle = worst != nullptr ? *worst : a;
+  pool->insert(pool->end(), local.begin(), local.end());
+  if (e <= tolerance || worst == nullptr) return;
+  Split(a, middle, curve, tolerance, checks, min_segment, pool);
+  Split(middle, b, curve, tolerance, checks, min_segment, pool);
 }
 
 // Whether the segment from key i straight to key j (i < j) keeps the keys between them and
@@ -77,15 +69,17 @@ bool Fits(const AdaptiveKeys& keys, size_t i, size_t j, const AdaptiveCurve& cur
 size_t Reach(const AdaptiveKeys& keys, size_t i, const AdaptiveCurve& curve, double tolerance,
              int checks) {
   const size_t last = keys.times.size() - 1;
-  size_t good = i + 1, span = 2;
+  size_t good = i + 1, span = 2;  // the next candidate: the shortest segment there is
+  size_t bad = last + 1;          // the first end known not to fit (past the last: none yet)
   while (good < last) {
     const size_t j = std::min(i + span, last);
-    if (!Fits(keys, i, j, curve, tolerance, checks)) break;
+    if (!Fits(keys, i, j, curve, tolerance, checks)) {
+      bad = j;
+      break;
+    }
     good = j;
     span *= 2;
   }
-  size_t bad = std::min(i + span, last) + 1;  // the first span known not to fit (or past the end)
-  if (good == last) return last;
   while (bad - good > 1) {
     const size_t mid = good + (bad - good) / 2;
     if (Fits(keys, i, mid, curve, tolerance, checks)) {
@@ -115,17 +109,16 @@ void Drop(const AdaptiveCurve& curve, double tolerance, int checks, AdaptiveKeys
 AdaptiveKeys FitAdaptiveKeys(const std::vector<double>& start, const AdaptiveCurve& curve,
                              double tolerance, int checks, double min_segment) {
   assert(!start.empty() && "at least one start time");
-  AdaptiveKeys keys;
-  keys.times = start;
-  for (double t : start) keys.values.push_back(curve.value(t));
-  std::vector<Check> pool;
-  Insert(curve, tolerance, checks, min_segment, &pool, &keys);
-  // Every point of the curve known (the keys and the checks) is a candidate key; the drop keeps
-  // the fewest of them it can reach in straight segments.
-  for (size_t k = 0; k < keys.times.size(); ++k) pool.push_back({keys.times[k], keys.values[k]});
+  // Every point of the curve the splits look at (the start keys and the checks) is a candidate
+  // key; the drop keeps the fewest of them it can reach in straight segments.
+  std::vector<Check> starts;
+  for (double t : start) starts.push_back({t, curve.value(t)});
+  std::vector<Check> pool = starts;
+  for (size_t k = 0; k + 1 < starts.size(); ++k) {
+    Split(starts[k], starts[k + 1], curve, tolerance, checks, min_segment, &pool);
+  }
   std::sort(pool.begin(), pool.end(), [](const Check& x, const Check& y) { return x.t < y.t; });
-  keys.times.clear();
-  keys.values.clear();
+  AdaptiveKeys keys;
   for (const Check& c : pool) {
     if (!keys.times.empty() && c.t <= keys.times.back()) continue;
     keys.times.push_back(c.t);

@@ -50,6 +50,7 @@ void SampleTracks(const std::vector<VectorTrack>& tracks, double t, int bone_cou
 }  // namespace
 
 std::optional<std::vector<VectorKey>> AsCubicSplineKeys(std::span<const VectorKey> keys) {
+  if (keys.empty()) return std::nullopt;
   std::vector<VectorKey> out(keys.begin(), keys.end());
   for (size_t k = 0; k + 1 < keys.size(); ++k) {
     const VectorKey &a = keys[k], &b = keys[k + 1];

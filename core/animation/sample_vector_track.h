@@ -19,7 +19,7 @@ Vec3 SampleVectorKeys(std::span<const VectorKey> keys, double t);
 // The same curve as keys that all use glTF's cubic spline (kCubicSpline): each segment's tangents
 // are what it samples with (Catmull-Rom's, a linear segment's slope at both ends, a cubic
 // spline's own), so SampleVectorKeys gives the same values at every time (to rounding). nullopt
-// when a segment other than the last key's steps, which a cubic cannot hold.
+// for no keys, or when a segment other than the last key's steps, which a cubic cannot hold.
 std::optional<std::vector<VectorKey>> AsCubicSplineKeys(std::span<const VectorKey> keys);
 
 // The clip's bone translations at t into *translations: #bones entries (zero for a bone without

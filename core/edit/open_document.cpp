@@ -97,7 +97,7 @@ double WorstError(const Document& document, const io::GltfScene& scene,
     std::vector<double> times;
     const animation::TimeRange& r = ranges[a];
     for (int f = std::max(0, r.start_frame); f <= r.end_frame; ++f) {
-      for (int k = 0; k < 8; ++k) times.push_back((f + k / 8.0) / r.fps);
+      for (int k = 0; k < (f < r.end_frame ? 8 : 1); ++k) times.push_back((f + k / 8.0) / r.fps);
     }
     worst = std::max(worst, gltf::ExportedBoneError(document.rig(), clips[a], scene,
                                                     static_cast<int>(a), times));
@@ -109,7 +109,11 @@ double WorstError(const Document& document, const io::GltfScene& scene,
 
 Status ExportDocument(const Document& document, const std::string& path,
                       std::optional<double> tolerance, ExportReport* report) {
-  const double t = tolerance ? *tolerance : 1e-5 * document.rig().skeleton.RestSize();
+  // Below float32's resolution (1e-7 of the size) no file can do better: such a tolerance is
+  // raised to it, which also bounds the keys.
+  const double size = document.rig().skeleton.RestSize();
+  const double t =
+      tolerance ? (*tolerance > 0 ? std::max(*tolerance, 1e-7 * size) : 0.0) : 1e-5 * size;
   gltf::BakeOptions bake;
   if (t > 0) bake.tolerance = t;
   std::vector<animation::Clip> clips;

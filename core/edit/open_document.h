@@ -41,8 +41,9 @@ Status SaveDocument(const Document& document, const std::string& path);
 // binary, else .gltf text; gltf::RigGltfScene), atomically: one animation per clip with keys, in
 // the document's order, each written key for key or baked (the edited clip over the document's
 // range, the others from frame 0 to their last key).
-// With `tolerance` (rest-space units; nothing: 1e-5 × the rig's rest size), tracks glTF cannot
-// hold key for key are baked adaptively (gltf::BakeOptions); a tolerance of 0 bakes every frame.
+// With `tolerance` (rest-space units; nothing: 1e-5 × the rig's rest size; at least 1e-7 × it,
+// float32's resolution), tracks glTF cannot hold key for key are baked adaptively
+// (gltf::BakeOptions); a tolerance of 0 bakes every frame.
 // *report (when not null) gets the keys written, the keys a bake at every frame would write, and
 // the worst distance of a bone's head or tip from Marionette's evaluation found at 8 times in
 // every frame of each clip.

@@ -123,60 +123,64 @@ void AddSkin(const rig::Rig& rig, io::GltfScene* scene) {
   scene->skins.push_back(std::move(skin));
 }
 
-// The part of `whole` made of the triangles of material `material` (of `materials`, #F), with
-// only the vertices they use, in their order in `whole`.
-io::GltfPrimitive MaterialPart(const io::GltfPrimitive& whole, const std::vector<int>& materials,
-                               int material) {
+// The part of `whole` made of triangles [first, first + count), all of one material, with only
+// the vertices they use, in their order in `whole`.
+io::GltfPrimitive MaterialPart(const io::GltfPrimitive& whole, int first, int count, int material) {
   std::vector<int> renumbered(static_cast<size_t>(whole.positions.rows()), -1);
-  std::vector<int> kept_triangles;
-  for (Eigen::Index f = 0; f < whole.triangles.rows(); ++f) {
-    if (materials[static_cast<size_t>(f)] != material) continue;
-    kept_triangles.push_back(static_cast<int>(f));
+  for (int f = first; f < first + count; ++f) {
     for (int k = 0; k < 3; ++k) renumbered[static_cast<size_t>(whole.triangles(f, k))] = 0;
   }
-  std::vector<int> kept_vertices;
+  std::vector<int> kept;
   for (size_t v = 0; v < renumbered.size(); ++v) {
     if (renumbered[v] < 0) continue;
-    renumbered[v] = static_cast<int>(kept_vertices.size());
-    kept_vertices.push_back(static_cast<int>(v));
+    renumbered[v] = static_cast<int>(kept.size());
+    kept.push_back(static_cast<int>(v));
   }
   io::GltfPrimitive part;
   part.material = material;
   const auto rows = [&](const auto& m) -> std::decay_t<decltype(m)> {
-    if (m.rows() == 0) return m;
-    return m(kept_vertices, Eigen::all);
+    if (m.rows() != whole.positions.rows()) return m.topRows(0);
+    return m(kept, Eigen::all);
   };
   part.positions = rows(whole.positions);
   part.normals = rows(whole.normals);
   part.uvs = rows(whole.uvs);
   part.joints = rows(whole.joints);
   part.weights = rows(whole.weights);
-  part.triangles.resize(static_cast<Eigen::Index>(kept_triangles.size()), 3);
-  for (size_t t = 0; t < kept_triangles.size(); ++t) {
+  part.triangles.resize(count, 3);
+  for (int t = 0; t < count; ++t) {
     for (int k = 0; k < 3; ++k) {
-      part.triangles(static_cast<Eigen::Index>(t), k) =
-          renumbered[static_cast<size_t>(whole.triangles(kept_triangles[t], k))];
+      part.triangles(t, k) = renumbered[static_cast<size_t>(whole.triangles(first + t, k))];
     }
   }
   return part;
 }
 
-// The rig's mesh as glTF primitives: one per material its triangles use, in the order the
-// triangles first use them (one in all when they all use one, or have none). A mesh imported
-// from primitives of their own vertices comes back as those primitives, vertex for vertex.
+// The rig's mesh as glTF primitives: one per run of consecutive triangles of one material (one in
+// all when they all use one, or have none). A mesh imported from primitives of their own vertices
+// (glTF's, or assimp's meshes of an FBX file) comes back as those primitives, vertex for vertex.
 std::vector<io::GltfPrimitive> MeshPrimitives(const rig::Rig& rig) {
   io::GltfPrimitive whole = MeshPrimitive(rig);
   const std::vector<int>& materials = rig.mesh.triangle_materials;
-  std::vector<int> used;
-  for (int m : materials) {
-    if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
-  }
-  if (materials.size() != static_cast<size_t>(rig.mesh.triangle_count()) || used.size() <= 1) {
-    whole.material = used.size() == 1 ? used.front() : -1;
+  const int faces = rig.mesh.triangle_count();
+  const bool one = materials.size() != static_cast<size_t>(faces) || faces == 0 ||
+                   std::all_of(materials.begin(), materials.end(),
+                               [&](int m) { return m == materials.front(); });
+  if (one) {
+    whole.material =
+        materials.size() == static_cast<size_t>(faces) && faces > 0 ? materials[0] : -1;
     return {std::move(whole)};
   }
   std::vector<io::GltfPrimitive> parts;
-  for (int material : used) parts.push_back(MaterialPart(whole, materials, material));
+  for (int first = 0; first < faces;) {
+    int end = first + 1;
+    while (end < faces &&
+           materials[static_cast<size_t>(end)] == materials[static_cast<size_t>(first)]) {
+      ++end;
+    }
+    parts.push_back(MaterialPart(whole, first, end - first, materials[static_cast<size_t>(first)]));
+    first = end;
+  }
   return parts;
 }
 
@@ -211,10 +215,14 @@ std::optional<io::GltfImage> ExportedImage(const rig::Texture& texture) {
   return out;
 }
 
+// The rig's materials and their images. Without texture coordinates on every vertex, no material
+// samples an image (glTF requires TEXCOORD_0 where a texture is bound).
 void AddMaterials(const rig::Rig& rig, io::GltfScene* scene) {
+  const bool has_uvs = rig.has_mesh() && rig.mesh.uvs.rows() == rig.mesh.vertices.rows();
   std::vector<int> image_of_texture;
   for (const std::shared_ptr<const rig::Texture>& texture : rig.textures) {
-    std::optional<io::GltfImage> image = ExportedImage(*texture);
+    std::optional<io::GltfImage> image =
+        has_uvs && texture != nullptr ? ExportedImage(*texture) : std::nullopt;
     image_of_texture.push_back(image ? static_cast<int>(scene->images.size()) : -1);
     if (image) scene->images.push_back(std::move(*image));
   }
@@ -222,8 +230,9 @@ void AddMaterials(const rig::Rig& rig, io::GltfScene* scene) {
     io::GltfMaterial material;
     material.name = source.name;
     material.base_color = source.base_color;
-    if (source.texture >= 0)
+    if (source.texture >= 0 && static_cast<size_t>(source.texture) < image_of_texture.size()) {
       material.base_color_image = image_of_texture[static_cast<size_t>(source.texture)];
+    }
     scene->materials.push_back(std::move(material));
   }
 }
@@ -432,6 +441,36 @@ io::GltfChannel AdaptiveRotation(const animation::Track& track, const NodeMaps& 
   return channel;
 }
 
+// The translation (scale) of `bone`'s node with keys placed adaptively from the frames (`times`):
+// linear interpolation between them stays within `tolerance` of the track's value (plus the
+// clip's root translation for a root under it). A translation's error is its distance, which
+// moves every point below by as much; a scale's is its difference times `reach`.
+io::GltfChannel AdaptiveVector(const animation::Clip& clip, const animation::VectorTrack* track,
+                               const NodeMaps& m, int bone, bool scale, bool root_moves,
+                               const std::vector<double>& times, double tolerance, double reach) {
+  animation::AdaptiveCurve curve;
+  curve.value = [&](double t) {
+    if (scale) return Eigen::VectorXd(animation::SampleVectorKeys(track->keys, t));
+    Vec3 v = m.at + m.along * (track != nullptr ? animation::SampleVectorKeys(track->keys, t)
+                                                : Vec3::Zero());
+    if (root_moves) v += animation::SampleRootTranslation(clip, t);
+    return Eigen::VectorXd(v);
+  };
+  curve.lerp = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
+    return Eigen::VectorXd(a + s * (b - a));
+  };
+  curve.error = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return (a - b).norm() * (scale ? reach : 1.0);
+  };
+  const animation::AdaptiveKeys keys = animation::FitAdaptiveKeys(times, curve, 0.8 * tolerance);
+  io::GltfChannel channel =
+      EmptyChannel(bone, scale ? io::GltfPath::kScale : io::GltfPath::kTranslation, keys.times, 3);
+  for (size_t k = 0; k < keys.times.size(); ++k) {
+    channel.values.row(static_cast<Eigen::Index>(k)) = keys.values[k].transpose();
+  }
+  return channel;
+}
+
 // The farthest a point that bone i moves (its tip, the vertices it weights and, folded up, its
 // descendants' points) is from its joint at rest: what turns an angle into a distance.
 std::vector<double> Reaches(const rig::Rig& rig) {
@@ -486,52 +525,64 @@ struct BoneChannels {
   const animation::VectorTrack* translation = nullptr;
   const animation::VectorTrack* scale = nullptr;
   bool root_moves = false;  // a root under the clip's root translation
-  double budget = 0;        // > 0: the adaptive bake's tolerance for this bone's rotation
-  double reach = 0;         // Reaches
+  const animation::Clip* clip = nullptr;
+  double budget = 0;  // > 0: the adaptive bake's tolerance for this bone's baked channels
+  double reach = 0;   // Reaches
 };
+
+// The channel of a translation or scale track as its keys are (one glTF interpolation), or as the
+// cubic spline that is the same curve; nullopt when neither holds it.
+std::optional<io::GltfChannel> KeyedVector(const animation::VectorTrack& track, const NodeMaps& m,
+                                           bool scale) {
+  const auto interpolation = [](const animation::VectorKey& k) {
+    return VectorInterpolation(k.interpolation);
+  };
+  if (const auto i = Writable(track.keys, interpolation)) return VectorChannel(track, m, scale, *i);
+  if (track.keys.empty() || track.keys.front().time < 0) return std::nullopt;
+  std::optional<std::vector<animation::VectorKey>> cubic = animation::AsCubicSplineKeys(track.keys);
+  if (!cubic) return std::nullopt;
+  return VectorChannel({track.bone, std::move(*cubic)}, m, scale,
+                       io::GltfInterpolation::kCubicSpline);
+}
 
 std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
                                         const BoneChannels& c, const std::vector<double>& times,
                                         const std::vector<frame::Frame>& frames) {
-  std::vector<io::GltfChannel> out;
   const NodeMaps m = MapsOf(skeleton, bone);
+  const auto rotation_interpolation = [](const animation::Key& k) {
+    return QuaternionInterpolation(k.interpolation);
+  };
+  const std::optional<io::GltfInterpolation> rotation_keyed =
+      c.rotation != nullptr && c.rotation->quaternion
+          ? Writable(c.rotation->keys, rotation_interpolation)
+          : std::nullopt;
+  const bool moves = c.translation != nullptr || c.root_moves;
+  std::optional<io::GltfChannel> translation = c.translation != nullptr && !c.root_moves
+                                                   ? KeyedVector(*c.translation, m, false)
+                                                   : std::nullopt;
+  std::optional<io::GltfChannel> scale =
+      c.scale != nullptr ? KeyedVector(*c.scale, m, true) : std::nullopt;
+  // The bone's share of the tolerance, split among the channels baked adaptively.
+  const int baked = (c.rotation != nullptr && !rotation_keyed ? 1 : 0) +
+                    (moves && !translation ? 1 : 0) + (c.scale != nullptr && !scale ? 1 : 0);
+  const double budget = c.budget / std::max(baked, 1);
+  std::vector<io::GltfChannel> out;
   if (c.rotation != nullptr) {
-    const auto i = c.rotation->quaternion
-                       ? Writable(c.rotation->keys,
-                                  [](const animation::Key& k) {
-                                    return QuaternionInterpolation(k.interpolation);
-                                  })
-                       : std::nullopt;
-    out.push_back(i              ? QuaternionChannel(*c.rotation, m, *i)
-                  : c.budget > 0 ? AdaptiveRotation(*c.rotation, m, bone, times, c.budget, c.reach)
+    out.push_back(rotation_keyed ? QuaternionChannel(*c.rotation, m, *rotation_keyed)
+                  : budget > 0   ? AdaptiveRotation(*c.rotation, m, bone, times, budget, c.reach)
                                  : BakedRotation(m, bone, times, frames));
   }
-  const auto vector_interpolation = [](const animation::VectorKey& k) {
-    return VectorInterpolation(k.interpolation);
-  };
-  // Key for key as they are, else as the cubic spline that is the same curve, else baked.
-  const auto keyed = [&](const animation::VectorTrack& track,
-                         bool scale) -> std::optional<io::GltfChannel> {
-    if (const auto i = Writable(track.keys, vector_interpolation)) {
-      return VectorChannel(track, m, scale, *i);
-    }
-    if (track.keys.empty() || track.keys.front().time < 0) return std::nullopt;
-    std::optional<std::vector<animation::VectorKey>> cubic =
-        animation::AsCubicSplineKeys(track.keys);
-    if (!cubic) return std::nullopt;
-    return VectorChannel({track.bone, std::move(*cubic)}, m, scale,
-                         io::GltfInterpolation::kCubicSpline);
-  };
-  if (c.translation != nullptr || c.root_moves) {
-    std::optional<io::GltfChannel> channel =
-        c.translation != nullptr && !c.root_moves ? keyed(*c.translation, false) : std::nullopt;
-    out.push_back(channel ? std::move(*channel)
-                          : BakedVector(skeleton, m, bone, false, times, frames));
+  if (moves) {
+    out.push_back(translation  ? std::move(*translation)
+                  : budget > 0 ? AdaptiveVector(*c.clip, c.translation, m, bone, false,
+                                                c.root_moves, times, budget, c.reach)
+                               : BakedVector(skeleton, m, bone, false, times, frames));
   }
   if (c.scale != nullptr) {
-    std::optional<io::GltfChannel> channel = keyed(*c.scale, true);
-    out.push_back(channel ? std::move(*channel)
-                          : BakedVector(skeleton, m, bone, true, times, frames));
+    out.push_back(scale        ? std::move(*scale)
+                  : budget > 0 ? AdaptiveVector(*c.clip, c.scale, m, bone, true, false, times,
+                                                budget, c.reach)
+                               : BakedVector(skeleton, m, bone, true, times, frames));
   }
   return out;
 }
@@ -561,9 +612,12 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
     c.translation = clip.FindTranslation(i);
     c.scale = clip.FindScale(i);
     c.root_moves = rig.skeleton.bone(i).parent < 0 && !clip.root_translation.empty();
+    c.clip = &clip;
     if (bake.tolerance) {
       c.budget = *bake.tolerance / chains[static_cast<size_t>(i)];
-      c.reach = std::max(reaches[static_cast<size_t>(i)], 1e-12);
+      // A bone whose points all sit on its joint still turns what hangs on it later (an
+      // attachment, a retarget): its reach is at least 1% of the rig's size.
+      c.reach = std::max(reaches[static_cast<size_t>(i)], 0.01 * rig.skeleton.RestSize());
     }
   }
   std::vector<std::vector<io::GltfChannel>> channels(static_cast<size_t>(n));

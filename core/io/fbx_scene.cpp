@@ -403,9 +403,9 @@ bool IsFbxPath(const std::string& path) {
 namespace {
 
 // The bytes of texture `reference` (a material's texture path): an embedded texture ("*0" or
-// a name assimp knows), else a file tried as written relative to the FBX's folder and then by its
-// name alone in that folder (FBX files often hold the absolute path of the machine they were
-// made on).
+// a name assimp knows), else a file in the FBX's folder: the path as written when it is relative
+// and stays inside, then the file's name alone (FBX files often hold the absolute path of the
+// machine they were made on). Nothing outside the folder is read.
 GltfImage FbxImage(const aiScene& ai, const std::string& reference, const std::string& folder) {
   GltfImage image;
   std::string path = reference;
@@ -421,8 +421,14 @@ GltfImage FbxImage(const aiScene& ai, const std::string& reference, const std::s
     return image;
   }
   image.uri = path;
-  for (const std::filesystem::path& candidate :
-       {std::filesystem::path(folder) / path, std::filesystem::path(folder) / image.name}) {
+  // Only the FBX's own folder: a relative path without "..", then the file's name alone.
+  const std::filesystem::path relative(path);
+  const bool inside = relative.is_relative() && path.find("..") == std::string::npos &&
+                      !(path.size() > 1 && path[1] == ':');
+  std::vector<std::filesystem::path> candidates;
+  if (inside) candidates.push_back(std::filesystem::path(folder) / relative);
+  candidates.push_back(std::filesystem::path(folder) / image.name);
+  for (const std::filesystem::path& candidate : candidates) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(candidate, ec)) continue;
     const Result<std::string> bytes = ReadFileBytes(candidate.string());
@@ -435,8 +441,8 @@ GltfImage FbxImage(const aiScene& ai, const std::string& reference, const std::s
 }
 
 // Every assimp material's base colour (BASE_COLOR, else the diffuse colour; white where a
-// texture is connected, which FBX's diffuse colour does not multiply) and the image of its base
-// colour or diffuse texture.
+// texture that can be read is connected, which FBX's diffuse colour does not multiply) and the
+// image of its base colour or diffuse texture.
 void AddMaterials(const aiScene& ai, const std::string& folder, GltfScene* scene) {
   std::map<std::string, int> images;
   for (unsigned m = 0; m < ai.mNumMaterials; ++m) {
@@ -455,7 +461,10 @@ void AddMaterials(const aiScene& ai, const std::string& folder, GltfScene* scene
           images.emplace(texture.C_Str(), static_cast<int>(scene->images.size()));
       if (added) scene->images.push_back(FbxImage(ai, texture.C_Str(), folder));
       material.base_color_image = it->second;
-      material.base_color.head<3>().setOnes();
+      // The texture replaces the diffuse colour where it can be read; else the colour stays.
+      if (!scene->images[static_cast<size_t>(it->second)].bytes.empty()) {
+        material.base_color.head<3>().setOnes();
+      }
     }
     scene->materials.push_back(std::move(material));
   }

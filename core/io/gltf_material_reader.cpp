@@ -73,7 +73,8 @@ std::vector<GltfImage> ReadGltfImages(const tinygltf::Model& model) {
         !source.name.empty() ? source.name : std::filesystem::path(image.uri).filename().string();
     image.mime_type = source.mimeType;
     if (image.mime_type.empty() && data_uri) {
-      image.mime_type = source.uri.substr(5, source.uri.find(';') - 5);
+      const size_t end = source.uri.find_first_of(";,");
+      if (end != std::string::npos) image.mime_type = source.uri.substr(5, end - 5);
     }
     image.bytes = source.image;  // the encoded bytes (the loader does not decode)
     if (image.bytes.empty()) {

@@ -29,6 +29,17 @@ Status ValidateMesh(const Mesh& mesh, std::string_view file) {
     }
   }
   const Eigen::Index n = mesh.vertices.rows();
+  if (mesh.uvs.rows() != 0 && mesh.uvs.rows() != n) {
+    return MakeError(
+        file, "texture coordinates",
+        std::to_string(mesh.uvs.rows()) + " rows for " + std::to_string(n) + " vertices");
+  }
+  if (!mesh.triangle_materials.empty() &&
+      mesh.triangle_materials.size() != static_cast<size_t>(mesh.triangles.rows())) {
+    return MakeError(file, "triangle materials",
+                     std::to_string(mesh.triangle_materials.size()) + " for " +
+                         std::to_string(mesh.triangles.rows()) + " triangles");
+  }
   for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
     for (int k = 0; k < 3; ++k) {
       const int index = mesh.triangles(f, k);

@@ -27,8 +27,9 @@ struct Mesh {
 // triangle of non-zero area).
 MatX3d ComputeVertexNormals(const MatX3d& vertices, const MatX3i& triangles);
 
-// Checks vertices are finite and triangle indices in range; errors name `file` and the element
-// ("vertex 12", "face 7").
+// Checks vertices are finite, triangle indices in range, and the texture coordinates and triangle
+// materials none or one per vertex and triangle; errors name `file` and the element ("vertex 12",
+// "face 7", "texture coordinates").
 Status ValidateMesh(const Mesh& mesh, std::string_view file);
 
 }  // namespace marionette::rig

@@ -10,8 +10,11 @@
 
 #include "core/frame/evaluate_frame.h"
 #include "core/gltf/gltf_evaluation.h"
+#include "core/image/encode_png.h"
 #include "core/io/fbx_scene.h"
+#include "tests/support/gltf_scenes.h"
 #include "tests/support/test_data.h"
+#include "tests/support/textured_fbx.h"
 
 namespace marionette::gltf {
 namespace {
@@ -125,6 +128,45 @@ TEST(FbxRig, CentimetresBecomeMetresAndTheRigKeepsItsJoints) {
   ASSERT_EQ(rig->clips.size(), 1u);
   EXPECT_EQ(rig->clip.name, "wiggle");
   EXPECT_EQ(rig->clip.FindTrack(s.FindBone("joint2"))->keys.size(), 20u);
+}
+
+// A diffuse texture of an FBX material: found beside the file (by its name alone when the file
+// holds another machine's absolute path), decoded texel for texel on the mesh's texture
+// coordinates; a missing one is a warning naming the file, and the rig opens without it.
+TEST(FbxRig, ADiffuseTextureBesideTheFileIsDecodedAndAMissingOneIsAWarning) {
+  const std::string source = "fbx/ufbx/maya_game_sausage_7500_ascii_wiggle.fbx";
+  MARIONETTE_REQUIRE_SHARED_DATA(source);
+  const std::string dir = testing::MakeTempDir("fbx-texture");
+  const std::string png = image::EncodePng(2, 2, testing::kQuadTexels);
+  std::ofstream(dir + "/checker.png", std::ios::binary) << png;
+  for (const std::string texture : {"checker.png", "C:\\Users\\maya\\textures\\checker.png"}) {
+    std::string error;
+    ASSERT_TRUE(testing::WriteFbxWithTexture(testing::SharedDataPath(source), texture,
+                                             dir + "/sausage.fbx", &error))
+        << error;
+    const Result<io::RigFile> rig = ReadFbxRig(dir + "/sausage.fbx");
+    ASSERT_TRUE(rig.ok()) << rig.error().message;
+    EXPECT_TRUE(rig->warnings.empty()) << rig->warnings.front();
+    ASSERT_EQ(rig->rig.textures.size(), 1u) << texture;
+    EXPECT_EQ(rig->rig.textures[0]->image.pixels, testing::kQuadTexels) << texture;
+    EXPECT_EQ(rig->rig.textures[0]->name, "checker.png");
+    ASSERT_EQ(rig->rig.materials.size(), 1u);
+    EXPECT_EQ(rig->rig.materials[0].texture, 0);
+    EXPECT_EQ(rig->rig.materials[0].base_color.head<3>(), Vec3::Ones());  // the texture's own
+    EXPECT_EQ(rig->rig.mesh.uvs.rows(), rig->rig.mesh.vertex_count());
+  }
+  std::string error;
+  ASSERT_TRUE(testing::WriteFbxWithTexture(testing::SharedDataPath(source), "missing.png",
+                                           dir + "/sausage.fbx", &error))
+      << error;
+  const Result<io::RigFile> missing = ReadFbxRig(dir + "/sausage.fbx");
+  ASSERT_TRUE(missing.ok()) << missing.error().message;
+  ASSERT_EQ(missing->warnings.size(), 1u);
+  EXPECT_EQ(missing->warnings[0],
+            "sausage.fbx: images[0] (\"missing.png\"): cannot read missing.png "
+            "(looked in " +
+                dir + "); the mesh is drawn without it");
+  EXPECT_TRUE(missing->rig.textures[0]->image.empty());
 }
 
 // A file without a skin is refused by the rig path in one line.

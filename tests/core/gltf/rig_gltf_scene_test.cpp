@@ -283,6 +283,54 @@ TEST(RigGltfScene, TexturesMaterialsAndTextureCoordinatesComeBack) {
   EXPECT_EQ(exported.images[0].bytes, two.images[0].bytes);
 }
 
+// A translation track glTF cannot hold as it is (Catmull-Rom keys before time 0) and a root moved
+// by an older file's root translation are baked adaptively too: within the tolerance at 1,000
+// random times, every bone's head and tip.
+TEST(RigGltfScene, TranslationsGltfCannotHoldAreBakedWithinTheTolerance) {
+  const rig::Rig rig = ChainRig();
+  animation::Clip clip;
+  clip.tracks.push_back({1,
+                         {{0.0, Vec3::Zero(), animation::Interpolation::kCatmullRom},
+                          {0.7, Vec3(10, 60, -20), animation::Interpolation::kCatmullRom},
+                          {2.0, Vec3(0, 90, 0), animation::Interpolation::kCatmullRom}}});
+  animation::VectorTrack move;
+  move.bone = 1;
+  for (const auto& [t, v] : {std::pair{-0.5, Vec3(0, 0, 0)}, std::pair{0.3, Vec3(0.2, 0.1, 0)},
+                             std::pair{1.1, Vec3(-0.1, 0.3, 0.2)}, std::pair{2.0, Vec3(0, 0, 0)}}) {
+    move.keys.push_back({t, v, animation::Interpolation::kCatmullRom});
+  }
+  clip.translations.push_back(move);
+  clip.root_translation = {{0.0, Vec3::Zero()}, {0.35, Vec3(0.1, 0, 0)}, {1.9, Vec3(0.4, 0.2, 0)}};
+  const double tolerance = 1e-4;
+  const io::GltfScene scene = RigGltfScene(rig, clip, {24.0, 0, 48}, BakeOptions{tolerance});
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> time(0, 2);
+  std::vector<double> times;
+  for (int i = 0; i < 1000; ++i) times.push_back(time(rng));
+  const double worst = ExportedBoneError(rig, clip, scene, 0, times);
+  EXPECT_LE(worst, tolerance);
+  std::printf("worst %.3g at 1000 random times (tolerance %g)\n", worst, tolerance);
+  // And at a key every frame the root translation's keys off the frames already stray.
+  const io::GltfScene frames = RigGltfScene(rig, clip, {24.0, 0, 48});
+  EXPECT_GT(ExportedBoneError(rig, clip, frames, 0, times), tolerance);
+}
+
+// A textured material on a mesh without texture coordinates is written without its texture
+// (glTF binds a texture only with TEXCOORD_0); its colour stays.
+TEST(RigGltfScene, ATextureWithoutTextureCoordinatesIsLeftOut) {
+  io::GltfScene quad = testing::TexturedQuadScene();
+  quad.meshes[0].primitives[0].uvs.resize(0, 2);
+  quad.materials[0].base_color << 0.5, 0.25, 1, 1;
+  const Result<io::RigFile> rig = GltfRig(quad, 0, -1, "quad.glb");
+  ASSERT_TRUE(rig.ok()) << rig.error().message;
+  const io::GltfScene exported = RigGltfScene(rig->rig, rig->clip, {24.0, 0, 0});
+  ASSERT_EQ(exported.materials.size(), 1u);
+  EXPECT_EQ(exported.materials[0].base_color_image, -1);
+  EXPECT_EQ(exported.materials[0].base_color, quad.materials[0].base_color);
+  EXPECT_TRUE(exported.images.empty());
+  EXPECT_EQ(exported.meshes[0].primitives[0].material, 0);
+}
+
 TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
   const std::vector<std::string> files = {"gltf/Fox/Fox.glb",
                                           "gltf/RecursiveSkeletons/RecursiveSkeletons.glb",
