@@ -11,6 +11,7 @@
 #include "core/kinematics/transformed_tips.h"
 #include "tests/support/rig_builders.h"
 #include "tests/support/test_data.h"
+#include "tests/support/textured_fbx.h"
 
 namespace marionette::edit {
 namespace {
@@ -301,6 +302,39 @@ TEST(Editor, SwitchingClipsIsUndoableAndKeepsEachClipsKeys) {
   EXPECT_EQ(e.document().state().clip, run);  // the key stayed with Run
   for (int i = 0; i < 4; ++i) ASSERT_TRUE(e.Undo());
   EXPECT_EQ(e.document().state(), survey);
+}
+
+// The same with an FBX file of two animation stacks (the Maya sausage's wiggle and the wiggle
+// reversed, written by assimp): its clips are the stacks, switched and undone as glTF's.
+TEST(Editor, AnFbxFilesStacksAreClipsToSwitch) {
+  const std::string source = "fbx/ufbx/maya_game_sausage_7500_ascii_wiggle.fbx";
+  MARIONETTE_REQUIRE_SHARED_DATA(source);
+  const std::string path = testing::MakeTempDir("fbx-clips") + "/two.fbx";
+  std::string error;
+  ASSERT_TRUE(testing::WriteFbxWithAReversedClip(testing::SharedDataPath(source), path, &error))
+      << error;
+  Result<OpenedDocument> opened = OpenDocument(path);
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Editor e(std::move(opened->document));
+  ASSERT_EQ(e.ClipNames(), (std::vector<std::string>{"wiggle", "reversed"}));
+  const DocumentState wiggle = e.document().state();
+  ASSERT_TRUE(e.SwitchClip(1));
+  const animation::Clip& reversed = e.document().state().clip;
+  EXPECT_EQ(reversed.name, "reversed");
+  const int joint = e.document().rig().skeleton.FindBone("joint2");
+  const animation::Track* a = wiggle.clip.FindTrack(joint);
+  const animation::Track* b = reversed.FindTrack(joint);
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  ASSERT_EQ(a->keys.size(), b->keys.size());
+  for (size_t k = 0; k < a->keys.size(); ++k) {  // the same keys, the other way round
+    EXPECT_EQ(b->keys[k].time, a->keys[k].time);
+    const Vec4& q = b->keys[k].rotation;
+    const Vec4& r = a->keys[a->keys.size() - 1 - k].rotation;
+    EXPECT_LT(std::min((q - r).norm(), (q + r).norm()), 1e-6);  // q and −q: one rotation
+  }
+  ASSERT_TRUE(e.Undo());
+  EXPECT_EQ(e.document().state(), wiggle);
 }
 
 TEST(Editor, CancelledDragLeavesNoStep) {
