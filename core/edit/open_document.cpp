@@ -116,15 +116,15 @@ Status ExportDocument(const Document& document, const std::string& path,
       tolerance ? (*tolerance > 0 ? std::max(*tolerance, 1e-7 * size) : 0.0) : 1e-5 * size;
   gltf::BakeOptions bake;
   if (t > 0) bake.tolerance = t;
+  int frame_keys = 0;
+  bake.frame_keys = &frame_keys;
   std::vector<animation::Clip> clips;
   std::vector<animation::TimeRange> ranges;
   const io::GltfScene scene = DocumentScene(document, bake, &clips, &ranges);
   const Status written = io::WriteGltf(scene, path);
   if (!written.ok() || report == nullptr) return written;
-  std::vector<animation::Clip> unused_clips;
-  std::vector<animation::TimeRange> unused_ranges;
   report->keys = KeyCount(scene);
-  report->frame_keys = KeyCount(DocumentScene(document, {}, &unused_clips, &unused_ranges));
+  report->frame_keys = frame_keys;
   report->worst = WorstError(document, scene, clips, ranges);
   report->tolerance = t;
   return written;

@@ -545,9 +545,10 @@ std::optional<io::GltfChannel> KeyedVector(const animation::VectorTrack& track, 
                        io::GltfInterpolation::kCubicSpline);
 }
 
+// *frame_keys gets the keys a bake at every frame would write for them.
 std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
                                         const BoneChannels& c, const std::vector<double>& times,
-                                        const std::vector<frame::Frame>& frames) {
+                                        const std::vector<frame::Frame>& frames, int* frame_keys) {
   const NodeMaps m = MapsOf(skeleton, bone);
   const auto rotation_interpolation = [](const animation::Key& k) {
     return QuaternionInterpolation(k.interpolation);
@@ -566,6 +567,10 @@ std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
   const int baked = (c.rotation != nullptr && !rotation_keyed ? 1 : 0) +
                     (moves && !translation ? 1 : 0) + (c.scale != nullptr && !scale ? 1 : 0);
   const double budget = c.budget / std::max(baked, 1);
+  *frame_keys = baked * static_cast<int>(times.size()) +
+                (rotation_keyed ? static_cast<int>(c.rotation->keys.size()) : 0) +
+                (translation ? static_cast<int>(translation->times.size()) : 0) +
+                (scale ? static_cast<int>(scale->times.size()) : 0);
   std::vector<io::GltfChannel> out;
   if (c.rotation != nullptr) {
     out.push_back(rotation_keyed ? QuaternionChannel(*c.rotation, m, *rotation_keyed)
@@ -593,9 +598,10 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
   const std::vector<double> times = BakeTimes(range);
   if (times.empty()) return;
   // Frames split by sample, then channels by bone, over threads (ParallelFor): each writes its
-  // own entry, so the scene does not depend on the thread count.
-  std::vector<frame::Frame> frames(times.size());
-  ParallelFor(static_cast<int>(times.size()), kFramesPerChunk, [&](int begin, int end) {
+  // own entry, so the scene does not depend on the thread count. With a tolerance every channel
+  // samples its own track, and no frame is needed.
+  std::vector<frame::Frame> frames(bake.tolerance ? 0 : times.size());
+  ParallelFor(static_cast<int>(frames.size()), kFramesPerChunk, [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
       frames[static_cast<size_t>(k)] =
           frame::EvaluateFrame(rig, clip, times[static_cast<size_t>(k)]);
@@ -621,12 +627,16 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
     }
   }
   std::vector<std::vector<io::GltfChannel>> channels(static_cast<size_t>(n));
+  std::vector<int> frame_keys(static_cast<size_t>(n), 0);
   ParallelFor(n, kBonesPerChunk, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      channels[static_cast<size_t>(i)] =
-          ChannelsOf(rig.skeleton, i, bones[static_cast<size_t>(i)], times, frames);
+      const size_t b = static_cast<size_t>(i);
+      channels[b] = ChannelsOf(rig.skeleton, i, bones[b], times, frames, &frame_keys[b]);
     }
   });
+  if (bake.frame_keys != nullptr) {
+    for (int k : frame_keys) *bake.frame_keys += k;
+  }
   io::GltfAnimation animation;
   animation.name = clip.name.empty() ? "clip" : clip.name;
   for (std::vector<io::GltfChannel>& list : channels) {

@@ -47,6 +47,9 @@ namespace marionette::gltf {
 // on one root-to-leaf chain through it), checked at 8 times inside every segment.
 struct BakeOptions {
   std::optional<double> tolerance;
+  // When set, gets the keys a bake at every frame would write added to it (the keys written
+  // key for key, and a key per frame for each channel baked).
+  int* frame_keys = nullptr;
 };
 
 io::GltfScene RigGltfScene(const rig::Rig& rig, const animation::Clip& clip,
