@@ -1,7 +1,6 @@
 #include "app/cli/export_verb.h"
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -44,12 +43,7 @@ int RunExport(const ExportOptions& options) {
   if (!written.ok()) {
     return ReportError("export", written.error().message, kExitFailure);
   }
-  char line[160];
-  std::snprintf(line, sizeof line,
-                "marionette export: %d keys (a bake at every frame: %d), worst error %.3g "
-                "(tolerance %.3g)\n",
-                report.keys, report.frame_keys, report.worst, report.tolerance);
-  std::cerr << line;
+  std::cerr << "marionette export: " << edit::DescribeExport(report) << "\n";
   return kExitOk;
 }
 

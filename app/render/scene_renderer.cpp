@@ -194,14 +194,20 @@ void SceneRenderer::DrawSurface(const SceneFrame& frame, const AffineList& trans
               static_cast<float>(frame.camera.eye.y()), static_cast<float>(frame.camera.eye.z()));
   glUniform3f(surface.Uniform("u_base_color"), color[0], color[1], color[2]);
   glUniform1f(surface.Uniform("u_alpha"), color[3]);
-  glUniform1i(surface.Uniform("u_textured"), 0);
   glUniform1i(surface.Uniform("u_base_color_texture"), skinning::shader_abi::kBaseColorTextureUnit);
+  glUniform1i(surface.Uniform("u_textured"), 0);
   mesh_->SetBoneTransforms(transforms);
   mesh_->Bind();
   if (!materials) {
     mesh_->DrawTriangles();
   } else {
-    mesh_->DrawTriangles([&](int m) { UseMaterial(surface, m, color); });
+    // One pointer captured: std::function keeps it without allocating, draw after draw.
+    const struct {
+      const SceneRenderer* renderer;
+      const GlProgram* surface;
+      const Color* plain;
+    } use{this, &surface, &color};
+    mesh_->DrawTriangles([&use](int m) { use.renderer->UseMaterial(*use.surface, m, *use.plain); });
     glActiveTexture(GL_TEXTURE0 + skinning::shader_abi::kBaseColorTextureUnit);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);

@@ -246,7 +246,7 @@ void SkinnedMeshGpu::DrawTriangles(const std::function<void(int material)>& use_
         glFlush();
         drawn = 0;
       }
-      const int count = std::min({part - drawn, range.first + range.count - first});
+      const int count = std::min(part - drawn, range.first + range.count - first);
       const uintptr_t offset = static_cast<uintptr_t>(first) * 3 * sizeof(GLuint);  // bytes
       glDrawElements(GL_TRIANGLES, count * 3, GL_UNSIGNED_INT,
                      reinterpret_cast<const void*>(offset));

@@ -6,7 +6,7 @@
 
 namespace marionette::app {
 
-bool GrabTool::Begin(edit::Editor& editor, const RotateView& view, double x, double y) {
+bool GrabTool::Begin(edit::Editor& editor, double x, double y) {
   const int bone = editor.selection().active_bone();
   if (bone < 0 || editor.dragging() || active()) return false;
   const rig::Bone& b = editor.document().rig().skeleton.bone(bone);
@@ -20,7 +20,6 @@ bool GrabTool::Begin(edit::Editor& editor, const RotateView& view, double x, dou
       editor.CurrentTransforms()[static_cast<size_t>(bone)] * b.rest_T.translation();
   if (!drag_.Begin(editor, [&] { editor.BeginTranslate(bone); })) return false;
   session_ = Session{bone, anchor, x, y};
-  (void)view;
   return true;
 }
 
@@ -41,8 +40,7 @@ void GrabTool::Update(edit::Editor& editor, const RotateView& view, const Rotate
     }
   }
   if (cancel) {
-    editor.CancelDrag();
-    drag_.Hold(editor, false);
+    drag_.Hold(editor, true);
     session_.reset();
     return;
   }

@@ -27,7 +27,7 @@ class GrabTool {
 
   // G with the mouse at (x, y): begins moving the active bone. False without an active bone,
   // while the editor has a drag open, or when the bone cannot move (Refusal then says why).
-  bool Begin(edit::Editor& editor, const RotateView& view, double x, double y);
+  bool Begin(edit::Editor& editor, double x, double y);
   // One frame while active: the keys in order, then the mouse; confirms or cancels.
   void Update(edit::Editor& editor, const RotateView& view, const RotateInput& input);
 
@@ -37,7 +37,6 @@ class GrabTool {
   // Why the last G did nothing ("" after one that began): "head has no translation track: only
   // a bone its file moves can be moved; R rotates it".
   const std::string& refusal() const { return refusal_; }
-  void ClearRefusal() { refusal_.clear(); }
   // The world offset of the running move (zero when idle).
   Vec3 offset() const { return active() ? session_->offset : Vec3::Zero(); }
 

@@ -519,12 +519,8 @@ FileOutcome EditorApp::ExportTo(const std::string& path) {
   edit::ExportReport report;
   const Status exported = edit::ExportDocument(editor_->document(), path, std::nullopt, &report);
   if (!exported.ok()) return {false, exported.error().message};
-  char note[200];
-  std::snprintf(note, sizeof note,
-                "exported %s: %d keys, worst error %.2g at 8 times a frame (tolerance %.2g)",
-                std::filesystem::path(path).filename().string().c_str(), report.keys, report.worst,
-                report.tolerance);
-  export_note_ = note;
+  export_note_ = "exported " + std::filesystem::path(path).filename().string() + ": " +
+                 edit::DescribeExport(report);
   export_revision_ = editor_->document().revision();
   return {};
 }

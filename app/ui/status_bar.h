@@ -11,8 +11,8 @@
 namespace marionette::app {
 
 // What autosave or an export last did, for the status bar: "autosaved 17:42:10", "exported
-// fox.glb: 2655 keys, worst error 1.5e-13 at 8 times a frame (tolerance 0.0014)", or a failure to
-// warn of.
+// fox.glb: 2655 keys (a bake at every frame: 2655), worst error 1.46e-13 (tolerance 0.00139)"
+// (edit::DescribeExport), or a failure to warn of.
 struct AutosaveNote {
   std::string text;  // "" = nothing to show
   bool failed = false;

@@ -78,6 +78,32 @@ void DrawDashedLine(ImDrawList* draw, const Eigen::Vector2d& a, const Eigen::Vec
   }
 }
 
+// The mouse at (x, y) this frame, as the modal tools read it.
+RotateInput MouseInput(double x, double y) {
+  RotateInput input;
+  input.x = x;
+  input.y = y;
+  input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  input.right_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  input.left_down = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  return input;
+}
+
+// The first press of `key` without modifiers (not a repeat) in `keys`, or keys.end().
+std::vector<KeyPress>::const_iterator PlainPress(const std::vector<KeyPress>& keys, int key) {
+  return std::find_if(keys.begin(), keys.end(), [key](const KeyPress& k) {
+    return k.key == key && !k.ctrl && !k.shift && !k.alt && !k.repeat;
+  });
+}
+
+// The input of a modal tool that `start` (a press in `keys`) begins: the keys typed after it in
+// the same frame go to the tool, and the press's own clicks do not.
+void StartingInput(const std::vector<KeyPress>& keys, std::vector<KeyPress>::const_iterator start,
+                   RotateInput* input) {
+  input->keys.assign(start + 1, keys.end());
+  input->left_clicked = input->right_clicked = false;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Viewport>> Viewport::Create(const rig::Rig& rig) {
@@ -157,30 +183,22 @@ void Viewport::EndTool(edit::Editor& editor) {
 }
 
 bool Viewport::HandleGrabTool(edit::Editor& editor, double x, double y, bool inside) {
-  RotateInput input;
-  input.x = x;
-  input.y = y;
-  input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
-  input.right_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  RotateInput input = MouseInput(x, y);
   const std::vector<KeyPress>& keys = PressesThisFrame();
   if (!grab_.active()) {
-    if (!grab_.refusal().empty() && ImGui::GetTime() < refusal_until_) {
+    if (!grab_.refusal().empty() && ImGui::GetTime() < refusal_until_ && !rotate_.active()) {
       DrawViewNote(grab_.refusal(), IM_COL32(255, 217, 0, 255));
     }
-    // G (no modifiers) over the view; the keys typed after it in the same frame go to the tool.
-    auto g = std::find_if(keys.begin(), keys.end(), [](const KeyPress& k) {
-      return k.key == GLFW_KEY_G && !k.ctrl && !k.shift && !k.alt && !k.repeat;
-    });
+    const auto g = PlainPress(keys, GLFW_KEY_G);  // G over the view
     if (tool_ != Tool::kNone || rotate_.active() || !inside || ImGui::GetIO().WantTextInput ||
         g == keys.end()) {
       return false;
     }
-    if (!grab_.Begin(editor, RotateArea(), x, y)) {
+    if (!grab_.Begin(editor, x, y)) {
       refusal_until_ = ImGui::GetTime() + 3.0;
       return false;
     }
-    input.keys.assign(g + 1, keys.end());
-    input.left_clicked = input.right_clicked = false;
+    StartingInput(keys, g, &input);
   } else {
     input.keys = keys;
   }
@@ -189,34 +207,32 @@ bool Viewport::HandleGrabTool(edit::Editor& editor, double x, double y, bool ins
   return true;
 }
 
-void Viewport::DrawViewNote(const std::string& text, unsigned color) const {
+void Viewport::DrawViewNote(const std::string& text, unsigned color,
+                            const std::string& below) const {
   const ImVec2 at(static_cast<float>(x_ + 10), static_cast<float>(y_ + 10));
-  const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImVec2 size = below.empty() ? ImGui::CalcTextSize(text.c_str())
+                                    : ImVec2(std::max(ImGui::CalcTextSize(text.c_str()).x,
+                                                      ImGui::CalcTextSize(below.c_str()).x),
+                                             2 * line);
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   draw->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4),
                       IM_COL32(20, 20, 24, 210), 3.0F);
   draw->AddText(at, color, text.c_str());
+  if (!below.empty())
+    draw->AddText(ImVec2(at.x, at.y + line), IM_COL32(170, 170, 170, 255), below.c_str());
 }
 
 bool Viewport::HandleRotateTool(edit::Editor& editor, double x, double y, bool inside) {
-  RotateInput input;
-  input.x = x;
-  input.y = y;
-  input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
-  input.right_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
-  input.left_down = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  RotateInput input = MouseInput(x, y);
   const std::vector<KeyPress>& keys = PressesThisFrame();
   if (!rotate_.active()) {
-    // R (no modifiers) over the view; the keys typed after it in the same frame go to the tool.
-    auto r = std::find_if(keys.begin(), keys.end(), [](const KeyPress& k) {
-      return k.key == GLFW_KEY_R && !k.ctrl && !k.shift && !k.alt && !k.repeat;
-    });
+    const auto r = PlainPress(keys, GLFW_KEY_R);  // R over the view
     if (tool_ != Tool::kNone || !inside || ImGui::GetIO().WantTextInput || r == keys.end() ||
         !rotate_.BeginModal(editor, x, y)) {
       return false;
     }
-    input.keys.assign(r + 1, keys.end());
-    input.left_clicked = input.right_clicked = false;
+    StartingInput(keys, r, &input);
   } else {
     input.keys = keys;
   }
@@ -233,18 +249,10 @@ void Viewport::DrawRotateHint(const edit::Editor& editor) const {
   const bool one_line = ImGui::CalcTextSize(hint.c_str()).x + 20 <= width_;
   const ImU32 color =
       rotate_.at_limit() ? IM_COL32(255, 217, 0, 255) : IM_COL32(235, 235, 235, 255);
-  const ImVec2 at(static_cast<float>(x_ + 10), static_cast<float>(y_ + 10));
-  const ImVec2 size = one_line ? ImGui::CalcTextSize(hint.c_str())
-                               : ImVec2(std::max(ImGui::CalcTextSize(status.c_str()).x,
-                                                 ImGui::CalcTextSize(help.c_str()).x),
-                                        2 * ImGui::GetTextLineHeightWithSpacing());
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  draw->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4),
-                      IM_COL32(20, 20, 24, 210), 3.0F);
-  draw->AddText(at, color, (one_line ? hint : status).c_str());
-  if (!one_line) {
-    draw->AddText(ImVec2(at.x, at.y + ImGui::GetTextLineHeightWithSpacing()),
-                  IM_COL32(170, 170, 170, 255), help.c_str());
+  if (one_line) {
+    DrawViewNote(hint, color);
+  } else {
+    DrawViewNote(status, color, help);
   }
   if (!rotate_.modal()) return;
   // A dashed line from the joint to the mouse, as Blender draws it while rotating.
@@ -253,7 +261,7 @@ void Viewport::DrawRotateHint(const edit::Editor& editor) const {
   // No mouse (Dear ImGui sets it to -FLT_MAX when the window loses it): no line.
   if (!joint || !ImGui::IsMousePosValid()) return;
   DrawDashedLine(
-      draw, Eigen::Vector2d(x_ + joint->x(), y_ + joint->y()),
+      ImGui::GetBackgroundDrawList(), Eigen::Vector2d(x_ + joint->x(), y_ + joint->y()),
       Eigen::Vector2d(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y),
       Eigen::AlignedBox2d(Eigen::Vector2d(x_, y_), Eigen::Vector2d(x_ + width_, y_ + height_)));
 }

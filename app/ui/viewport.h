@@ -110,8 +110,9 @@ class Viewport {
   // frame's input.
   bool HandleRotateTool(edit::Editor& editor, double x, double y, bool inside);
   bool HandleGrabTool(edit::Editor& editor, double x, double y, bool inside);
-  // A one-line note at the view's top-left corner, over a dark box.
-  void DrawViewNote(const std::string& text, unsigned color) const;
+  // A note at the view's top-left corner, over a dark box: `text` in `color`, and `below` (when
+  // not empty) on a second line in grey.
+  void DrawViewNote(const std::string& text, unsigned color, const std::string& below = "") const;
   void DrawRotateHint(const edit::Editor& editor) const;
   RotateView RotateArea() const { return {&camera_, width_, height_}; }
   HandleOnScreen OnScreen(int bone, const Vec3& world) const;

@@ -349,8 +349,12 @@ std::vector<int> Editor::MovedBones() const {
 }
 
 std::vector<std::string> Editor::ClipNames() const {
+  // The names only (the timeline asks every frame): no clip's keys are copied.
+  const DocumentState& state = document_->state();
+  if (state.clips.empty()) return {state.clip.name};
   std::vector<std::string> names;
-  for (const animation::Clip& clip : document_->AllClips()) names.push_back(clip.name);
+  for (const animation::Clip& clip : state.clips) names.push_back(clip.name);
+  names[static_cast<size_t>(state.clip_index)] = state.clip.name;
   return names;
 }
 

@@ -1,6 +1,7 @@
 #include "core/edit/open_document.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/edit/open_rig_file.h"
@@ -106,6 +107,14 @@ double WorstError(const Document& document, const io::GltfScene& scene,
 }
 
 }  // namespace
+
+std::string DescribeExport(const ExportReport& report) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "%d keys (a bake at every frame: %d), worst error %.3g (tolerance %.3g)",
+                report.keys, report.frame_keys, report.worst, report.tolerance);
+  return text;
+}
 
 Status ExportDocument(const Document& document, const std::string& path,
                       std::optional<double> tolerance, ExportReport* report) {

@@ -53,6 +53,8 @@ struct ExportReport {
   double worst = 0;
   double tolerance = 0;
 };
+// "10780 keys (a bake at every frame: 725), worst error 1.45e-06 (tolerance 7.36e-06)".
+std::string DescribeExport(const ExportReport& report);
 Status ExportDocument(const Document& document, const std::string& path,
                       std::optional<double> tolerance = std::nullopt,
                       ExportReport* report = nullptr);

@@ -184,24 +184,10 @@ std::vector<io::GltfPrimitive> MeshPrimitives(const rig::Rig& rig) {
   return parts;
 }
 
-// The MIME type glTF allows for `bytes` (a PNG or JPEG file's signature), "" for any other.
-std::string GltfMimeType(const std::vector<uint8_t>& bytes) {
-  if (bytes.size() >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' &&
-      bytes[3] == 'G') {
-    return "image/png";
-  }
-  if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
-    return "image/jpeg";
-  }
-  return "";
-}
-
-// A texture as a glTF image: its bytes as they came when they are PNG or JPEG, else its pixels
-// encoded as PNG; nullopt when it has neither (it could not be decoded).
 std::optional<io::GltfImage> ExportedImage(const rig::Texture& texture) {
   io::GltfImage out;
   out.name = texture.name;
-  out.mime_type = GltfMimeType(texture.encoded);
+  out.mime_type = texture.mime_type;
   if (!out.mime_type.empty()) {
     out.bytes = texture.encoded;
     return out;
@@ -254,9 +240,8 @@ void AddMesh(const rig::Rig& rig, io::GltfScene* scene) {
   scene->nodes.push_back(node);
 }
 
-// Work per chunk of the baking's ParallelFor: a frame's FK costs microseconds, a bone's channel
-// about 50 ns a frame, so small animations stay on one thread.
-constexpr int kFramesPerChunk = 64;
+// Bones per chunk of the baking's ParallelFor: a bone's channel costs about 50 ns a frame baked
+// (far more fitted), so small rigs stay on one thread.
 constexpr int kBonesPerChunk = 8;
 
 // The frames' times (seconds) the animation is baked at.
@@ -293,17 +278,6 @@ std::optional<io::GltfInterpolation> OneInterpolation(const Keys& keys, Of inter
   return one;
 }
 
-std::optional<io::GltfInterpolation> QuaternionInterpolation(animation::Interpolation i) {
-  switch (i) {
-    case animation::Interpolation::kStep:
-      return io::GltfInterpolation::kStep;
-    case animation::Interpolation::kCubicSpline:
-      return io::GltfInterpolation::kCubicSpline;
-    default:
-      return io::GltfInterpolation::kLinear;  // Catmull-Rom and Bézier sample as slerp
-  }
-}
-
 std::optional<io::GltfInterpolation> VectorInterpolation(animation::Interpolation i) {
   switch (i) {
     case animation::Interpolation::kStep:
@@ -313,8 +287,13 @@ std::optional<io::GltfInterpolation> VectorInterpolation(animation::Interpolatio
     case animation::Interpolation::kCubicSpline:
       return io::GltfInterpolation::kCubicSpline;
     default:
-      return std::nullopt;  // Catmull-Rom on vectors: baked
+      return std::nullopt;  // Catmull-Rom and Bézier on vectors
   }
+}
+
+// A quaternion track's: Catmull-Rom and Bézier keys sample as slerp, glTF's LINEAR.
+std::optional<io::GltfInterpolation> QuaternionInterpolation(animation::Interpolation i) {
+  return VectorInterpolation(i).value_or(io::GltfInterpolation::kLinear);
 }
 
 // Keys glTF can hold as they are: times ≥ 0 (glTF's rule) and one interpolation.
@@ -372,84 +351,37 @@ io::GltfChannel VectorChannel(const animation::VectorTrack& track, const NodeMap
       });
 }
 
-// The rotation of `bone` at each baked frame (times[k] is frames[k]'s time).
-io::GltfChannel BakedRotation(const NodeMaps& m, int bone, const std::vector<double>& times,
-                              const std::vector<frame::Frame>& frames) {
-  io::GltfChannel channel = EmptyChannel(bone, io::GltfPath::kRotation, times, 4);
-  Quat previous = Quat::Identity();
-  for (size_t k = 0; k < times.size(); ++k) {
-    const Mat3 r = kinematics::EulerAnglesToRotation(frames[k].xzx[static_cast<size_t>(bone)]);
-    Quat q = (m.left * Quat(r) * m.right).normalized();
-    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
-    channel.values.row(static_cast<Eigen::Index>(k)) = q.coeffs().transpose();  // x, y, z, w
-    previous = q;
-  }
-  return channel;
-}
-
-// The translation (scale) of `bone`'s node at each baked frame: its bone translation mapped,
-// plus the root translation for a root.
-io::GltfChannel BakedVector(const rig::Skeleton& skeleton, const NodeMaps& m, int bone, bool scale,
-                            const std::vector<double>& times,
-                            const std::vector<frame::Frame>& frames) {
-  io::GltfChannel channel =
-      EmptyChannel(bone, scale ? io::GltfPath::kScale : io::GltfPath::kTranslation, times, 3);
-  const size_t b = static_cast<size_t>(bone);
-  for (size_t k = 0; k < times.size(); ++k) {
-    const frame::Frame& f = frames[k];
-    Vec3 v;
-    if (scale) {
-      v = f.scales.empty() ? Vec3::Ones() : f.scales[b];
-    } else {
-      v = m.at + m.along * (f.translations.empty() ? Vec3::Zero() : f.translations[b]);
-      if (skeleton.bone(bone).parent < 0) v += f.root_translation;
-    }
-    channel.values.row(static_cast<Eigen::Index>(k)) = v.transpose();
-  }
-  return channel;
-}
-
-// The rotation of `bone` with keys placed adaptively from the frames (`times`): slerp between
-// them stays within `tolerance` of the track's rotation, measured as the angle (radians) times
-// `reach` (the farthest a point the bone moves can be from its joint).
-io::GltfChannel AdaptiveRotation(const animation::Track& track, const NodeMaps& m, int bone,
-                                 const std::vector<double>& times, double tolerance, double reach) {
+// The rotation of `track` at t as its node's (left ⊗ r ⊗ right, unit; x, y, z, w), slerped
+// between keys, its error the angle (radians) times `reach` (the farthest a point the bone
+// moves can be from its joint).
+animation::AdaptiveCurve RotationCurve(const animation::Track& track, const NodeMaps& m,
+                                       double reach) {
+  const auto quat = [](const Eigen::VectorXd& v) { return Quat(v[3], v[0], v[1], v[2]); };
   animation::AdaptiveCurve curve;
-  curve.value = [&](double t) {
+  curve.value = [&track, &m](double t) {
     const Quat r = track.quaternion
                        ? animation::SampleTrackRotation(track, t)
                        : Quat(kinematics::EulerAnglesToRotation(animation::SampleTrack(track, t)));
     return Eigen::VectorXd((m.left * r * m.right).normalized().coeffs());
   };
-  const auto quat = [](const Eigen::VectorXd& v) { return Quat(v[3], v[0], v[1], v[2]); };
-  curve.lerp = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
+  curve.lerp = [quat](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
     return Eigen::VectorXd(quat(a).slerp(s, quat(b)).coeffs());
   };
-  curve.error = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  curve.error = [quat, reach](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return quat(a).angularDistance(quat(b)) * reach;
   };
-  // Fitted to 80 % of the bone's share: the checks are 8 a segment, not every time.
-  const animation::AdaptiveKeys keys = animation::FitAdaptiveKeys(times, curve, 0.8 * tolerance);
-  io::GltfChannel channel = EmptyChannel(bone, io::GltfPath::kRotation, keys.times, 4);
-  Quat previous = Quat::Identity();
-  for (size_t k = 0; k < keys.times.size(); ++k) {
-    Quat q = quat(keys.values[k]);
-    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
-    channel.values.row(static_cast<Eigen::Index>(k)) = q.coeffs().transpose();
-    previous = q;
-  }
-  return channel;
+  return curve;
 }
 
-// The translation (scale) of `bone`'s node with keys placed adaptively from the frames (`times`):
-// linear interpolation between them stays within `tolerance` of the track's value (plus the
-// clip's root translation for a root under it). A translation's error is its distance, which
-// moves every point below by as much; a scale's is its difference times `reach`.
-io::GltfChannel AdaptiveVector(const animation::Clip& clip, const animation::VectorTrack* track,
-                               const NodeMaps& m, int bone, bool scale, bool root_moves,
-                               const std::vector<double>& times, double tolerance, double reach) {
+// The translation (scale) of a bone's node at t: its track's value mapped (translation: at +
+// along · d, plus the clip's root translation for a root under it), linear between keys. A
+// translation's error is its distance, which moves every point below by as much; a scale's is
+// its difference times `reach`.
+animation::AdaptiveCurve VectorCurve(const animation::Clip& clip,
+                                     const animation::VectorTrack* track, const NodeMaps& m,
+                                     bool scale, bool root_moves, double reach) {
   animation::AdaptiveCurve curve;
-  curve.value = [&](double t) {
+  curve.value = [&clip, track, &m, scale, root_moves](double t) {
     if (scale) return Eigen::VectorXd(animation::SampleVectorKeys(track->keys, t));
     Vec3 v = m.at + m.along * (track != nullptr ? animation::SampleVectorKeys(track->keys, t)
                                                 : Vec3::Zero());
@@ -459,14 +391,32 @@ io::GltfChannel AdaptiveVector(const animation::Clip& clip, const animation::Vec
   curve.lerp = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
     return Eigen::VectorXd(a + s * (b - a));
   };
-  curve.error = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  curve.error = [scale, reach](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return (a - b).norm() * (scale ? reach : 1.0);
   };
-  const animation::AdaptiveKeys keys = animation::FitAdaptiveKeys(times, curve, 0.8 * tolerance);
-  io::GltfChannel channel =
-      EmptyChannel(bone, scale ? io::GltfPath::kScale : io::GltfPath::kTranslation, keys.times, 3);
+  return curve;
+}
+
+// `curve` baked as LINEAR keys of `bone`'s `path` channel: with a tolerance (> 0) placed
+// adaptively from `times` (fitted to 80% of it: the checks are 8 a segment, not every time), else
+// a key at each of `times`. Rotations are kept in one hemisphere from key to key.
+io::GltfChannel BakedChannel(const animation::AdaptiveCurve& curve, int bone, io::GltfPath path,
+                             const std::vector<double>& times, double tolerance) {
+  animation::AdaptiveKeys keys;
+  if (tolerance > 0) {
+    keys = animation::FitAdaptiveKeys(times, curve, 0.8 * tolerance);
+  } else {
+    keys.times = times;
+    for (double t : times) keys.values.push_back(curve.value(t));
+  }
+  const bool rotation = path == io::GltfPath::kRotation;
+  io::GltfChannel channel = EmptyChannel(bone, path, keys.times, rotation ? 4 : 3);
   for (size_t k = 0; k < keys.times.size(); ++k) {
-    channel.values.row(static_cast<Eigen::Index>(k)) = keys.values[k].transpose();
+    Eigen::VectorXd v = keys.values[k];
+    if (rotation && k > 0 && v.dot(channel.values.row(static_cast<Eigen::Index>(k) - 1)) < 0) {
+      v = -v;
+    }
+    channel.values.row(static_cast<Eigen::Index>(k)) = v.transpose();
   }
   return channel;
 }
@@ -548,7 +498,7 @@ std::optional<io::GltfChannel> KeyedVector(const animation::VectorTrack& track, 
 // *frame_keys gets the keys a bake at every frame would write for them.
 std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
                                         const BoneChannels& c, const std::vector<double>& times,
-                                        const std::vector<frame::Frame>& frames, int* frame_keys) {
+                                        int* frame_keys) {
   const NodeMaps m = MapsOf(skeleton, bone);
   const auto rotation_interpolation = [](const animation::Key& k) {
     return QuaternionInterpolation(k.interpolation);
@@ -574,20 +524,19 @@ std::vector<io::GltfChannel> ChannelsOf(const rig::Skeleton& skeleton, int bone,
   std::vector<io::GltfChannel> out;
   if (c.rotation != nullptr) {
     out.push_back(rotation_keyed ? QuaternionChannel(*c.rotation, m, *rotation_keyed)
-                  : budget > 0   ? AdaptiveRotation(*c.rotation, m, bone, times, budget, c.reach)
-                                 : BakedRotation(m, bone, times, frames));
+                                 : BakedChannel(RotationCurve(*c.rotation, m, c.reach), bone,
+                                                io::GltfPath::kRotation, times, budget));
   }
   if (moves) {
-    out.push_back(translation  ? std::move(*translation)
-                  : budget > 0 ? AdaptiveVector(*c.clip, c.translation, m, bone, false,
-                                                c.root_moves, times, budget, c.reach)
-                               : BakedVector(skeleton, m, bone, false, times, frames));
+    out.push_back(translation ? std::move(*translation)
+                              : BakedChannel(VectorCurve(*c.clip, c.translation, m, false,
+                                                         c.root_moves, c.reach),
+                                             bone, io::GltfPath::kTranslation, times, budget));
   }
   if (c.scale != nullptr) {
-    out.push_back(scale        ? std::move(*scale)
-                  : budget > 0 ? AdaptiveVector(*c.clip, c.scale, m, bone, true, false, times,
-                                                budget, c.reach)
-                               : BakedVector(skeleton, m, bone, true, times, frames));
+    out.push_back(scale ? std::move(*scale)
+                        : BakedChannel(VectorCurve(*c.clip, c.scale, m, true, false, c.reach), bone,
+                                       io::GltfPath::kScale, times, budget));
   }
   return out;
 }
@@ -597,19 +546,12 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
                   io::GltfScene* scene) {
   const std::vector<double> times = BakeTimes(range);
   if (times.empty()) return;
-  // Frames split by sample, then channels by bone, over threads (ParallelFor): each writes its
-  // own entry, so the scene does not depend on the thread count. With a tolerance every channel
-  // samples its own track, and no frame is needed.
-  std::vector<frame::Frame> frames(bake.tolerance ? 0 : times.size());
-  ParallelFor(static_cast<int>(frames.size()), kFramesPerChunk, [&](int begin, int end) {
-    for (int k = begin; k < end; ++k) {
-      frames[static_cast<size_t>(k)] =
-          frame::EvaluateFrame(rig, clip, times[static_cast<size_t>(k)]);
-    }
-  });
+  // Channels by bone over threads (ParallelFor): each writes its own entry, so the scene does not
+  // depend on the thread count.
   const int n = rig.skeleton.size();
   const std::vector<double> reaches = bake.tolerance ? Reaches(rig) : std::vector<double>();
   const std::vector<int> chains = bake.tolerance ? ChainLengths(rig.skeleton) : std::vector<int>();
+  const double size = rig.skeleton.RestSize();
   std::vector<BoneChannels> bones(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     BoneChannels& c = bones[static_cast<size_t>(i)];
@@ -623,7 +565,7 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
       c.budget = *bake.tolerance / chains[static_cast<size_t>(i)];
       // A bone whose points all sit on its joint still turns what hangs on it later (an
       // attachment, a retarget): its reach is at least 1% of the rig's size.
-      c.reach = std::max(reaches[static_cast<size_t>(i)], 0.01 * rig.skeleton.RestSize());
+      c.reach = std::max(reaches[static_cast<size_t>(i)], 0.01 * size);
     }
   }
   std::vector<std::vector<io::GltfChannel>> channels(static_cast<size_t>(n));
@@ -631,7 +573,7 @@ void AddAnimation(const rig::Rig& rig, const animation::Clip& clip,
   ParallelFor(n, kBonesPerChunk, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const size_t b = static_cast<size_t>(i);
-      channels[b] = ChannelsOf(rig.skeleton, i, bones[b], times, frames, &frame_keys[b]);
+      channels[b] = ChannelsOf(rig.skeleton, i, bones[b], times, &frame_keys[b]);
     }
   });
   if (bake.frame_keys != nullptr) {

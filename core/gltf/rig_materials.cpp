@@ -12,7 +12,7 @@ std::shared_ptr<const rig::Texture> TextureOf(const io::GltfScene& scene, int i,
   const io::GltfImage& source = scene.images[static_cast<size_t>(i)];
   auto texture = std::make_shared<rig::Texture>();
   texture->name = source.name;
-  texture->mime_type = source.mime_type;
+  texture->mime_type = image::GltfImageType(source.bytes);  // FBX files name none
   texture->encoded = source.bytes;
   const std::string place = io::GltfPlace("images", static_cast<size_t>(i), source.name);
   if (!source.problem.empty()) {

@@ -47,4 +47,15 @@ Result<RgbaImage> DecodeImage(std::span<const uint8_t> bytes, std::string_view n
   return image;
 }
 
+std::string GltfImageType(std::span<const uint8_t> bytes) {
+  if (bytes.size() >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' &&
+      bytes[3] == 'G') {
+    return "image/png";
+  }
+  if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
+    return "image/jpeg";
+  }
+  return "";
+}
+
 }  // namespace marionette::image

@@ -18,7 +18,7 @@ namespace marionette::rig {
 // material is then drawn without it, and the import warned).
 struct Texture {
   std::string name;       // the image's name or file name, "" when it has none
-  std::string mime_type;  // "image/png", "image/jpeg", or "" when not known
+  std::string mime_type;  // "image/png" or "image/jpeg" by the bytes' signature, else ""
   std::vector<uint8_t> encoded;
   image::RgbaImage image;
 };

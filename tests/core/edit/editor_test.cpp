@@ -268,6 +268,8 @@ TEST(Editor, AutoKeyKeysAMovedBoneAndCancelLeavesNothing) {
   ASSERT_TRUE(e.CommitDrag());
   EXPECT_TRUE(e.document().state().translation_override.empty());
   const animation::VectorTrack* track = e.document().state().clip.FindTranslation(hips);
+  ASSERT_NE(track, nullptr);
+  ASSERT_NE(before.clip.FindTranslation(hips), nullptr);
   const size_t keys = before.clip.FindTranslation(hips)->keys.size();
   EXPECT_EQ(track->keys.size(), keys + 1);
   EXPECT_EQ(e.document().state().clip.tracks, before.clip.tracks);  // no rotation key

@@ -140,9 +140,13 @@ TEST(SaveDocument, AnotherClipsEditsAndTheEditedClipComeBack) {
 // bake at every frame.
 TEST(ExportDocument, TheExportedMotionIsWithinTheToleranceAtAnyTime) {
   std::vector<std::unique_ptr<Document>> documents;
+  const auto open = [&](const std::string& path) {
+    Result<OpenedDocument> opened = OpenDocument(path);
+    ASSERT_TRUE(opened.ok()) << opened.error().message;
+    documents.push_back(std::move(opened->document));
+  };
   if (testing::HasSharedData("seed-rigs/robot-arm.json")) {
-    documents.push_back(
-        std::move(OpenDocument(testing::SharedDataPath("seed-rigs/robot-arm.json"))->document));
+    open(testing::SharedDataPath("seed-rigs/robot-arm.json"));
   }
   Result<character::DefaultCharacter> character = character::MakeDefaultCharacter(0.04);
   ASSERT_TRUE(character.ok()) << character.error().message;
@@ -150,12 +154,11 @@ TEST(ExportDocument, TheExportedMotionIsWithinTheToleranceAtAnyTime) {
   wave.clip = character->clip;
   wave.range = ClipRange(wave.clip, 24);
   documents.push_back(std::make_unique<Document>(character->rig, wave, "wave.keys.json"));
-  documents.push_back(std::move(
-      OpenDocument(std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/valid.bvh")->document));
+  open(std::string(MARIONETTE_SOURCE_DIR) + "/tests/data/bvh/valid.bvh");
   if (testing::HasSharedData("fbx/assimp/huesitos.fbx")) {
-    documents.push_back(
-        std::move(OpenDocument(testing::SharedDataPath("fbx/assimp/huesitos.fbx"))->document));
+    open(testing::SharedDataPath("fbx/assimp/huesitos.fbx"));
   }
+  if (HasFatalFailure()) return;
   const std::string dir = testing::MakeTempDir("tolerance");
   std::mt19937 rng(29);
   for (const std::unique_ptr<Document>& document : documents) {

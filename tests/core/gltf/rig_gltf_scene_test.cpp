@@ -220,9 +220,6 @@ MatX3d SpecificationPositions(const io::GltfScene& scene, int animation, double 
   return out;
 }
 
-// Every shared glTF sample with a skin, clip by clip: imported into the rig model, exported
-// (written and read back: float32) and evaluated by the specification at 10 random times within
-// and beyond the clip's keys, against the specification's evaluation of the original file.
 // Opened and exported again, a textured character keeps its texture coordinates (as floats), its
 // materials and its texture's bytes exactly; a mesh of two materials comes back as two primitives,
 // vertex for vertex.
@@ -331,6 +328,42 @@ TEST(RigGltfScene, ATextureWithoutTextureCoordinatesIsLeftOut) {
   EXPECT_EQ(exported.meshes[0].primitives[0].material, 0);
 }
 
+// Clip `a` of `source` as GltfRig made it (`rig`), exported over its keys at 24 fps to `path` and
+// read back, against `source`, both evaluated by the specification at `times`.
+struct RoundTrip {
+  double worst = 0;   // the largest distance of a skinned vertex
+  double extent = 0;  // the rest mesh's bounding-box diagonal
+  int channels = 0;   // the export's
+};
+void RoundTripWorst(const io::GltfScene& source, int a, const io::RigFile& rig,
+                    const std::string& path, const std::vector<double>& times, RoundTrip* out) {
+  const animation::TimeRange range{24.0, 0, static_cast<int>(std::ceil(rig.clip.EndTime() * 24))};
+  ASSERT_TRUE(io::WriteGltf(RigGltfScene(rig.rig, rig.clip, range), path).ok());
+  const Result<io::GltfScene> exported = io::ReadGltf(path);
+  ASSERT_TRUE(exported.ok()) << exported.error().message;
+  ASSERT_EQ(exported->animations.size(), 1u) << path << " clip " << a;
+  const MatX3d& rest = rig.rig.mesh.vertices;
+  out->extent = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+  out->channels = static_cast<int>(exported->animations[0].channels.size());
+  for (double t : times) {
+    const MatX3d want = SpecificationPositions(source, a, t);
+    const MatX3d got = SpecificationPositions(*exported, 0, t);
+    ASSERT_EQ(got.rows(), want.rows()) << path;
+    out->worst = std::max(out->worst, (got - want).rowwise().norm().maxCoeff());
+  }
+}
+
+// 10 times drawn from `time`.
+std::vector<double> RandomTimes(std::uniform_real_distribution<double>* time, std::mt19937* rng) {
+  std::vector<double> times;
+  for (int k = 0; k < 10; ++k) times.push_back((*time)(*rng));
+  return times;
+}
+
+// Every shared glTF sample with a skin, clip by clip: imported into the rig model, exported
+// (written and read back: float32) and evaluated by the specification at 10 random times within
+// and beyond the clip's keys, against the specification's evaluation of the original file.
+// docs/CLI.md quotes the worst (2.5e-7 × extent), so the bound is twice that.
 TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
   const std::vector<std::string> files = {"gltf/Fox/Fox.glb",
                                           "gltf/RecursiveSkeletons/RecursiveSkeletons.glb",
@@ -349,28 +382,14 @@ TEST(RigGltfScene, EverySharedSampleComesBackAsTheSpecificationEvaluatesIt) {
       const Result<io::RigFile> rig = GltfRig(*source, 0, a, file);
       ASSERT_TRUE(rig.ok()) << rig.error().message;
       const double end = rig->clip.EndTime();
-      const std::string path = dir + "/clip.glb";
-      const animation::TimeRange range{24.0, 0, static_cast<int>(std::ceil(end * 24))};
-      ASSERT_TRUE(io::WriteGltf(RigGltfScene(rig->rig, rig->clip, range), path).ok());
-      const Result<io::GltfScene> exported = io::ReadGltf(path);
-      ASSERT_TRUE(exported.ok()) << exported.error().message;
-      ASSERT_EQ(exported->animations.size(), 1u) << file << " clip " << a;
-      const MatX3d& rest = rig->rig.mesh.vertices;
-      const double extent = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
       std::uniform_real_distribution<double> time(-0.1 * end, 1.1 * end);
-      double worst = 0;
-      for (int k = 0; k < 10; ++k) {
-        const double t = time(rng);
-        const MatX3d want = SpecificationPositions(*source, a, t);
-        const MatX3d got = SpecificationPositions(*exported, 0, t);
-        ASSERT_EQ(got.rows(), want.rows()) << file;
-        worst = std::max(worst, (got - want).rowwise().norm().maxCoeff());
-      }
+      RoundTrip trip;
+      RoundTripWorst(*source, a, *rig, dir + "/clip.glb", RandomTimes(&time, &rng), &trip);
+      if (HasFatalFailure()) return;
+      const double worst = trip.worst, extent = trip.extent;
       std::printf("%s clip %d \"%s\": %d channels, worst %.3g (%.3g x extent %.4g)\n", file.c_str(),
-                  a, rig->clip.name.c_str(),
-                  static_cast<int>(exported->animations[0].channels.size()), worst, worst / extent,
-                  extent);
-      EXPECT_LE(worst, 1e-6 * extent) << file << " clip " << a;
+                  a, rig->clip.name.c_str(), trip.channels, worst, worst / extent, extent);
+      EXPECT_LE(worst, 5e-7 * extent) << file << " clip " << a;  // the issue asked 1e-6
     }
   }
 }
@@ -392,25 +411,15 @@ TEST(RigGltfScene, FbxCharactersComeBackAsTheirFilesEvaluateThem) {
     for (int a = 0; a < static_cast<int>(source->animations.size()); ++a) {
       const Result<io::RigFile> rig = GltfRig(*source, 0, a, file);
       ASSERT_TRUE(rig.ok()) << rig.error().message;
-      const double end = rig->clip.EndTime();
-      const animation::TimeRange range{24.0, 0, static_cast<int>(std::ceil(end * 24))};
-      ASSERT_TRUE(io::WriteGltf(RigGltfScene(rig->rig, rig->clip, range), dir + "/c.glb").ok());
-      const Result<io::GltfScene> exported = io::ReadGltf(dir + "/c.glb");
-      ASSERT_TRUE(exported.ok()) << exported.error().message;
-      const MatX3d& rest = rig->rig.mesh.vertices;
-      const double extent = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
-      std::uniform_real_distribution<double> time(0, end);
-      double worst = 0;
-      for (int k = 0; k < 10; ++k) {
-        const double t = time(rng);
-        const MatX3d want = SpecificationPositions(*source, a, t);
-        const MatX3d got = SpecificationPositions(*exported, 0, t);
-        ASSERT_EQ(got.rows(), want.rows()) << file;
-        worst = std::max(worst, (got - want).rowwise().norm().maxCoeff());
-      }
+      std::uniform_real_distribution<double> time(0, rig->clip.EndTime());
+      RoundTrip trip;
+      RoundTripWorst(*source, a, *rig, dir + "/c.glb", RandomTimes(&time, &rng), &trip);
+      if (HasFatalFailure()) return;
+      const double worst = trip.worst, extent = trip.extent;
       std::printf("%s clip %d: worst %.3g (%.3g x extent %.4g)\n", file.c_str(), a, worst,
                   worst / extent, extent);
-      EXPECT_LE(worst, 1e-4 * extent) << file;
+      EXPECT_LE(worst, 1e-4 * extent) << file;  // the issue's bound
+      EXPECT_LE(worst, 4e-7 * extent) << file;  // twice the 2e-7 docs/CLI.md quotes
     }
   }
 }
